@@ -1,0 +1,202 @@
+//! The experiment's parameters: a plain, serialisable [`Config`] (what users write) and a
+//! [`Checked`] configuration validated once, at the edge, before any work starts.
+
+use crate::distance::DistanceModel;
+use crate::error::ConfigError;
+use crate::layout::Layout;
+use crate::rules::Algorithm;
+use serde::{Deserialize, Serialize};
+
+/// Largest `max-steps`, `episodes` accepted: keeps every sum exact and every run bounded.
+pub const MAX_STEPS_LIMIT: u32 = 100_000;
+/// Largest number of episodes.
+pub const MAX_EPISODES: u32 = 100_000;
+/// Largest number of runs.
+pub const MAX_RUNS: u32 = 1_000_000;
+/// Largest seed: 2^53 − 1, so a seed survives a round trip through JavaScript numbers and JSON.
+pub const MAX_SEED: u64 = (1 << 53) - 1;
+
+/// Every parameter of one training experiment, in the paper's vocabulary. JSON keys are these
+/// names; the CLI flags and the page's URL use the same names with `-` for `_`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Config {
+    /// The preset this configuration started from, if any (informational).
+    pub preset: Option<String>,
+    /// `RxC`, e.g. `3x3`.
+    pub grid: String,
+    /// 0-based object cells (the paper's G5 is 4).
+    pub objects: Vec<usize>,
+    /// The update rule: `qsd` (Eq. 3) or `q` (Eq. 1).
+    pub algorithm: Algorithm,
+    /// The distance model for `dmetric` (Algorithm 2).
+    pub distance: DistanceModel,
+    /// The cell the arm starts over; `None`: the first move of an episode costs nothing.
+    pub start: Option<usize>,
+    /// Learning rate α, in (0, 1].
+    pub alpha: f64,
+    /// Discount γ, in [0, 1].
+    pub gamma: f64,
+    /// Exploration ε of the ε-greedy policy, in [0, 1].
+    pub epsilon: f64,
+    /// Multiplicative ε decay per episode, in (0, 1]; 1 means no decay.
+    pub epsilon_decay: f64,
+    /// Floor for the decayed ε, in [0, ε].
+    pub epsilon_min: f64,
+    /// Step limit of an episode (the episode is *truncated* there).
+    pub max_steps: u32,
+    /// Episodes per run.
+    pub episodes: u32,
+    /// Independent runs averaged (the paper: 1000).
+    pub runs: u32,
+    /// The scale factor `s` of the distance penalty (Eq. 3), `s ≥ 0`.
+    pub scale: f64,
+    /// The experiment seed; run `i` draws from a generator seeded by `(seed, i)`.
+    pub seed: u64,
+    /// Reward for cleaning an unclean cell (Eq. 2: +1).
+    pub reward_clean: f64,
+    /// Reward for trying to clean an object cell (Eq. 2: −1).
+    pub reward_object: f64,
+    /// Reward for cleaning a cell that is already clean (Eq. 2: −0.01).
+    pub reward_repeat: f64,
+}
+
+/// A configuration that passed [`Config::check`]: every later stage may rely on it.
+#[derive(Debug, Clone)]
+pub struct Checked {
+    config: Config,
+    layout: Layout,
+}
+
+impl Checked {
+    /// The validated parameters.
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    /// The validated table layout.
+    pub fn layout(&self) -> &Layout {
+        &self.layout
+    }
+
+    /// The same configuration with another scale factor (sweeps); `scale` is validated.
+    pub fn with_scale(&self, scale: f64) -> Result<Checked, ConfigError> {
+        let mut c = self.config.clone();
+        c.scale = scale;
+        c.check()
+    }
+}
+
+fn unit(field: &'static str, v: f64, allowed: &'static str, ok: bool) -> Result<(), ConfigError> {
+    if v.is_finite() && ok {
+        Ok(())
+    } else {
+        Err(ConfigError::range(field, allowed, v))
+    }
+}
+
+fn count(field: &'static str, v: u32, max: u32, allowed: &'static str) -> Result<(), ConfigError> {
+    if (1..=max).contains(&v) {
+        Ok(())
+    } else {
+        Err(ConfigError::range(field, allowed, v))
+    }
+}
+
+impl Config {
+    /// Validates every field once; the error names the first bad field and what is allowed.
+    pub fn check(self) -> Result<Checked, ConfigError> {
+        let a = self.alpha;
+        unit("alpha", a, "(0, 1]", a > 0.0 && a <= 1.0)?;
+        let g = self.gamma;
+        unit("gamma", g, "[0, 1]", (0.0..=1.0).contains(&g))?;
+        let e = self.epsilon;
+        unit("epsilon", e, "[0, 1]", (0.0..=1.0).contains(&e))?;
+        let d = self.epsilon_decay;
+        unit("epsilon-decay", d, "(0, 1]", d > 0.0 && d <= 1.0)?;
+        let m = self.epsilon_min;
+        unit("epsilon-min", m, "[0, epsilon]", m >= 0.0 && m <= e)?;
+        let s = self.scale;
+        unit("scale", s, "[0, 1000]", (0.0..=1000.0).contains(&s))?;
+        for (field, r) in [
+            ("reward-clean", self.reward_clean),
+            ("reward-object", self.reward_object),
+            ("reward-repeat", self.reward_repeat),
+        ] {
+            unit(field, r, "[-1000, 1000]", (-1000.0..=1000.0).contains(&r))?;
+        }
+        count("max-steps", self.max_steps, MAX_STEPS_LIMIT, "[1, 100000]")?;
+        count("episodes", self.episodes, MAX_EPISODES, "[1, 100000]")?;
+        count("runs", self.runs, MAX_RUNS, "[1, 1000000]")?;
+        if self.seed > MAX_SEED {
+            return Err(ConfigError::range(
+                "seed",
+                "[0, 9007199254740991]",
+                self.seed,
+            ));
+        }
+        let (rows, cols) = Layout::parse_grid(&self.grid)?;
+        let layout = Layout::new(rows, cols, &self.objects)?;
+        if let Some(start) = self.start {
+            if start >= layout.cells() {
+                return Err(ConfigError::invalid(
+                    "start",
+                    format!("must be a cell 0 to {}, got {start}", layout.cells() - 1),
+                ));
+            }
+        }
+        let mut config = self;
+        config.objects = layout.objects().to_vec();
+        Ok(Checked { config, layout })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::presets::Preset;
+
+    fn base() -> super::Config {
+        Preset::Paper3x3.config()
+    }
+
+    #[test]
+    fn paper_preset_is_valid() {
+        assert!(base().check().is_ok());
+    }
+
+    #[test]
+    fn each_bad_field_is_named_with_its_range() {
+        type Edit = fn(&mut super::Config);
+        let cases: Vec<(Edit, &str)> = vec![
+            (|c| c.alpha = 0.0, "alpha: must be in (0, 1], got 0"),
+            (|c| c.alpha = f64::NAN, "alpha: must be in (0, 1], got NaN"),
+            (|c| c.gamma = 1.5, "gamma: must be in [0, 1], got 1.5"),
+            (|c| c.epsilon = -0.1, "epsilon: must be in [0, 1], got -0.1"),
+            (
+                |c| c.scale = f64::INFINITY,
+                "scale: must be in [0, 1000], got inf",
+            ),
+            (|c| c.runs = 0, "runs: must be in [1, 1000000], got 0"),
+            (
+                |c| c.episodes = 0,
+                "episodes: must be in [1, 100000], got 0",
+            ),
+            (
+                |c| c.max_steps = 0,
+                "max-steps: must be in [1, 100000], got 0",
+            ),
+            (
+                |c| c.seed = u64::MAX,
+                "seed: must be in [0, 9007199254740991]",
+            ),
+            (|c| c.start = Some(9), "start: must be a cell 0 to 8, got 9"),
+        ];
+        for (edit, want) in cases {
+            let mut c = base();
+            edit(&mut c);
+            let msg = c.check().unwrap_err().to_string();
+            assert!(msg.starts_with(want), "{msg} !~ {want}");
+            assert!(!msg.contains('\n'));
+        }
+    }
+}

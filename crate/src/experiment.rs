@@ -1,0 +1,357 @@
+//! Experiments: many independent runs of Algorithm 1, averaged (Section IV: "an average of 1000
+//! such runs"). Run `i` is seeded by `(seed, i)`, so runs may be computed in any grouping, order
+//! or place and still merge into identical results.
+
+use crate::config::Checked;
+use crate::learner::{Episode, Learner, Model};
+use crate::metrics::Totals;
+use crate::report::{Greedy, TrainReport};
+use crate::tables::TableRow;
+use std::ops::Range;
+
+/// Memory the page may spend on the Q-tables of runs trained side by side (see [`Trainer`]).
+pub const BLOCK_BYTES: u64 = 64 << 20;
+
+/// A validated configuration with its precomputed model: the entry point for training.
+#[derive(Debug, Clone)]
+pub struct Experiment {
+    checked: Checked,
+    model: Model,
+}
+
+/// The greedy evaluation's sums over runs (mergeable, like [`Totals`]).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct GreedyTotals {
+    runs: u64,
+    successes: u64,
+    steps: u64,
+    /// Fixed-point (2⁻³²) sum of greedy episode distances.
+    distance: i128,
+    /// The lowest-index run's cleaning sequence, with its run index.
+    first: Option<(u64, Episode, Vec<u8>)>,
+}
+
+impl GreedyTotals {
+    fn add(&mut self, run: u64, ep: Episode, sequence: Vec<u8>) {
+        self.runs += 1;
+        self.successes += u64::from(ep.terminated);
+        self.steps += u64::from(ep.steps);
+        self.distance += crate::metrics::fixed(ep.distance);
+        if self.first.as_ref().is_none_or(|(r, _, _)| run < *r) {
+            self.first = Some((run, ep, sequence));
+        }
+    }
+
+    fn merge(&mut self, other: GreedyTotals) {
+        self.runs += other.runs;
+        self.successes += other.successes;
+        self.steps += other.steps;
+        self.distance += other.distance;
+        if let Some((run, ep, seq)) = other.first {
+            if self.first.as_ref().is_none_or(|(r, _, _)| run < *r) {
+                self.first = Some((run, ep, seq));
+            }
+        }
+    }
+
+    fn summary(&self) -> Greedy {
+        let n = self.runs as f64;
+        let (ep, sequence) = match &self.first {
+            Some((_, ep, seq)) => (*ep, seq.iter().map(|&g| g as usize).collect()),
+            None => (Episode::default(), Vec::new()),
+        };
+        Greedy {
+            success_rate: self.successes as f64 / n,
+            mean_steps: self.steps as f64 / n,
+            mean_distance: crate::metrics::unfixed(self.distance, n),
+            sequence,
+            sequence_distance: ep.distance,
+            terminated: ep.terminated,
+        }
+    }
+}
+
+/// The results of some of an experiment's runs. Merge parts with [`Partial::merge`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Partial {
+    /// Per-episode sums of the training episodes.
+    pub totals: Totals,
+    /// Sums of the greedy evaluation after training.
+    pub greedy: GreedyTotals,
+}
+
+impl Partial {
+    fn new(episodes: usize) -> Self {
+        Partial {
+            totals: Totals::new(episodes),
+            greedy: GreedyTotals::default(),
+        }
+    }
+
+    /// Adds the results of other runs of the same experiment.
+    pub fn merge(&mut self, other: Partial) {
+        self.totals.merge(&other.totals);
+        self.greedy.merge(other.greedy);
+    }
+}
+
+impl Experiment {
+    /// Prepares an experiment.
+    pub fn new(checked: Checked) -> Self {
+        let model = Model::new(&checked);
+        Experiment { checked, model }
+    }
+
+    /// The validated configuration.
+    pub fn checked(&self) -> &Checked {
+        &self.checked
+    }
+
+    /// The precomputed model shared by every run.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// A fresh learner for run `run`.
+    pub fn learner(&self, run: u64) -> Learner {
+        Learner::new(&self.model, self.checked.layout().states(), run)
+    }
+
+    /// Trains runs `runs` one after another (run-major: one Q-table in memory at a time).
+    pub fn run_range(&self, runs: Range<u64>) -> Partial {
+        let episodes = self.model.episodes();
+        let mut part = Partial::new(episodes);
+        for run in runs {
+            let mut learner = self.learner(run);
+            for e in 0..episodes {
+                let ep = learner.episode(&self.model, None);
+                part.totals.add(e, &ep);
+            }
+            let (ep, seq) = learner.greedy_episode(&self.model);
+            part.greedy.add(run, ep, seq);
+        }
+        part
+    }
+
+    /// Turns the merged results of all runs into the report that `qsd train` prints.
+    pub fn report(&self, all: &Partial) -> TrainReport {
+        let curves = all.totals.curves();
+        TrainReport {
+            config: self.checked.config().clone(),
+            total_steps: all.totals.total_steps(),
+            table: TableRow::from_curves(&curves),
+            curves,
+            greedy: all.greedy.summary(),
+        }
+    }
+
+    /// Trains every run and reports.
+    pub fn train(&self) -> TrainReport {
+        self.report(&self.run_range(0..u64::from(self.checked.config().runs)))
+    }
+}
+
+/// Trains an experiment a slice at a time, for the page: runs are trained side by side in
+/// blocks (as many as fit in [`BLOCK_BYTES`]), all runs of a block advancing one episode per
+/// round, so the curves grow episode by episode. The result equals [`Experiment::train`].
+#[derive(Debug, Clone)]
+pub struct Trainer {
+    exp: Experiment,
+    block_runs: u64,
+    block_start: u64,
+    block: Vec<Learner>,
+    episode: usize,
+    done: Partial,
+    live: Totals,
+    trace: Vec<u8>,
+}
+
+/// Where a [`Trainer`] is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub struct Progress {
+    /// Episodes completed by the current block.
+    pub episode: usize,
+    /// Episodes per run.
+    pub episodes: usize,
+    /// Runs in the experiment.
+    pub runs: u64,
+    /// Runs completely trained and evaluated.
+    pub runs_done: u64,
+    /// First run of the current block.
+    pub block_start: u64,
+    /// One past the last run of the current block.
+    pub block_end: u64,
+}
+
+impl Trainer {
+    /// A trainer for `exp`, before its first episode.
+    pub fn new(exp: Experiment) -> Self {
+        let table = crate::layout::q_table_bytes(
+            exp.checked.layout().free().len(),
+            exp.checked.layout().cells(),
+        );
+        let block_runs = (BLOCK_BYTES / table).max(1);
+        let episodes = exp.model.episodes();
+        let mut t = Trainer {
+            exp,
+            block_runs,
+            block_start: 0,
+            block: Vec::new(),
+            episode: 0,
+            done: Partial::new(episodes),
+            live: Totals::new(episodes),
+            trace: Vec::new(),
+        };
+        t.start_block(0);
+        t
+    }
+
+    fn runs(&self) -> u64 {
+        u64::from(self.exp.checked.config().runs)
+    }
+
+    fn start_block(&mut self, start: u64) {
+        let end = (start + self.block_runs).min(self.runs());
+        self.block_start = start;
+        self.block = (start..end).map(|r| self.exp.learner(r)).collect();
+        self.episode = 0;
+    }
+
+    /// `true` once every run is trained and evaluated.
+    pub fn finished(&self) -> bool {
+        self.block.is_empty()
+    }
+
+    /// Trains whole rounds (one episode of every run in the block) until about `step_budget`
+    /// environment steps are done; always at least one round. Returns [`Self::finished`].
+    pub fn advance(&mut self, step_budget: u64) -> bool {
+        let mut steps = 0u64;
+        while !self.block.is_empty() {
+            let e = self.episode;
+            for (i, learner) in self.block.iter_mut().enumerate() {
+                let trace = (i == 0).then_some(&mut self.trace);
+                let ep = learner.episode(&self.exp.model, trace);
+                self.live.add(e, &ep);
+                steps += u64::from(ep.steps);
+            }
+            self.episode += 1;
+            if self.episode == self.exp.model.episodes() {
+                self.finish_block();
+            }
+            if steps >= step_budget {
+                break;
+            }
+        }
+        self.finished()
+    }
+
+    fn finish_block(&mut self) {
+        let model = &self.exp.model;
+        for (i, learner) in self.block.iter_mut().enumerate() {
+            let (ep, seq) = learner.greedy_episode(model);
+            self.done.greedy.add(self.block_start + i as u64, ep, seq);
+        }
+        let episodes = model.episodes();
+        self.done
+            .totals
+            .merge(&std::mem::replace(&mut self.live, Totals::new(episodes)));
+        let next = self.block_start + self.block.len() as u64;
+        if next < self.runs() {
+            self.start_block(next);
+        } else {
+            self.block.clear();
+        }
+    }
+
+    /// Where training is.
+    pub fn progress(&self) -> Progress {
+        let block_end = self.block_start + self.block.len() as u64;
+        Progress {
+            episode: self.episode,
+            episodes: self.exp.model.episodes(),
+            runs: self.runs(),
+            runs_done: if self.finished() {
+                self.runs()
+            } else {
+                self.block_start
+            },
+            block_start: self.block_start,
+            block_end: if self.finished() {
+                self.runs()
+            } else {
+                block_end
+            },
+        }
+    }
+
+    /// The curves so far: episode `e` averaged over every run that has completed it.
+    pub fn curves(&self) -> crate::metrics::Curves {
+        let mut all = self.done.totals.clone();
+        all.merge(&self.live);
+        all.curves()
+    }
+
+    /// The cells chosen in the latest episode of the block's first run.
+    pub fn live_episode(&self) -> &[u8] {
+        &self.trace
+    }
+
+    /// The report, once [`Self::finished`]; `None` before.
+    pub fn report(&self) -> Option<TrainReport> {
+        self.finished().then(|| self.exp.report(&self.done))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::presets::Preset;
+
+    fn exp(runs: u32, grid4: bool) -> Experiment {
+        let mut c = if grid4 {
+            Preset::Paper4x4
+        } else {
+            Preset::Paper3x3
+        }
+        .config();
+        c.runs = runs;
+        c.episodes = 30;
+        c.scale = 0.1;
+        Experiment::new(c.check().unwrap())
+    }
+
+    #[test]
+    fn split_runs_merge_to_the_same_report() {
+        let e = exp(40, false);
+        let whole = e.run_range(0..40);
+        let mut parts = e.run_range(25..40);
+        parts.merge(e.run_range(0..10));
+        parts.merge(e.run_range(10..25));
+        assert_eq!(e.report(&parts), e.report(&whole));
+    }
+
+    #[test]
+    fn trainer_equals_run_major_training() {
+        for grid4 in [false, true] {
+            let e = exp(20, grid4);
+            let mut t = Trainer::new(e.clone());
+            t.block_runs = 7; // force several blocks
+            t.start_block(0);
+            let mut calls = 0;
+            while !t.advance(500) {
+                calls += 1;
+            }
+            assert!(calls > 3);
+            assert_eq!(t.report().unwrap(), e.train());
+        }
+    }
+
+    #[test]
+    fn advance_one_step_is_one_round() {
+        let mut t = Trainer::new(exp(5, false));
+        t.advance(1);
+        assert_eq!(t.progress().episode, 1);
+        assert!(!t.live_episode().is_empty());
+        assert!(t.curves().success_rate[1].is_nan());
+    }
+}

@@ -1,0 +1,88 @@
+//! Named configurations. The paper omits α, γ, ε and the step limit; `paper-3x3` and `paper-4x4`
+//! are calibrated so that Tables III/IV come out close (see the README for how close).
+
+use crate::config::Config;
+use crate::distance::DistanceModel;
+use crate::error::ConfigError;
+use crate::rules::Algorithm;
+
+/// A named starting configuration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Preset {
+    /// The paper's 3×3 table, object on G5.
+    Paper3x3,
+    /// The paper's 4×4 table, objects on G6, G7, G10, G11.
+    Paper4x4,
+}
+
+impl Preset {
+    /// Every preset, in menu order.
+    pub const ALL: [Preset; 2] = [Preset::Paper3x3, Preset::Paper4x4];
+
+    /// The preset's name (CLI `--preset`, URL `preset=`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Preset::Paper3x3 => "paper-3x3",
+            Preset::Paper4x4 => "paper-4x4",
+        }
+    }
+
+    /// Looks a preset up by name.
+    pub fn parse(name: &str) -> Result<Preset, ConfigError> {
+        Preset::ALL
+            .into_iter()
+            .find(|p| p.name() == name)
+            .ok_or_else(|| {
+                ConfigError::invalid(
+                    "preset",
+                    format!("unknown preset {name:?}; allowed: paper-3x3, paper-4x4"),
+                )
+            })
+    }
+
+    /// The preset for a grid text, if the paper studied that grid.
+    pub fn for_grid(grid: &str) -> Option<Preset> {
+        match grid.trim() {
+            "3x3" => Some(Preset::Paper3x3),
+            "4x4" => Some(Preset::Paper4x4),
+            _ => None,
+        }
+    }
+
+    /// The paper's scale factors for this grid (Tables III–VI).
+    pub fn paper_scales(self) -> &'static [f64] {
+        match self {
+            Preset::Paper3x3 => &[0.0, 0.04, 0.08, 0.10, 0.15, 0.20, 0.24],
+            Preset::Paper4x4 => &[0.0, 0.04, 0.06, 0.08, 0.10, 0.12],
+        }
+    }
+
+    /// The full configuration.
+    pub fn config(self) -> Config {
+        let (grid, objects, max_steps) = match self {
+            Preset::Paper3x3 => ("3x3", vec![4], 10),
+            Preset::Paper4x4 => ("4x4", vec![5, 6, 9, 10], 13),
+        };
+        Config {
+            preset: Some(self.name().to_string()),
+            grid: grid.to_string(),
+            objects,
+            algorithm: Algorithm::Qsd,
+            distance: DistanceModel::Euclidean,
+            start: None,
+            alpha: 0.3,
+            gamma: 0.9,
+            epsilon: 0.1,
+            epsilon_decay: 1.0,
+            epsilon_min: 0.0,
+            max_steps,
+            episodes: 100,
+            runs: 1000,
+            scale: 0.0,
+            seed: 1,
+            reward_clean: 1.0,
+            reward_object: -1.0,
+            reward_repeat: -0.01,
+        }
+    }
+}

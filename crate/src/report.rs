@@ -1,0 +1,72 @@
+//! What `qsd train` and `qsd sweep` print as JSON, and what the page exports: one vocabulary.
+
+use crate::config::Config;
+use crate::metrics::Curves;
+use crate::tables::{Normalised, TableRow};
+use serde::{Deserialize, Serialize};
+
+/// The greedy evaluation (ε = 0) of every run's learned policy after training.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Greedy {
+    /// Fraction of runs whose greedy episode cleaned every free cell.
+    pub success_rate: f64,
+    /// Mean steps of the greedy episode.
+    pub mean_steps: f64,
+    /// Mean distance moved in the greedy episode.
+    pub mean_distance: f64,
+    /// The cleaning sequence (0-based cells) of run 0's greedy episode.
+    pub sequence: Vec<usize>,
+    /// The distance of that sequence.
+    pub sequence_distance: f64,
+    /// Whether that sequence cleaned every free cell.
+    pub terminated: bool,
+}
+
+/// The result of `qsd train`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrainReport {
+    /// Every parameter, defaults filled in.
+    pub config: Config,
+    /// Environment steps taken during training, over all runs.
+    pub total_steps: u64,
+    /// The averaged curves (Fig. 5–7).
+    pub curves: Curves,
+    /// The greedy evaluation of the learned policies.
+    pub greedy: Greedy,
+    /// This configuration's row of Tables III–VI.
+    pub table: TableRow,
+}
+
+/// One scale factor of a sweep.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ScaleResult {
+    /// The scale factor `s`.
+    pub scale: f64,
+    /// Environment steps taken during training.
+    pub total_steps: u64,
+    /// The averaged curves.
+    pub curves: Curves,
+    /// The greedy evaluation.
+    pub greedy: Greedy,
+    /// The row of Tables III–VI.
+    pub table: TableRow,
+    /// Fig. 8's normalised metrics.
+    pub normalised: Normalised,
+}
+
+/// The result of `qsd sweep`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SweepReport {
+    /// The base configuration (its `scale` is replaced by each swept value).
+    pub config: Config,
+    /// One result per scale factor, in the order given.
+    pub results: Vec<ScaleResult>,
+    /// The chosen scale factor (see [`crate::tables`] for the rule).
+    pub optimum_scale: f64,
+}
+
+/// The JSON text `qsd train|sweep --format json` prints and the page exports, byte for byte.
+/// NaN (an episode no run reached) is written as `null`.
+pub fn to_json<T: Serialize>(report: &T) -> String {
+    serde_json::to_string_pretty(report).expect("reports hold only plain data")
+}

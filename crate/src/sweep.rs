@@ -1,0 +1,180 @@
+//! Sweeps over the scale factor `s` (Tables III–VI, Fig. 8), computable all at once or a slice
+//! at a time.
+
+use crate::config::Checked;
+use crate::error::ConfigError;
+use crate::experiment::{Experiment, Partial};
+use crate::report::{ScaleResult, SweepReport, TrainReport};
+use crate::tables::normalise_rows;
+
+/// Most scale factors one sweep takes.
+pub const MAX_SCALES: usize = 64;
+
+/// Parses a comma-separated list of scale factors, e.g. `0,0.04,0.08`.
+pub fn parse_scales(text: &str) -> Result<Vec<f64>, ConfigError> {
+    let scales = text
+        .split(',')
+        .map(|s| {
+            s.trim().parse::<f64>().map_err(|_| {
+                ConfigError::invalid(
+                    "scales",
+                    format!("{s:?} is not a number; expected e.g. 0,0.04,0.08"),
+                )
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(scales)
+}
+
+/// A sweep in progress: one experiment per scale factor, trained run by run.
+#[derive(Debug, Clone)]
+pub struct Sweep {
+    experiments: Vec<Experiment>,
+    partials: Vec<Partial>,
+    scale_index: usize,
+    next_run: u64,
+}
+
+impl Sweep {
+    /// Prepares a sweep of `base` over `scales` (each validated like `scale`).
+    pub fn new(base: &Checked, scales: &[f64]) -> Result<Self, ConfigError> {
+        if scales.is_empty() || scales.len() > MAX_SCALES {
+            return Err(ConfigError::invalid(
+                "scales",
+                format!("give 1 to {MAX_SCALES} scale factors, got {}", scales.len()),
+            ));
+        }
+        let experiments = scales
+            .iter()
+            .map(|&s| base.with_scale(s).map(Experiment::new))
+            .collect::<Result<Vec<_>, _>>()?;
+        let partials = experiments.iter().map(|e| e.run_range(0..0)).collect();
+        Ok(Sweep {
+            experiments,
+            partials,
+            scale_index: 0,
+            next_run: 0,
+        })
+    }
+
+    /// Runs per scale factor.
+    pub fn runs_per_scale(&self) -> u64 {
+        u64::from(self.experiments[0].checked().config().runs)
+    }
+
+    fn runs(&self) -> u64 {
+        self.runs_per_scale()
+    }
+
+    /// `true` once every scale factor is trained.
+    pub fn finished(&self) -> bool {
+        self.scale_index == self.experiments.len()
+    }
+
+    /// Trains up to `max_runs` further runs (at least one); returns [`Self::finished`].
+    pub fn advance_runs(&mut self, max_runs: u64) -> bool {
+        let mut left = max_runs.max(1);
+        while !self.finished() && left > 0 {
+            let end = (self.next_run + left).min(self.runs());
+            let part = self.experiments[self.scale_index].run_range(self.next_run..end);
+            self.partials[self.scale_index].merge(part);
+            left -= end - self.next_run;
+            self.next_run = end;
+            if self.next_run == self.runs() {
+                self.scale_index += 1;
+                self.next_run = 0;
+            }
+        }
+        self.finished()
+    }
+
+    /// Trains about `step_budget` environment steps (whole runs, at least one).
+    pub fn advance(&mut self, step_budget: u64) -> bool {
+        let c = self.experiments[0].checked().config();
+        // A run takes at most episodes × max_steps steps; estimate with that bound halved.
+        let per_run = (u64::from(c.episodes) * u64::from(c.max_steps) / 2).max(1);
+        self.advance_runs((step_budget / per_run).max(1))
+    }
+
+    /// `(scale index, runs done over the whole sweep, runs in the whole sweep)`.
+    pub fn progress(&self) -> (usize, u64, u64) {
+        let runs = self.runs();
+        let done = self.scale_index as u64 * runs + self.next_run;
+        (self.scale_index, done, runs * self.experiments.len() as u64)
+    }
+
+    /// The report, once finished.
+    pub fn report(&self) -> Option<SweepReport> {
+        if !self.finished() {
+            return None;
+        }
+        let reports: Vec<TrainReport> = self
+            .experiments
+            .iter()
+            .zip(&self.partials)
+            .map(|(e, p)| e.report(p))
+            .collect();
+        Some(assemble(reports))
+    }
+}
+
+/// Builds the sweep report from one train report per scale factor (in sweep order).
+pub fn assemble(reports: Vec<TrainReport>) -> SweepReport {
+    let rows: Vec<_> = reports.iter().map(|r| r.table.clone()).collect();
+    let (normalised, best) = normalise_rows(&rows);
+    let mut config = reports[0].config.clone();
+    let optimum_scale = reports[best].config.scale;
+    config.scale = optimum_scale;
+    let results = reports
+        .into_iter()
+        .zip(normalised)
+        .map(|(r, n)| ScaleResult {
+            scale: r.config.scale,
+            total_steps: r.total_steps,
+            curves: r.curves,
+            greedy: r.greedy,
+            table: r.table,
+            normalised: n,
+        })
+        .collect();
+    SweepReport {
+        config,
+        results,
+        optimum_scale,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::presets::Preset;
+
+    #[test]
+    fn sliced_sweep_equals_independent_trainings() {
+        let mut c = Preset::Paper3x3.config();
+        c.runs = 12;
+        c.episodes = 20;
+        let base = c.check().unwrap();
+        let scales = [0.0, 0.1, 0.2];
+        let mut sweep = Sweep::new(&base, &scales).unwrap();
+        while !sweep.advance_runs(5) {}
+        let report = sweep.report().unwrap();
+        for (r, &s) in report.results.iter().zip(&scales) {
+            let alone = Experiment::new(base.with_scale(s).unwrap()).train();
+            assert_eq!(r.curves, alone.curves);
+            assert_eq!(r.table, alone.table);
+        }
+        assert!(scales.contains(&report.optimum_scale));
+    }
+
+    #[test]
+    fn bad_scales_are_named() {
+        let base = Preset::Paper3x3.config().check().unwrap();
+        assert_eq!(Sweep::new(&base, &[]).unwrap_err().field(), "scales");
+        assert_eq!(
+            Sweep::new(&base, &[0.1, -1.0]).unwrap_err().field(),
+            "scale"
+        );
+        assert_eq!(parse_scales("0,x").unwrap_err().field(), "scales");
+    }
+}

@@ -1,0 +1,163 @@
+//! Tables III–VI and Fig. 8: summaries of the averaged curves, and the choice of `s`.
+//!
+//! The paper's wording is loose; these are the exact rules (also in the README and `--help`):
+//! - **max_success_rate**: the maximum over episodes of the success-rate curve (Table III/IV).
+//! - **success_episode_count**: the first episode (1-based) from which the success rate stays
+//!   within [`CONSISTENT_BAND`] of that maximum for every later episode ("reached consistently").
+//! - **total_distance**: the mean over all episodes of the mean episode distance (Table V/VI).
+//! - **min_distance**: the minimum over episodes of the mean episode distance.
+//! - **distance_episode_count**: the first episode (1-based) from which the mean episode distance
+//!   stays below `total_distance` for every later episode (`episodes + 1` if the last is not below).
+//! - **normalised** (Fig. 8): each of total distance, minimum distance and distance episode count,
+//!   min–max normalised over the sweep's scale factors (0 when all are equal).
+//! - **optimum_scale**: the `s` with the smallest sum of the three normalised values (the "dip");
+//!   ties go to the smaller `s`.
+
+use crate::metrics::Curves;
+use serde::{Deserialize, Serialize};
+
+/// How far below its maximum the success rate may dip and still count as "reached consistently".
+pub const CONSISTENT_BAND: f64 = 0.02;
+
+/// One scale factor's row of Tables III–VI.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TableRow {
+    /// Maximum success rate over episodes, as a fraction (Table III/IV).
+    pub max_success_rate: f64,
+    /// First episode from which the maximum is held (within the band) to the end.
+    pub success_episode_count: usize,
+    /// Mean over episodes of the mean episode distance (Table V/VI "total distance").
+    pub total_distance: f64,
+    /// Minimum over episodes of the mean episode distance.
+    pub min_distance: f64,
+    /// First episode from which the episode distance stays below `total_distance`.
+    pub distance_episode_count: usize,
+}
+
+/// Fig. 8's three normalised metrics for one scale factor.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Normalised {
+    /// Normalised total distance.
+    pub total_distance: f64,
+    /// Normalised minimum distance.
+    pub min_distance: f64,
+    /// Normalised distance episode count.
+    pub episode_count: f64,
+}
+
+/// The first 1-based episode from which `holds` is true for every later episode.
+fn settles_from(values: &[f64], holds: impl Fn(f64) -> bool) -> usize {
+    values.iter().rposition(|&v| !holds(v)).map_or(1, |i| i + 2)
+}
+
+impl TableRow {
+    /// Summarises one scale factor's curves.
+    pub fn from_curves(c: &Curves) -> Self {
+        let success = &c.success_rate;
+        let max_success_rate = success.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let dist = &c.mean_episode_distance;
+        let total_distance = dist.iter().sum::<f64>() / dist.len() as f64;
+        TableRow {
+            max_success_rate,
+            success_episode_count: settles_from(success, |v| {
+                v >= max_success_rate - CONSISTENT_BAND
+            }),
+            total_distance,
+            min_distance: dist.iter().copied().fold(f64::INFINITY, f64::min),
+            distance_episode_count: settles_from(dist, |v| v < total_distance),
+        }
+    }
+}
+
+fn normalise(values: &[f64]) -> Vec<f64> {
+    let lo = values.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    values
+        .iter()
+        .map(|&v| if hi > lo { (v - lo) / (hi - lo) } else { 0.0 })
+        .collect()
+}
+
+/// Fig. 8 for a sweep's rows, and the index of the optimum (smallest sum; first on ties).
+pub fn normalise_rows(rows: &[TableRow]) -> (Vec<Normalised>, usize) {
+    let pick = |f: fn(&TableRow) -> f64| normalise(&rows.iter().map(f).collect::<Vec<_>>());
+    let total = pick(|r| r.total_distance);
+    let min = pick(|r| r.min_distance);
+    let count = pick(|r| r.distance_episode_count as f64);
+    let norm: Vec<Normalised> = (0..rows.len())
+        .map(|i| Normalised {
+            total_distance: total[i],
+            min_distance: min[i],
+            episode_count: count[i],
+        })
+        .collect();
+    let score = |n: &Normalised| n.total_distance + n.min_distance + n.episode_count;
+    let best = (0..norm.len()).fold(0, |b, i| {
+        if score(&norm[i]) < score(&norm[b]) {
+            i
+        } else {
+            b
+        }
+    });
+    (norm, best)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn curves(success: &[f64], dist: &[f64]) -> Curves {
+        Curves {
+            success_rate: success.to_vec(),
+            mean_reward: vec![0.0; success.len()],
+            mean_steps: vec![0.0; success.len()],
+            mean_episode_distance: dist.to_vec(),
+            mean_step_distance: vec![0.0; success.len()],
+        }
+    }
+
+    #[test]
+    fn consistent_maximum_ignores_an_early_spike() {
+        let r = TableRow::from_curves(&curves(&[0.1, 0.9, 0.5, 0.89, 0.9, 0.88], &[1.0; 6]));
+        assert_eq!(r.max_success_rate, 0.9);
+        assert_eq!(r.success_episode_count, 4);
+    }
+
+    #[test]
+    fn distance_count_is_where_it_stays_below_the_mean() {
+        let r = TableRow::from_curves(&curves(&[0.0; 5], &[20.0, 10.0, 16.0, 12.0, 11.0]));
+        assert_eq!(r.total_distance, 13.8);
+        assert_eq!(r.min_distance, 10.0);
+        assert_eq!(r.distance_episode_count, 4);
+        let never = TableRow::from_curves(&curves(&[0.0; 3], &[1.0, 1.0, 5.0]));
+        assert_eq!(never.distance_episode_count, 4);
+    }
+
+    #[test]
+    fn paper_table_v_picks_s_0_10() {
+        // Table V's printed numbers (3×3): the dip is at s = 0.10, index 3.
+        let data = [
+            (15.45, 14.19, 33),
+            (15.41, 14.19, 31),
+            (15.16, 13.87, 31),
+            (15.08, 13.30, 22),
+            (17.07, 12.61, 33),
+            (19.20, 14.03, 38),
+            (21.88, 15.65, 43),
+        ];
+        let rows: Vec<TableRow> = data
+            .iter()
+            .map(|&(t, m, c)| TableRow {
+                max_success_rate: 0.0,
+                success_episode_count: 0,
+                total_distance: t,
+                min_distance: m,
+                distance_episode_count: c,
+            })
+            .collect();
+        let (norm, best) = normalise_rows(&rows);
+        assert_eq!(best, 3);
+        assert_eq!(norm[3].total_distance, 0.0);
+        assert_eq!(norm[6].total_distance, 1.0);
+    }
+}
