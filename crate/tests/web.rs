@@ -1,0 +1,95 @@
+//! The wasm core under Node, driven through the same bindings the page's worker uses
+//! (`qsd::web`). `scripts/test.sh` first runs the *native* `qsd` and writes its JSON to
+//! `target/native-reference/`; these tests check that wasm produces the same bytes.
+#![cfg(target_arch = "wasm32")]
+
+use js_sys::Reflect;
+use qsd::web::{arm_poses, default_config, validate_config, Lab, Sweep};
+use wasm_bindgen::prelude::*;
+use wasm_bindgen_test::*;
+
+#[wasm_bindgen(module = "fs")]
+extern "C" {
+    #[wasm_bindgen(js_name = readFileSync, catch)]
+    fn read_file_sync(path: &str, encoding: &str) -> Result<String, JsValue>;
+}
+
+/// The native reference written by scripts/test.sh in this test run.
+fn native_reference(name: &str) -> String {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../target/native-reference/");
+    read_file_sync(&format!("{dir}{name}"), "utf8").unwrap_or_else(|_| {
+        panic!("missing {dir}{name}: run scripts/test.sh, which writes it first")
+    })
+}
+
+/// The configuration of the reference runs: a preset with s = 0.1, 50 runs, seed 7.
+fn config(preset: &str) -> JsValue {
+    let c = default_config(preset).unwrap();
+    for (key, value) in [("scale", 0.1), ("runs", 50.0), ("seed", 7.0)] {
+        Reflect::set(&c, &key.into(), &value.into()).unwrap();
+    }
+    c
+}
+
+fn train(config: JsValue, budget: f64) -> String {
+    let mut lab = Lab::new(config).unwrap();
+    while !lab.advance(budget) {}
+    lab.result_json().unwrap()
+}
+
+#[wasm_bindgen_test]
+fn wasm_training_matches_native_bit_for_bit_3x3() {
+    let native = native_reference("train-3x3.json");
+    assert_eq!(train(config("paper-3x3"), 5_000.0), native.trim_end());
+}
+
+#[wasm_bindgen_test]
+fn wasm_training_matches_native_bit_for_bit_4x4() {
+    let native = native_reference("train-4x4.json");
+    assert_eq!(train(config("paper-4x4"), 50_000.0), native.trim_end());
+}
+
+#[wasm_bindgen_test]
+fn slice_size_does_not_change_the_result() {
+    assert_eq!(train(config("paper-3x3"), 1.0), train(config("paper-3x3"), 1e9));
+}
+
+#[wasm_bindgen_test]
+fn wasm_sweep_matches_native() {
+    let mut sweep = Sweep::new(config("paper-3x3"), vec![0.0, 0.1, 0.2]).unwrap();
+    while !sweep.advance(20_000.0) {}
+    let native = native_reference("sweep-3x3.json");
+    assert_eq!(sweep.result_json().unwrap(), native.trim_end());
+}
+
+#[wasm_bindgen_test]
+fn bad_configurations_come_back_as_errors() {
+    let c = config("paper-3x3");
+    Reflect::set(&c, &"alpha".into(), &1.5.into()).unwrap();
+    let want = "alpha: must be in (0, 1], got 1.5";
+    assert_eq!(validate_config(c.clone()).unwrap(), want);
+    let err = Lab::new(c).err().expect("alpha 1.5 must be refused");
+    let message = Reflect::get(&err, &"message".into()).unwrap();
+    assert_eq!(message.as_string().unwrap(), want);
+
+    let c = config("paper-3x3");
+    Reflect::set(&c, &"runs".into(), &"many".into()).unwrap();
+    assert!(validate_config(c).unwrap().starts_with("config: "));
+    assert!(default_config("nope").is_err());
+    assert!(Sweep::new(config("paper-3x3"), vec![]).is_err());
+}
+
+#[wasm_bindgen_test]
+fn a_valid_configuration_validates() {
+    assert_eq!(validate_config(config("paper-4x4")), None);
+}
+
+#[wasm_bindgen_test]
+fn arm_poses_cover_every_cell() {
+    let poses: js_sys::Array = arm_poses(4, 4).unwrap().into();
+    assert_eq!(poses.length(), 16);
+    let points = Reflect::get(&poses.get(5), &"points".into()).unwrap();
+    let tool = js_sys::Array::from(&Reflect::get(&points, &"tool".into()).unwrap());
+    let z = tool.get(2).as_f64().unwrap();
+    assert!(z.abs() < 1e-9, "the tool reaches the table surface, z = {z}");
+}

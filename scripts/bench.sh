@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# ns per environment step, native and wasm (Node), for the paper's 3x3 and 4x4 at s = 0.1, and
+# the whole paper sweep's wall time. Best of 3. Usage: scripts/bench.sh [--json]
+# Statistical criterion benchmarks: `cargo bench --bench steps`.
+source "$(dirname "$0")/lib/tools.sh"
+cd "$ROOT"
+json=0
+[ "${1:-}" = "--json" ] && json=1
+cargo build --release -p qsd >&2
+qsd="$ROOT/target/release/qsd"
+runs=10000
+
+# Best-of-3 wall time of a command, in seconds.
+best_seconds() {
+  local best="" t0 t1 s
+  for _ in 1 2 3; do
+    t0=$(date +%s%N); "$@" >/dev/null; t1=$(date +%s%N)
+    s=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.6f", (b - a) / 1e9 }')
+    if [ -z "$best" ] || awk -v s="$s" -v b="$best" 'BEGIN { exit !(s < b) }'; then best="$s"; fi
+  done
+  echo "$best"
+}
+
+native_ns() {
+  local preset="$1" steps secs
+  steps=$("$qsd" train --preset "$preset" --scale 0.1 --runs $runs --format json | awk -F'[:,]' '/"total_steps"/ { print $2; exit }')
+  secs=$(best_seconds "$qsd" train --preset "$preset" --scale 0.1 --runs $runs --format json)
+  awk -v s="$secs" -v n="$steps" 'BEGIN { printf "%.2f", s * 1e9 / n }'
+}
+
+n3=$(native_ns paper-3x3)
+n4=$(native_ns paper-4x4)
+sweep=$(awk -v a="$(best_seconds "$qsd" sweep --preset paper-3x3 --format json)" \
+            -v b="$(best_seconds "$qsd" sweep --preset paper-4x4 --format json)" 'BEGIN { printf "%.3f", a + b }')
+w3=null; w4=null
+if [ -f "$ROOT/web/pkg/qsd_bg.wasm" ] || build_wasm >&2; then
+  w3=$(node scripts/bench-wasm.mjs paper-3x3 1000)
+  w4=$(node scripts/bench-wasm.mjs paper-4x4 1000)
+fi
+if [ "$json" = 1 ]; then
+  printf '{"native": {"3x3": %s, "4x4": %s}, "wasm": {"3x3": %s, "4x4": %s}, "paper_sweep_seconds": %s}\n' "$n3" "$n4" "$w3" "$w4" "$sweep"
+else
+  printf 'ns per step (s = 0.1, best of 3)\n  native 3x3 %s   4x4 %s\n  wasm   3x3 %s   4x4 %s\nwhole paper sweep (both grids, 1000 runs x 100 episodes per s): %s s\n' "$n3" "$n4" "$w3" "$w4" "$sweep"
+fi

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Runs every test: formatting, clippy (native and wasm), the native tests, the wasm tests under
+# Node (against native output produced in this same run) and the browser tests in headless
+# Chromium. Installs whatever is missing first. `.ci/run` calls exactly this.
+source "$(dirname "$0")/lib/tools.sh"
+cd "$ROOT"
+
+ensure_wasm_target
+ensure_wasm_bindgen
+ensure_node_modules
+ensure_chromium
+
+say "cargo fmt --check"
+cargo fmt --all -- --check
+say "clippy (native, all targets)"
+cargo clippy --all-targets -- -D warnings
+say "clippy (wasm32 library and tests)"
+cargo clippy -p qsd --lib --tests --target wasm32-unknown-unknown --no-default-features -- -D warnings
+
+say "native tests"
+cargo build --release -p qsd
+cargo test -p qsd
+
+say "native reference for the wasm tests"
+ref="$ROOT/target/native-reference"
+mkdir -p "$ref"
+qsd="$ROOT/target/release/qsd"
+"$qsd" train --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --format json >"$ref/train-3x3.json"
+"$qsd" train --preset paper-4x4 --scale 0.1 --runs 50 --seed 7 --format json >"$ref/train-4x4.json"
+"$qsd" sweep --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --scales 0,0.1,0.2 --format json >"$ref/sweep-3x3.json"
+
+say "wasm tests under Node (wasm-bindgen-test)"
+cargo test -p qsd --target wasm32-unknown-unknown --no-default-features --test web
+
+say "browser tests (headless Chromium)"
+build_wasm
+QSD_BIN="$qsd" node --test tests/browser/
+
+say "all tests passed"
