@@ -87,19 +87,47 @@ impl Checked {
     }
 }
 
-fn unit(field: &'static str, v: f64, allowed: &'static str, ok: bool) -> Result<(), ConfigError> {
+/// The allowed range of every numeric field, as error messages and `--help` state it.
+pub const ALLOWED: [(&str, &str); 15] = [
+    ("alpha", "(0, 1]"),
+    ("gamma", "[0, 1]"),
+    ("epsilon", "[0, 1]"),
+    ("epsilon-decay", "(0, 1]"),
+    ("epsilon-min", "[0, epsilon]"),
+    ("scale", "[0, 1000]"),
+    ("reward-clean", "[-1000, 1000]"),
+    ("reward-object", "[-1000, 1000]"),
+    ("reward-repeat", "[-1000, 1000]"),
+    ("max-steps", "[1, 100000]"),
+    ("episodes", "[1, 100000]"),
+    ("runs", "[1, 1000000]"),
+    ("seed", "[0, 9007199254740991]"),
+    ("start", "a cell of the grid, 0-based"),
+    ("scales", "a comma-separated list of numbers in [0, 1000]"),
+];
+
+/// The allowed range of a field (CLI and JSON name), if it is numeric.
+pub fn allowed(field: &str) -> Option<&'static str> {
+    ALLOWED.iter().find(|(f, _)| *f == field).map(|(_, a)| *a)
+}
+
+fn range_error(field: &'static str, got: impl std::fmt::Display) -> ConfigError {
+    ConfigError::range(field, allowed(field).unwrap_or("range"), got)
+}
+
+fn unit(field: &'static str, v: f64, ok: bool) -> Result<(), ConfigError> {
     if v.is_finite() && ok {
         Ok(())
     } else {
-        Err(ConfigError::range(field, allowed, v))
+        Err(range_error(field, v))
     }
 }
 
-fn count(field: &'static str, v: u32, max: u32, allowed: &'static str) -> Result<(), ConfigError> {
+fn count(field: &'static str, v: u32, max: u32) -> Result<(), ConfigError> {
     if (1..=max).contains(&v) {
         Ok(())
     } else {
-        Err(ConfigError::range(field, allowed, v))
+        Err(range_error(field, v))
     }
 }
 
@@ -107,27 +135,27 @@ impl Config {
     /// Validates every field once; the error names the first bad field and what is allowed.
     pub fn check(self) -> Result<Checked, ConfigError> {
         let a = self.alpha;
-        unit("alpha", a, "(0, 1]", a > 0.0 && a <= 1.0)?;
+        unit("alpha", a, a > 0.0 && a <= 1.0)?;
         let g = self.gamma;
-        unit("gamma", g, "[0, 1]", (0.0..=1.0).contains(&g))?;
+        unit("gamma", g, (0.0..=1.0).contains(&g))?;
         let e = self.epsilon;
-        unit("epsilon", e, "[0, 1]", (0.0..=1.0).contains(&e))?;
+        unit("epsilon", e, (0.0..=1.0).contains(&e))?;
         let d = self.epsilon_decay;
-        unit("epsilon-decay", d, "(0, 1]", d > 0.0 && d <= 1.0)?;
+        unit("epsilon-decay", d, d > 0.0 && d <= 1.0)?;
         let m = self.epsilon_min;
-        unit("epsilon-min", m, "[0, epsilon]", m >= 0.0 && m <= e)?;
+        unit("epsilon-min", m, m >= 0.0 && m <= e)?;
         let s = self.scale;
-        unit("scale", s, "[0, 1000]", (0.0..=1000.0).contains(&s))?;
+        unit("scale", s, (0.0..=1000.0).contains(&s))?;
         for (field, r) in [
             ("reward-clean", self.reward_clean),
             ("reward-object", self.reward_object),
             ("reward-repeat", self.reward_repeat),
         ] {
-            unit(field, r, "[-1000, 1000]", (-1000.0..=1000.0).contains(&r))?;
+            unit(field, r, (-1000.0..=1000.0).contains(&r))?;
         }
-        count("max-steps", self.max_steps, MAX_STEPS_LIMIT, "[1, 100000]")?;
-        count("episodes", self.episodes, MAX_EPISODES, "[1, 100000]")?;
-        count("runs", self.runs, MAX_RUNS, "[1, 1000000]")?;
+        count("max-steps", self.max_steps, MAX_STEPS_LIMIT)?;
+        count("episodes", self.episodes, MAX_EPISODES)?;
+        count("runs", self.runs, MAX_RUNS)?;
         if self.seed > MAX_SEED {
             return Err(ConfigError::range(
                 "seed",

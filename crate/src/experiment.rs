@@ -139,7 +139,7 @@ impl Experiment {
         TrainReport {
             config: self.checked.config().clone(),
             total_steps: all.totals.total_steps(),
-            table: TableRow::from_curves(&curves),
+            table: TableRow::from_curves(&curves, u64::from(self.checked.config().runs)),
             curves,
             greedy: all.greedy.summary(),
         }

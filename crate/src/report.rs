@@ -57,7 +57,7 @@ pub struct ScaleResult {
 /// The result of `qsd sweep`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SweepReport {
-    /// The base configuration (its `scale` is replaced by each swept value).
+    /// The base configuration as given; each result trains it with its own `scale`.
     pub config: Config,
     /// One result per scale factor, in the order given.
     pub results: Vec<ScaleResult>,

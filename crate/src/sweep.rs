@@ -29,6 +29,7 @@ pub fn parse_scales(text: &str) -> Result<Vec<f64>, ConfigError> {
 /// A sweep in progress: one experiment per scale factor, trained run by run.
 #[derive(Debug, Clone)]
 pub struct Sweep {
+    base: crate::Config,
     experiments: Vec<Experiment>,
     partials: Vec<Partial>,
     scale_index: usize,
@@ -46,10 +47,15 @@ impl Sweep {
         }
         let experiments = scales
             .iter()
-            .map(|&s| base.with_scale(s).map(Experiment::new))
+            .map(|&s| {
+                base.with_scale(s)
+                    .map(Experiment::new)
+                    .map_err(|_| ConfigError::range("scales", "[0, 1000] (each)", s))
+            })
             .collect::<Result<Vec<_>, _>>()?;
         let partials = experiments.iter().map(|e| e.run_range(0..0)).collect();
         Ok(Sweep {
+            base: base.config().clone(),
             experiments,
             partials,
             scale_index: 0,
@@ -62,10 +68,6 @@ impl Sweep {
         u64::from(self.experiments[0].checked().config().runs)
     }
 
-    fn runs(&self) -> u64 {
-        self.runs_per_scale()
-    }
-
     /// `true` once every scale factor is trained.
     pub fn finished(&self) -> bool {
         self.scale_index == self.experiments.len()
@@ -75,12 +77,12 @@ impl Sweep {
     pub fn advance_runs(&mut self, max_runs: u64) -> bool {
         let mut left = max_runs.max(1);
         while !self.finished() && left > 0 {
-            let end = (self.next_run + left).min(self.runs());
+            let end = (self.next_run + left).min(self.runs_per_scale());
             let part = self.experiments[self.scale_index].run_range(self.next_run..end);
             self.partials[self.scale_index].merge(part);
             left -= end - self.next_run;
             self.next_run = end;
-            if self.next_run == self.runs() {
+            if self.next_run == self.runs_per_scale() {
                 self.scale_index += 1;
                 self.next_run = 0;
             }
@@ -98,7 +100,7 @@ impl Sweep {
 
     /// `(scale index, runs done over the whole sweep, runs in the whole sweep)`.
     pub fn progress(&self) -> (usize, u64, u64) {
-        let runs = self.runs();
+        let runs = self.runs_per_scale();
         let done = self.scale_index as u64 * runs + self.next_run;
         (self.scale_index, done, runs * self.experiments.len() as u64)
     }
@@ -114,17 +116,15 @@ impl Sweep {
             .zip(&self.partials)
             .map(|(e, p)| e.report(p))
             .collect();
-        Some(assemble(reports))
+        Some(assemble(self.base.clone(), reports))
     }
 }
 
-/// Builds the sweep report from one train report per scale factor (in sweep order).
-pub fn assemble(reports: Vec<TrainReport>) -> SweepReport {
+/// Builds the sweep report of `base` from one train report per scale factor (in sweep order).
+pub fn assemble(config: crate::Config, reports: Vec<TrainReport>) -> SweepReport {
     let rows: Vec<_> = reports.iter().map(|r| r.table.clone()).collect();
     let (normalised, best) = normalise_rows(&rows);
-    let mut config = reports[0].config.clone();
     let optimum_scale = reports[best].config.scale;
-    config.scale = optimum_scale;
     let results = reports
         .into_iter()
         .zip(normalised)
@@ -171,10 +171,8 @@ mod tests {
     fn bad_scales_are_named() {
         let base = Preset::Paper3x3.config().check().unwrap();
         assert_eq!(Sweep::new(&base, &[]).unwrap_err().field(), "scales");
-        assert_eq!(
-            Sweep::new(&base, &[0.1, -1.0]).unwrap_err().field(),
-            "scale"
-        );
+        let e = Sweep::new(&base, &[0.1, -1.0]).unwrap_err();
+        assert_eq!(e.to_string(), "scales: must be in [0, 1000] (each), got -1");
         assert_eq!(parse_scales("0,x").unwrap_err().field(), "scales");
     }
 }

@@ -3,7 +3,10 @@
 //! The paper's wording is loose; these are the exact rules (also in the README and `--help`):
 //! - **max_success_rate**: the maximum over episodes of the success-rate curve (Table III/IV).
 //! - **success_episode_count**: the first episode (1-based) from which the success rate stays
-//!   within [`CONSISTENT_BAND`] of that maximum for every later episode ("reached consistently").
+//!   within a band of that maximum for every later episode ("reached consistently"). The band is
+//!   [`CONSISTENT_BAND`] (2 points) or three standard errors of a success rate estimated from
+//!   `runs` runs, `3·√(p(1−p)/runs)`, whichever is wider: the curve is an average of finitely many
+//!   runs, and its noisy maximum would otherwise almost never be "held" (`episodes + 1`: never).
 //! - **total_distance**: the mean over all episodes of the mean episode distance (Table V/VI).
 //! - **min_distance**: the minimum over episodes of the mean episode distance.
 //! - **distance_episode_count**: the first episode (1-based) from which the mean episode distance
@@ -16,8 +19,15 @@
 use crate::metrics::Curves;
 use serde::{Deserialize, Serialize};
 
-/// How far below its maximum the success rate may dip and still count as "reached consistently".
+/// The least the success rate may dip below its maximum and still count as "reached consistently".
 pub const CONSISTENT_BAND: f64 = 0.02;
+
+/// The band for a maximum `p` estimated from `runs` runs: at least [`CONSISTENT_BAND`], and wide
+/// enough (three standard errors) that sampling noise alone rarely breaks it.
+pub fn consistency_band(p: f64, runs: u64) -> f64 {
+    let se = (p * (1.0 - p) / runs.max(1) as f64).sqrt();
+    CONSISTENT_BAND.max(3.0 * se)
+}
 
 /// One scale factor's row of Tables III–VI.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -51,17 +61,16 @@ fn settles_from(values: &[f64], holds: impl Fn(f64) -> bool) -> usize {
 }
 
 impl TableRow {
-    /// Summarises one scale factor's curves.
-    pub fn from_curves(c: &Curves) -> Self {
+    /// Summarises one scale factor's curves, averaged over `runs` runs.
+    pub fn from_curves(c: &Curves, runs: u64) -> Self {
         let success = &c.success_rate;
         let max_success_rate = success.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         let dist = &c.mean_episode_distance;
         let total_distance = dist.iter().sum::<f64>() / dist.len() as f64;
+        let band = consistency_band(max_success_rate, runs);
         TableRow {
             max_success_rate,
-            success_episode_count: settles_from(success, |v| {
-                v >= max_success_rate - CONSISTENT_BAND
-            }),
+            success_episode_count: settles_from(success, |v| v >= max_success_rate - band),
             total_distance,
             min_distance: dist.iter().copied().fold(f64::INFINITY, f64::min),
             distance_episode_count: settles_from(dist, |v| v < total_distance),
@@ -118,18 +127,29 @@ mod tests {
 
     #[test]
     fn consistent_maximum_ignores_an_early_spike() {
-        let r = TableRow::from_curves(&curves(&[0.1, 0.9, 0.5, 0.89, 0.9, 0.88], &[1.0; 6]));
+        let r = TableRow::from_curves(
+            &curves(&[0.1, 0.9, 0.5, 0.89, 0.9, 0.88], &[1.0; 6]),
+            1_000_000,
+        );
         assert_eq!(r.max_success_rate, 0.9);
         assert_eq!(r.success_episode_count, 4);
     }
 
     #[test]
+    fn the_band_widens_for_few_runs() {
+        assert_eq!(consistency_band(0.9, 1_000_000), CONSISTENT_BAND);
+        // 100 runs: 3 × √(0.09 / 100) = 0.09, so a dip to 0.82 still holds a maximum of 0.9.
+        let r = TableRow::from_curves(&curves(&[0.1, 0.9, 0.82, 0.85], &[1.0; 4]), 100);
+        assert_eq!(r.success_episode_count, 2);
+    }
+
+    #[test]
     fn distance_count_is_where_it_stays_below_the_mean() {
-        let r = TableRow::from_curves(&curves(&[0.0; 5], &[20.0, 10.0, 16.0, 12.0, 11.0]));
+        let r = TableRow::from_curves(&curves(&[0.0; 5], &[20.0, 10.0, 16.0, 12.0, 11.0]), 100);
         assert_eq!(r.total_distance, 13.8);
         assert_eq!(r.min_distance, 10.0);
         assert_eq!(r.distance_episode_count, 4);
-        let never = TableRow::from_curves(&curves(&[0.0; 3], &[1.0, 1.0, 5.0]));
+        let never = TableRow::from_curves(&curves(&[0.0; 3], &[1.0, 1.0, 5.0]), 100);
         assert_eq!(never.distance_episode_count, 4);
     }
 

@@ -51,7 +51,10 @@ fn wasm_training_matches_native_bit_for_bit_4x4() {
 
 #[wasm_bindgen_test]
 fn slice_size_does_not_change_the_result() {
-    assert_eq!(train(config("paper-3x3"), 1.0), train(config("paper-3x3"), 1e9));
+    assert_eq!(
+        train(config("paper-3x3"), 1.0),
+        train(config("paper-3x3"), 1e9)
+    );
 }
 
 #[wasm_bindgen_test]
@@ -91,5 +94,8 @@ fn arm_poses_cover_every_cell() {
     let points = Reflect::get(&poses.get(5), &"points".into()).unwrap();
     let tool = js_sys::Array::from(&Reflect::get(&points, &"tool".into()).unwrap());
     let z = tool.get(2).as_f64().unwrap();
-    assert!(z.abs() < 1e-9, "the tool reaches the table surface, z = {z}");
+    assert!(
+        z.abs() < 1e-9,
+        "the tool reaches the table surface, z = {z}"
+    );
 }

@@ -1,7 +1,8 @@
 //! The command line's flags: the paper's vocabulary, one flag per [`Config`] field.
 
+use clap::error::{ContextKind, ErrorKind};
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use qsd::config::Config;
+use qsd::config::{allowed, Config};
 use qsd::distance::DistanceModel;
 use qsd::layout::Layout;
 use qsd::presets::Preset;
@@ -228,5 +229,48 @@ impl ConfigArgs {
         c.reward_object = self.reward_object.unwrap_or(c.reward_object);
         c.reward_repeat = self.reward_repeat.unwrap_or(c.reward_repeat);
         Ok(c)
+    }
+}
+
+/// The field a clap argument stands for: `--max-steps <MAX_STEPS>` → `max-steps`.
+fn field_of(arg: &str) -> String {
+    let name = arg.trim_start_matches('-');
+    name.split([' ', '=']).next().unwrap_or(name).to_string()
+}
+
+/// A clap error as one line naming the field and what it allows (clap's own are several lines).
+pub fn one_line(e: &clap::Error) -> String {
+    let context = |kind| e.get(kind).map(|v| v.to_string());
+    let field = context(ContextKind::InvalidArg).map(|a| field_of(&a));
+    let value = context(ContextKind::InvalidValue).unwrap_or_default();
+    let commands = "train, sweep, figures";
+    match (e.kind(), field) {
+        (ErrorKind::InvalidValue | ErrorKind::ValueValidation, Some(field)) => {
+            let allowed = context(ContextKind::ValidValue)
+                .or_else(|| allowed(&field).map(str::to_string))
+                .unwrap_or_else(|| "see qsd --help".to_string());
+            format!("{field}: invalid value {value:?}; allowed: {allowed}")
+        }
+        (ErrorKind::MissingRequiredArgument, Some(field)) => {
+            format!("{field}: required (see qsd --help)")
+        }
+        (ErrorKind::InvalidSubcommand, _) => {
+            let name = context(ContextKind::InvalidSubcommand).unwrap_or_default();
+            format!("command: unknown {name:?}; allowed: {commands}")
+        }
+        (ErrorKind::MissingSubcommand | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand, _) => {
+            format!("command: missing; allowed: {commands}")
+        }
+        (ErrorKind::UnknownArgument, Some(field)) => {
+            format!("{field}: unknown flag (see qsd --help)")
+        }
+        _ => {
+            let text = e.to_string();
+            let first = text
+                .lines()
+                .find(|l| !l.trim().is_empty())
+                .unwrap_or("invalid arguments");
+            first.trim_start_matches("error: ").to_string()
+        }
     }
 }

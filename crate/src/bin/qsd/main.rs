@@ -32,9 +32,7 @@ fn main() -> ExitCode {
             return ExitCode::SUCCESS;
         }
         Err(e) => {
-            let text = e.to_string();
-            let first = text.lines().next().unwrap_or("invalid arguments");
-            eprintln!("qsd: {}", first.trim_start_matches("error: "));
+            eprintln!("qsd: {}", args::one_line(&e));
             return ExitCode::from(2);
         }
     };

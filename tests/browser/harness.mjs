@@ -1,0 +1,74 @@
+// Shared set-up for the browser tests: the static server, a headless
+// Debian Chromium driven by playwright-core (never a downloaded browser),
+// and a page that records console errors.
+
+import { mkdtemp, rm } from 'node:fs/promises';
+import { existsSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { chromium } from 'playwright-core';
+import { startServer, WEB_ROOT } from './server.mjs';
+
+export const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+const ARGS = [
+  '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
+  '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic',
+];
+
+/**
+ * Start the server and a browser with a fresh profile.
+ * Fails loudly (never skips) when the browser or the wasm build is missing.
+ * @returns {Promise<{ url: string, context: import('playwright-core').BrowserContext, close: () => Promise<void> }>}
+ */
+export async function launch() {
+  if (!existsSync(CHROMIUM)) throw new Error(`Chromium not found at ${CHROMIUM}: apt-get install chromium (or set CHROMIUM_PATH)`);
+  if (!existsSync(join(WEB_ROOT, 'pkg', 'qsd.js')) || !existsSync(join(WEB_ROOT, 'pkg', 'qsd_bg.wasm'))) {
+    throw new Error('web/pkg/qsd.js or qsd_bg.wasm is missing: build it with `bash scripts/build-wasm.sh`');
+  }
+  const server = await startServer();
+  const profile = await mkdtemp(join(tmpdir(), 'qsd-chromium-'));
+  const context = await chromium.launchPersistentContext(profile, {
+    executablePath: CHROMIUM,
+    headless: true,
+    args: ARGS,
+    acceptDownloads: true,
+    viewport: { width: 1280, height: 800 },
+  });
+  return {
+    url: server.url,
+    context,
+    async close() {
+      await context.close();
+      await server.close();
+      await rm(profile, { recursive: true, force: true });
+    },
+  };
+}
+
+/**
+ * Open the lab at `hash` and wait until the training engine is ready.
+ * Console errors and page errors (the page's and its worker's) are collected in `errors`.
+ * @param {{ url: string, context: any }} env
+ * @param {string} [hash] without '#'
+ */
+export async function openLab(env, hash = '') {
+  const page = await env.context.newPage();
+  const errors = [];
+  page.on('console', (msg) => { if (msg.type() === 'error') errors.push(`console: ${msg.text()}`); });
+  page.on('pageerror', (err) => errors.push(`pageerror: ${err.message}`));
+  page.on('worker', (worker) => worker.on('console', (msg) => { if (msg.type() === 'error') errors.push(`worker console: ${msg.text()}`); }));
+  page.on('requestfailed', (req) => errors.push(`requestfailed: ${req.url()}`));
+  await page.goto(`${env.url}${hash ? `#${hash}` : ''}`);
+  await page.waitForFunction(() => window.qsdLab?.engineReady === true, null, { timeout: 20_000 });
+  return { page, errors };
+}
+
+/** Wait until the status live region contains `text`. */
+export async function waitForStatus(page, text, timeout = 30_000) {
+  await page.waitForFunction((t) => document.querySelector('[role="status"]')?.textContent.includes(t), text, { timeout });
+}
+
+/** The text of the status live region. */
+export async function statusText(page) {
+  return page.getByRole('status').textContent();
+}

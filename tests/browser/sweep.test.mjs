@@ -1,0 +1,47 @@
+// Run sweep trains every scale factor, fills the paper's tables, marks the
+// optimum, and its JSON equals `qsd sweep --format json`.
+
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { readFile } from 'node:fs/promises';
+import { launch, openLab, waitForStatus } from './harness.mjs';
+
+let env;
+before(async () => { env = await launch(); });
+after(async () => { await env?.close(); });
+
+test('a sweep fills the tables, marks the optimum and exports the CLI’s JSON', async () => {
+  const bin = process.env.QSD_BIN;
+  assert.ok(bin, 'QSD_BIN is not set: point it at the release qsd binary');
+  const { page, errors } = await openLab(env, 'runs=20&episodes=40');
+  await page.getByLabel('Scales', { exact: true }).fill('0,0.1,0.2');
+  await page.getByRole('button', { name: 'Run sweep', exact: true }).click();
+  await waitForStatus(page, 'Sweep finished', 60_000);
+  assert.equal(await page.locator('#sweep-success tr').count(), 3);
+  assert.equal(await page.locator('#sweep-distance tr').count(), 3);
+  assert.equal(await page.locator('#sweep-success tr.optimum').count(), 1);
+  assert.equal(await page.evaluate(() => document.querySelector('progress').value), 1);
+
+  const [download] = await Promise.all([
+    page.waitForEvent('download'),
+    page.getByRole('button', { name: 'Export sweep JSON' }).click(),
+  ]);
+  const text = await readFile(await download.path(), 'utf8');
+  const cli = execFileSync(bin, ['sweep', '--grid', '3x3', '--runs', '20', '--episodes', '40', '--scales', '0,0.1,0.2', '--format', 'json'], { encoding: 'utf8', maxBuffer: 64 << 20 });
+  assert.ok(text.trimEnd() === cli.trimEnd(), 'the sweep JSON equals the CLI output');
+  const optimum = JSON.parse(cli).optimum_scale;
+  assert.match(await page.locator('#sweep-summary').textContent(), new RegExp(`s = ${optimum.toFixed(2)}`));
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('Cancel stops a running sweep', async () => {
+  const { page } = await openLab(env, 'preset=paper-4x4&runs=20000&episodes=200');
+  await page.getByRole('button', { name: 'Run sweep', exact: true }).click();
+  await waitForStatus(page, 'Sweep:');
+  await page.getByRole('button', { name: 'Cancel', exact: true }).click();
+  await waitForStatus(page, 'Sweep cancelled');
+  assert.equal(await page.locator('#sweep-success tr').count(), 0);
+  await page.close();
+});

@@ -1,0 +1,172 @@
+// The three learning-curve charts (the paper's Fig. 5–7): average reward,
+// success rate and average distance per episode, drawn live while training,
+// with kept curves from earlier runs drawn underneath for comparison.
+
+import { COLORS, SERIES_COLORS, fitCanvas } from './canvas-util.js';
+import { CanvasPainter, SvgPainter, drawLineChart } from './plot.js';
+
+/** The charts: which curve each shows and how. */
+export const CHARTS = [
+  { id: 'reward', curve: 'mean_reward', yLabel: 'Reward', exportLabel: 'Average reward', title: 'Average reward per episode' },
+  { id: 'success', curve: 'success_rate', yLabel: 'Success (%)', exportLabel: 'Success rate (%)', title: 'Success rate per episode', yScale: 100, yRange: [0, 100] },
+  { id: 'distance', curve: 'mean_step_distance', yLabel: 'Distance / step', exportLabel: 'Average distance per step (cells)', title: 'Average distance per step' },
+];
+
+const ASPECT = 0.72;
+const EXPORT_SIZE = { width: 720, height: 320 };
+
+/**
+ * @typedef {object} CurveSet
+ * @property {string} label
+ * @property {string} color
+ * @property {Record<string, Float64Array|number[]>} curves
+ */
+
+export class ChartPanel {
+  /**
+   * @param {Record<string, HTMLCanvasElement>} canvases chart id → canvas
+   * @param {HTMLElement} legend element that lists the curves
+   * @param {(index: number) => void} onRemove called when a kept curve's Remove button is pressed
+   */
+  constructor(canvases, legend, onRemove) {
+    this.canvases = canvases;
+    this.legend = legend;
+    this.onRemove = onRemove;
+    /** @type {CurveSet|null} */
+    this.current = null;
+    /** @type {CurveSet[]} */
+    this.kept = [];
+    this.frame = 0;
+    new ResizeObserver(() => this.redraw()).observe(Object.values(canvases)[0].parentElement);
+  }
+
+  /** Show the current run's curves (label e.g. "s = 0.10 (training)"). */
+  setCurrent(curves, label) {
+    this.current = curves ? { label, color: COLORS.current, curves } : null;
+    this.redraw();
+  }
+
+  /** Replace the kept curves (the page owns the list; this only draws it). */
+  setKept(kept) {
+    this.kept = kept;
+    this.renderLegend();
+    this.redraw();
+  }
+
+  /** All series of one chart: kept ones first so the current line is on top. */
+  series(chart) {
+    const sets = [...this.kept, ...(this.current ? [this.current] : [])];
+    return sets.map((set, i) => ({
+      label: set.label,
+      color: set.color,
+      data: set.curves[chart.curve] ?? [],
+      width: set === this.current ? 2.2 : 1.6,
+      dash: set === this.current || i % 2 === 0 ? [] : [6, 3],
+    }));
+  }
+
+  spec(chart, width, height, forExport = false) {
+    return {
+      width, height, xLabel: 'Episode', yLabel: forExport ? chart.exportLabel : chart.yLabel, series: this.series(chart),
+      yScale: chart.yScale, yRange: chart.yRange, empty: 'Press Train to draw the learning curve',
+      title: forExport ? chart.title : undefined,
+    };
+  }
+
+  /** Redraw on the next animation frame (progress can arrive faster than frames). */
+  redraw() {
+    if (this.frame) return;
+    this.frame = requestAnimationFrame(() => {
+      this.frame = 0;
+      for (const chart of CHARTS) {
+        const canvas = this.canvases[chart.id];
+        const { ctx, width, height } = fitCanvas(canvas, ASPECT);
+        drawLineChart(new CanvasPainter(ctx), this.spec(chart, width, height));
+        canvas.setAttribute('aria-label', `${chart.title}. ${this.describe(chart)}`);
+      }
+    });
+  }
+
+  /** A sentence for screen readers: the last value of each line. */
+  describe(chart) {
+    const parts = this.series(chart).map((s) => {
+      let last = NaN;
+      for (let i = s.data.length - 1; i >= 0 && !Number.isFinite(last); i--) last = s.data[i];
+      const shown = Number.isFinite(last) ? (chart.yScale ? `${(last * chart.yScale).toFixed(1)}%` : last.toFixed(3)) : 'no data yet';
+      return `${s.label}: ${shown} at the last episode`;
+    });
+    return parts.length ? parts.join('; ') : 'No data yet.';
+  }
+
+  renderLegend() {
+    const items = [];
+    this.kept.forEach((set, i) => items.push({ set, index: i }));
+    this.legend.replaceChildren(
+      ...items.map(({ set, index }) => {
+        const li = document.createElement('li');
+        const swatch = document.createElement('span');
+        swatch.className = 'swatch';
+        swatch.style.background = set.color;
+        if (index % 2 === 1) swatch.classList.add('dashed');
+        const label = document.createElement('span');
+        label.textContent = set.label;
+        const remove = document.createElement('button');
+        remove.type = 'button';
+        remove.className = 'link-button';
+        remove.textContent = 'Remove';
+        remove.setAttribute('aria-label', `Remove ${set.label}`);
+        remove.addEventListener('click', () => this.onRemove(index));
+        li.append(swatch, label, remove);
+        return li;
+      }),
+    );
+  }
+
+  /**
+   * The charts as image files for download.
+   * @param {'png'|'svg'} format
+   * @returns {Promise<{ name: string, blob: Blob }[]>}
+   */
+  async figures(format) {
+    const files = [];
+    for (const chart of CHARTS) {
+      const { width, height } = EXPORT_SIZE;
+      const legendH = 18 * (this.kept.length + (this.current ? 1 : 0));
+      if (format === 'svg') {
+        const p = new SvgPainter(width, height + legendH);
+        drawLineChart(p, this.spec(chart, width, height, true));
+        this.drawLegend(p, height);
+        files.push({ name: `qsd-${chart.id}.svg`, blob: new Blob([p.toString()], { type: 'image/svg+xml' }) });
+      } else {
+        // Exported at 2× for print; drawn off screen so the page is untouched.
+        const canvas = document.createElement('canvas');
+        canvas.width = width * 2;
+        canvas.height = (height + legendH) * 2;
+        const ctx = canvas.getContext('2d');
+        ctx.scale(2, 2);
+        const p = new CanvasPainter(ctx);
+        p.rect(0, 0, width, height + legendH, { fill: COLORS.paper });
+        drawLineChart(p, this.spec(chart, width, height, true));
+        this.drawLegend(p, height);
+        const blob = await new Promise((resolve) => canvas.toBlob(resolve, 'image/png'));
+        files.push({ name: `qsd-${chart.id}.png`, blob });
+      }
+    }
+    return files;
+  }
+
+  /** A legend under an exported figure (the page's legend is HTML). */
+  drawLegend(p, top) {
+    const sets = [...this.kept, ...(this.current ? [this.current] : [])];
+    sets.forEach((set, i) => {
+      const y = top + 9 + 18 * i;
+      p.line([[56, y], [82, y]], { color: set.color, width: 2.2, dash: set !== this.current && i % 2 === 1 ? [6, 3] : [] });
+      p.text(set.label, 90, y, { baseline: 'middle', size: 12 });
+    });
+  }
+}
+
+/** Colour for the n-th kept curve. */
+export function keptColor(n) {
+  return SERIES_COLORS[n % SERIES_COLORS.length];
+}

@@ -1,0 +1,97 @@
+// Binds the form controls (every element with data-field) to the state
+// object. A valid value goes into the state at once; a bad one stays in its
+// control with a message next to it (aria-invalid + aria-describedby) and
+// the state keeps the last good value, so nothing is lost by a typo.
+
+import { FIELDS, formatField, parseField } from './state.js';
+
+export class Controls {
+  /**
+   * @param {Record<string, any>} state the page's state object (mutated)
+   * @param {(name: string, value: any) => void} onChange a field took a new valid value
+   * @param {() => void} onValidity the set of invalid fields changed
+   */
+  constructor(state, onChange, onValidity) {
+    this.state = state;
+    this.onChange = onChange;
+    this.onValidity = onValidity;
+    /** @type {Map<string, string>} field name → message shown next to its control */
+    this.invalid = new Map();
+    this.inputs = [...document.querySelectorAll('[data-field]')];
+    for (const input of this.inputs) input.addEventListener('input', () => this.read(input));
+  }
+
+  /** Show the state's values in every control and clear their messages. */
+  show() {
+    for (const input of this.inputs) this.showValue(input);
+    for (const name of [...this.invalid.keys()]) this.setError(name, null);
+    this.onValidity();
+  }
+
+  showValue(input) {
+    const name = input.dataset.field;
+    const value = this.state[name];
+    if (input.type === 'checkbox') input.checked = Boolean(value);
+    else if (input.type === 'range') input.value = String(Math.min(Number(input.max), Math.max(Number(input.min), value)));
+    else input.value = formatField(name, value);
+    if (name === 'speed') {
+      document.getElementById('speed-value').textContent = `${value} cells/s`;
+      input.setAttribute('aria-valuetext', `${value} cells per second`);
+    }
+  }
+
+  /** Read one control after the user changed it. */
+  read(input) {
+    const name = input.dataset.field;
+    const raw = input.type === 'checkbox' ? (input.checked ? '1' : '0') : input.value;
+    const r = parseField(name, raw);
+    if ('error' in r) {
+      const shown = raw.trim() === '' ? 'An empty value' : `“${raw.trim()}”`;
+      this.setError(name, `${shown} ${r.error}. ${FIELDS[name].label} keeps ${formatField(name, this.state[name])} until this is fixed.`);
+      this.onValidity();
+      return;
+    }
+    if (this.invalid.has(name)) {
+      this.setError(name, null);
+      this.onValidity();
+    }
+    // Keep twin controls (the s slider and its exact box) in step.
+    for (const other of this.inputs) if (other !== input && other.dataset.field === name) {
+      this.state[name] = r.value;
+      this.showValue(other);
+    }
+    this.state[name] = r.value;
+    if (name === 'speed') this.showValue(input);
+    this.onChange(name, r.value);
+  }
+
+  /** Show (or clear, with null) the message next to a field's control. */
+  setError(name, message) {
+    const el = document.getElementById(`e-${FIELDS[name].url}`);
+    for (const input of this.inputs) {
+      if (input.dataset.field !== name || input.type === 'range') continue;
+      if (message) input.setAttribute('aria-invalid', 'true');
+      else input.removeAttribute('aria-invalid');
+    }
+    if (el) {
+      el.textContent = message ?? '';
+      el.hidden = !message;
+    }
+    if (message) this.invalid.set(name, message);
+    else this.invalid.delete(name);
+  }
+
+  /** The first field with a bad value, as { name, message }, or null. */
+  firstInvalid() {
+    const [entry] = this.invalid;
+    return entry ? { name: entry[0], message: entry[1] } : null;
+  }
+
+  /** Focus the control of a field (e.g. after Train was refused because of it). */
+  focus(name) {
+    const input = this.inputs.find((i) => i.dataset.field === name && i.type !== 'range') ?? this.inputs.find((i) => i.dataset.field === name);
+    if (!input) return;
+    input.closest('details')?.setAttribute('open', '');
+    input.focus();
+  }
+}

@@ -1,0 +1,233 @@
+// A hand-drawn line chart that paints through a tiny "painter" interface, so
+// the same code draws on a canvas (the page, PNG export) and writes SVG (a
+// vector figure for a report or paper).
+
+import { COLORS } from './canvas-util.js';
+
+/**
+ * @typedef {object} Series
+ * @property {string} label
+ * @property {string} color
+ * @property {number[][] | ArrayLike<number>} data  [x, y] pairs, or y values at x = 1, 2, …
+ * @property {number[]} [dash]
+ * @property {number} [width]
+ * @property {boolean} [dots]  mark each point
+ */
+
+/**
+ * @typedef {object} ChartSpec
+ * @property {number} width
+ * @property {number} height
+ * @property {string} xLabel
+ * @property {string} yLabel
+ * @property {Series[]} series
+ * @property {[number, number]} [yRange]  fixed y range; otherwise fitted to the data
+ * @property {number} [yScale]            multiply y values for display (e.g. 100 for %)
+ * @property {{ x: number, label: string }} [marker]  a highlighted vertical line
+ * @property {string} [empty]             text shown when there is no data
+ * @property {string} [title]             drawn above the plot (exported figures)
+ * @property {[number, number]} [xRange]  x range used while there is no data
+ */
+
+/** Painter on a 2D canvas context. */
+export class CanvasPainter {
+  constructor(ctx) {
+    this.ctx = ctx;
+  }
+  line(points, { color, width = 1, dash = [] }) {
+    const { ctx } = this;
+    ctx.save();
+    ctx.strokeStyle = color;
+    ctx.lineWidth = width;
+    ctx.setLineDash(dash);
+    ctx.lineJoin = 'round';
+    ctx.beginPath();
+    points.forEach(([x, y], i) => (i === 0 ? ctx.moveTo(x, y) : ctx.lineTo(x, y)));
+    ctx.stroke();
+    ctx.restore();
+  }
+  rect(x, y, w, h, { fill, stroke }) {
+    const { ctx } = this;
+    if (fill) {
+      ctx.fillStyle = fill;
+      ctx.fillRect(x, y, w, h);
+    }
+    if (stroke) {
+      ctx.strokeStyle = stroke;
+      ctx.strokeRect(x, y, w, h);
+    }
+  }
+  circle(x, y, r, { fill, stroke }) {
+    const { ctx } = this;
+    ctx.beginPath();
+    ctx.arc(x, y, r, 0, 2 * Math.PI);
+    if (fill) {
+      ctx.fillStyle = fill;
+      ctx.fill();
+    }
+    if (stroke) {
+      ctx.strokeStyle = stroke;
+      ctx.stroke();
+    }
+  }
+  text(str, x, y, { color = COLORS.ink, size = 12, align = 'left', baseline = 'alphabetic', rotate = 0, weight = 'normal' } = {}) {
+    const { ctx } = this;
+    ctx.save();
+    ctx.fillStyle = color;
+    ctx.font = `${weight} ${size}px system-ui, -apple-system, "Segoe UI", sans-serif`;
+    ctx.textAlign = align;
+    ctx.textBaseline = baseline;
+    ctx.translate(x, y);
+    if (rotate) ctx.rotate(rotate);
+    ctx.fillText(str, 0, 0);
+    ctx.restore();
+  }
+}
+
+const esc = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
+const num = (v) => (Math.round(v * 100) / 100).toString();
+
+/** Painter that accumulates an SVG document. */
+export class SvgPainter {
+  constructor(width, height) {
+    this.width = width;
+    this.height = height;
+    this.parts = [];
+  }
+  line(points, { color, width = 1, dash = [] }) {
+    const d = points.map(([x, y], i) => `${i ? 'L' : 'M'}${num(x)} ${num(y)}`).join('');
+    const dashAttr = dash.length ? ` stroke-dasharray="${dash.join(' ')}"` : '';
+    this.parts.push(`<path d="${d}" fill="none" stroke="${color}" stroke-width="${width}" stroke-linejoin="round"${dashAttr}/>`);
+  }
+  rect(x, y, w, h, { fill, stroke }) {
+    this.parts.push(`<rect x="${num(x)}" y="${num(y)}" width="${num(w)}" height="${num(h)}" fill="${fill ?? 'none'}"${stroke ? ` stroke="${stroke}"` : ''}/>`);
+  }
+  circle(x, y, r, { fill, stroke }) {
+    this.parts.push(`<circle cx="${num(x)}" cy="${num(y)}" r="${r}" fill="${fill ?? 'none'}"${stroke ? ` stroke="${stroke}"` : ''}/>`);
+  }
+  text(str, x, y, { color = COLORS.ink, size = 12, align = 'left', baseline = 'alphabetic', rotate = 0, weight = 'normal' } = {}) {
+    const anchor = { left: 'start', center: 'middle', right: 'end' }[align];
+    const dy = { top: '0.8em', middle: '0.35em', alphabetic: '0', bottom: '0' }[baseline] ?? '0';
+    const transform = rotate ? ` transform="rotate(${(rotate * 180) / Math.PI} ${num(x)} ${num(y)})"` : '';
+    this.parts.push(`<text x="${num(x)}" y="${num(y)}" dy="${dy}" fill="${color}" font-size="${size}" font-weight="${weight}" text-anchor="${anchor}" font-family="system-ui, sans-serif"${transform}>${esc(str)}</text>`);
+  }
+  toString() {
+    return `<svg xmlns="http://www.w3.org/2000/svg" width="${this.width}" height="${this.height}" viewBox="0 0 ${this.width} ${this.height}">\n<rect width="100%" height="100%" fill="#fff"/>\n${this.parts.join('\n')}\n</svg>\n`;
+  }
+}
+
+/** About `count` round tick values covering [min, max]. */
+export function niceTicks(min, max, count = 5) {
+  if (!(max > min)) return [min];
+  const raw = (max - min) / count;
+  const mag = 10 ** Math.floor(Math.log10(raw));
+  const step = [1, 2, 2.5, 5, 10].map((m) => m * mag).find((s) => s >= raw) ?? 10 * mag;
+  const ticks = [];
+  for (let v = Math.ceil(min / step - 1e-9) * step; v <= max + step * 1e-9; v += step) ticks.push(Math.abs(v) < step * 1e-9 ? 0 : v);
+  return ticks;
+}
+
+function formatTick(v) {
+  const a = Math.abs(v);
+  if (a === 0) return '0';
+  if (a >= 1000) return v.toFixed(0);
+  if (a >= 10) return String(Math.round(v * 10) / 10);
+  return String(Math.round(v * 1000) / 1000);
+}
+
+/** Turn a series' data into [x, y] pairs (y scaled), keeping NaN as gaps. */
+function pairs(series, yScale) {
+  const { data } = series;
+  const out = [];
+  if (data.length && Array.isArray(data[0])) {
+    for (const [x, y] of data) out.push([x, y * yScale]);
+  } else {
+    for (let i = 0; i < data.length; i++) out.push([i + 1, data[i] * yScale]);
+  }
+  return out;
+}
+
+/**
+ * Draw a line chart.
+ * @param {CanvasPainter|SvgPainter} p
+ * @param {ChartSpec} spec
+ */
+export function drawLineChart(p, spec) {
+  const { width, height, yScale = 1 } = spec;
+  const margin = { left: 52, right: 14, top: spec.title ? 30 : 12, bottom: 38 };
+  const plotW = width - margin.left - margin.right;
+  const plotH = height - margin.top - margin.bottom;
+  p.rect(0, 0, width, height, { fill: COLORS.paper });
+
+  const all = spec.series.map((s) => pairs(s, yScale));
+  // Bounds by loop, not Math.min(...spread): series can hold 10 000 points each.
+  let [xMin, xMax, yLo, yHi, count] = [Infinity, -Infinity, Infinity, -Infinity, 0];
+  for (const points of all) {
+    for (const [x, y] of points) {
+      if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
+      count += 1;
+      xMin = Math.min(xMin, x);
+      xMax = Math.max(xMax, x);
+      yLo = Math.min(yLo, y);
+      yHi = Math.max(yHi, y);
+    }
+  }
+  if (!count) [xMin, xMax] = spec.xRange ?? [1, 10];
+  if (spec.series.length && !Array.isArray(spec.series[0].data[0])) {
+    // Episode axes start at 1 and run to the longest series, even before data arrives.
+    xMin = 1;
+    xMax = Math.max(2, ...spec.series.map((s) => s.data.length));
+  }
+  if (xMax === xMin) xMax = xMin + 1;
+  let [yMin, yMax] = spec.yRange ?? (count ? [yLo, yHi] : [0, 1]);
+  if (!spec.yRange) {
+    const pad = (yMax - yMin) * 0.08 || Math.abs(yMax) * 0.1 || 1;
+    yMin -= pad;
+    yMax += pad;
+  }
+  const xs = (x) => margin.left + ((x - xMin) / (xMax - xMin)) * plotW;
+  const ys = (y) => margin.top + (1 - (y - yMin) / (yMax - yMin)) * plotH;
+
+  if (spec.title) p.text(spec.title, margin.left, 18, { size: 14, weight: 'bold' });
+
+  // Grid and axes.
+  for (const t of niceTicks(yMin, yMax, 5)) {
+    if (t < yMin || t > yMax) continue;
+    p.line([[margin.left, ys(t)], [margin.left + plotW, ys(t)]], { color: COLORS.grid });
+    p.text(formatTick(t), margin.left - 6, ys(t), { align: 'right', baseline: 'middle', size: 11, color: COLORS.muted });
+  }
+  for (const t of niceTicks(xMin, xMax, 6)) {
+    if (t < xMin || t > xMax) continue;
+    p.line([[xs(t), margin.top + plotH], [xs(t), margin.top + plotH + 4]], { color: COLORS.axis });
+    p.text(formatTick(t), xs(t), margin.top + plotH + 7, { align: 'center', baseline: 'top', size: 11, color: COLORS.muted });
+  }
+  p.line([[margin.left, margin.top], [margin.left, margin.top + plotH], [margin.left + plotW, margin.top + plotH]], { color: COLORS.axis });
+  p.text(spec.xLabel, margin.left + plotW / 2, height - 6, { align: 'center', size: 12, color: COLORS.muted });
+  p.text(spec.yLabel, 13, margin.top + plotH / 2, { align: 'center', baseline: 'middle', size: 12, color: COLORS.muted, rotate: -Math.PI / 2 });
+
+  if (spec.marker && Number.isFinite(spec.marker.x)) {
+    const x = xs(spec.marker.x);
+    p.line([[x, margin.top], [x, margin.top + plotH]], { color: COLORS.warn, width: 1.5, dash: [4, 3] });
+    p.text(spec.marker.label, Math.min(x + 4, margin.left + plotW - 4), margin.top + 4, { align: x + 4 > margin.left + plotW - 90 ? 'right' : 'left', baseline: 'top', size: 11, color: COLORS.warn, weight: 'bold' });
+  }
+
+  if (!count && spec.empty) {
+    p.text(spec.empty, margin.left + plotW / 2, margin.top + plotH / 2, { align: 'center', baseline: 'middle', color: COLORS.muted });
+  }
+
+  // Lines, broken wherever a value is NaN (no run has reached that episode yet).
+  spec.series.forEach((s, i) => {
+    let run = [];
+    const flush = () => {
+      if (run.length > 1) p.line(run, { color: s.color, width: s.width ?? 1.8, dash: s.dash ?? [] });
+      else if (run.length === 1) p.circle(run[0][0], run[0][1], 1.5, { fill: s.color });
+      run = [];
+    };
+    for (const [x, y] of all[i]) {
+      if (Number.isFinite(y)) run.push([xs(x), ys(Math.min(yMax, Math.max(yMin, y)))]);
+      else flush();
+    }
+    flush();
+    if (s.dots) for (const [x, y] of all[i]) if (Number.isFinite(y)) p.circle(xs(x), ys(y), 3, { fill: s.color, stroke: COLORS.paper });
+  });
+}

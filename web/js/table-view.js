@@ -1,0 +1,160 @@
+// The table seen from above: unclean, clean and object cells, and the path
+// the sponge takes through the episode being animated.
+
+import { COLORS, ease, fitCanvas } from './canvas-util.js';
+import { cellPlaces } from './layout.js';
+
+export class TableView {
+  /** @param {HTMLCanvasElement} canvas */
+  constructor(canvas) {
+    this.canvas = canvas;
+    this.rows = 3;
+    this.cols = 3;
+    this.objects = new Set([4]);
+    this.places = cellPlaces(3, 3, null);
+    this.frame = null;
+    new ResizeObserver(() => this.draw()).observe(canvas.parentElement);
+  }
+
+  /**
+   * Set the grid (and, once known, the poses that fix its orientation).
+   * @param {number} rows
+   * @param {number} cols
+   * @param {number[]} objects object cells
+   * @param {Array|null} poses
+   */
+  setGrid(rows, cols, objects, poses) {
+    this.rows = rows;
+    this.cols = cols;
+    this.objects = new Set(objects);
+    this.places = cellPlaces(rows, cols, poses);
+    this.draw();
+  }
+
+  /** @param {import('./animator.js').Frame} frame */
+  setFrame(frame) {
+    this.frame = frame;
+    this.draw();
+  }
+
+  draw() {
+    const { ctx, width, height } = fitCanvas(this.canvas, 0.84);
+    ctx.clearRect(0, 0, width, height);
+    const baseRoom = 30; // space above the table for the robot's base
+    const size = Math.min((width - 20) / this.cols, (height - 16 - baseRoom) / this.rows);
+    const left = (width - size * this.cols) / 2;
+    const top = baseRoom + 8;
+    const centre = (cell) => {
+      const p = this.places[cell];
+      return [left + (p.col + 0.5) * size, top + (p.row + 0.5) * size];
+    };
+
+    const frame = this.frame ?? { sequence: [], reached: 0, from: null, to: null, t: 1 };
+    const visited = frame.sequence.slice(0, frame.reached);
+    const cleaned = new Set(visited.filter((c) => !this.objects.has(c)));
+
+    // Table top, then each cell.
+    ctx.fillStyle = COLORS.table;
+    ctx.fillRect(left - 6, top - 6, size * this.cols + 12, size * this.rows + 12);
+    for (const p of this.places) {
+      const x = left + p.col * size;
+      const y = top + p.row * size;
+      const pad = 3;
+      if (this.objects.has(p.cell)) {
+        ctx.fillStyle = COLORS.object;
+        ctx.fillRect(x + pad, y + pad, size - 2 * pad, size - 2 * pad);
+        // A box on the cell: the arm must not clean here.
+        ctx.fillStyle = '#52606d';
+        ctx.fillRect(x + size * 0.28, y + size * 0.3, size * 0.44, size * 0.4);
+      } else if (cleaned.has(p.cell)) {
+        ctx.fillStyle = COLORS.clean;
+        ctx.fillRect(x + pad, y + pad, size - 2 * pad, size - 2 * pad);
+        ctx.strokeStyle = COLORS.cleanEdge;
+        ctx.lineWidth = 1.5;
+        ctx.strokeRect(x + pad + 0.75, y + pad + 0.75, size - 2 * pad - 1.5, size - 2 * pad - 1.5);
+      } else {
+        ctx.fillStyle = COLORS.unclean;
+        ctx.fillRect(x + pad, y + pad, size - 2 * pad, size - 2 * pad);
+        // A few fixed specks of dirt (fixed per cell so they do not jitter).
+        ctx.fillStyle = COLORS.uncleanDark;
+        for (let k = 0; k < 7; k++) {
+          const h = ((p.cell + 1) * 7919 * (k + 3)) % 997;
+          ctx.beginPath();
+          ctx.arc(x + pad + 6 + (h % 89) / 89 * (size - 2 * pad - 12), y + pad + 6 + ((h * 31) % 83) / 83 * (size - 2 * pad - 12), 1.6, 0, 2 * Math.PI);
+          ctx.fill();
+        }
+      }
+      ctx.fillStyle = this.objects.has(p.cell) ? '#fff' : COLORS.muted;
+      ctx.font = `600 ${Math.max(10, size * 0.13)}px system-ui, sans-serif`;
+      ctx.textAlign = 'left';
+      ctx.textBaseline = 'top';
+      ctx.fillText(`G${p.cell + 1}`, x + pad + 4, y + pad + 3);
+    }
+
+    // The robot's base, beyond the near edge, as in the arm's top view.
+    ctx.fillStyle = COLORS.arm;
+    ctx.beginPath();
+    ctx.arc(width / 2, top - 12, 12, 0, 2 * Math.PI);
+    ctx.fill();
+    ctx.fillStyle = COLORS.muted;
+    ctx.font = '11px system-ui, sans-serif';
+    ctx.textAlign = 'left';
+    ctx.textBaseline = 'middle';
+    ctx.fillText('robot base', width / 2 + 18, top - 12);
+
+    this.drawPath(ctx, frame, visited, centre, size);
+  }
+
+  drawPath(ctx, frame, visited, centre, size) {
+    if (frame.to === null || frame.to === undefined) return;
+    const [tx, ty] = centre(frame.to);
+    const [fx, fy] = frame.from === null ? [tx, ty] : centre(frame.from);
+    const k = ease(frame.t);
+    const sponge = [fx + (tx - fx) * k, fy + (ty - fy) * k];
+
+    // The path so far: through the reached cells, then to the sponge.
+    const points = visited.map(centre);
+    if (frame.reached < frame.sequence.length) points.push(sponge);
+    ctx.strokeStyle = COLORS.path;
+    ctx.lineWidth = 2;
+    ctx.globalAlpha = 0.75;
+    ctx.beginPath();
+    points.forEach(([x, y], i) => (i ? ctx.lineTo(x, y) : ctx.moveTo(x, y)));
+    ctx.stroke();
+    ctx.globalAlpha = 1;
+
+    // Step numbers, grouped per cell ("2·6" when a cell was chosen twice).
+    const steps = new Map();
+    visited.forEach((cell, i) => steps.set(cell, [...(steps.get(cell) ?? []), i + 1]));
+    ctx.font = `600 ${Math.max(10, size * 0.12)}px system-ui, sans-serif`;
+    ctx.textAlign = 'right';
+    ctx.textBaseline = 'bottom';
+    for (const [cell, list] of steps) {
+      const [x, y] = centre(cell);
+      ctx.fillStyle = this.objects.has(cell) ? '#fff' : COLORS.path;
+      ctx.fillText(list.join('·'), x + size / 2 - 7, y + size / 2 - 5);
+    }
+
+    // The sponge.
+    const s = size * 0.22;
+    ctx.fillStyle = COLORS.sponge;
+    ctx.strokeStyle = '#8d6708';
+    ctx.lineWidth = 1.5;
+    ctx.beginPath();
+    ctx.roundRect(sponge[0] - s / 2, sponge[1] - s / 3, s, (2 * s) / 3, 4);
+    ctx.fill();
+    ctx.stroke();
+    if (this.objects.has(frame.to) && frame.t >= 1) {
+      // Choosing an object cell is refused (−1): mark it.
+      ctx.strokeStyle = COLORS.warn;
+      ctx.lineWidth = 3;
+      const d = size * 0.18;
+      ctx.beginPath();
+      ctx.moveTo(tx - d, ty - d);
+      ctx.lineTo(tx + d, ty + d);
+      ctx.moveTo(tx + d, ty - d);
+      ctx.lineTo(tx - d, ty + d);
+      ctx.stroke();
+    }
+  }
+}

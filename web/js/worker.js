@@ -1,0 +1,369 @@
+// The training engine: a module worker that owns the wasm core, so the page's
+// main thread never trains and stays responsive.
+//
+// Messages are small tagged objects `{ type: '...' }`, dispatched by one
+// `switch` (the style of wasm-bindgen's without-a-bundler example). Training
+// runs in slices of ~16 ms (`advance(budget)`), yielding between slices so a
+// Pause, Reset or new configuration takes effect within a slice or two. The
+// page gets a progress report (curves as transferred Float64Arrays plus the
+// latest live episode) about every 100 ms, never one message per step.
+//
+// Protocol (page → worker):
+//   { type: 'geometry', rows, cols }         → { type: 'geometry', rows, cols, table, poses }
+//   { type: 'validate', id, config }         → { type: 'validated', id, error }   (error: string | null)
+//   { type: 'train', config, pace, run }     start (or resume, if the same config is paused);
+//                                            `run` is the page's id, echoed in progress/finished
+//   { type: 'pause' } / { type: 'resume' }
+//   { type: 'step-episode', config, run }    exactly one episode round (advance(1)), then paused
+//   { type: 'pace', pace }                   'max' or episode rounds per second ('20', '5', '1')
+//   { type: 'reset' }                        → { type: 'reset-done' }
+//   { type: 'sweep', config, scales }        → { type: 'sweep-progress', progress } … { type: 'sweep-done', json }
+//   { type: 'cancel-sweep' }                 → { type: 'sweep-cancelled' }
+//   { type: 'export', id }                   → { type: 'export-result', id, json } or { type: 'error', id, message }
+//   { type: 'crash' }                        calls debug_panic() (for the crash-recovery test)
+// Worker → page, unprompted:
+//   { type: 'ready', presets, defaults, scales }  after the wasm has loaded (default_config and paper_scales per preset)
+//   { type: 'load-error', message }          the wasm failed to load
+//   { type: 'progress', run, progress, curves, live, running, finished, steps_per_second }
+//   { type: 'finished', run, json, progress }     result_json() of the finished training
+//   { type: 'config-error', message, source } the core refused a config ('train', 'step-episode' or 'sweep')
+//   { type: 'crashed', message }             the core panicked; the worker closes itself
+
+import init, * as qsd from '../pkg/qsd.js';
+
+const SLICE_MS = 16;      // target duration of one advance() at full pace
+const REPORT_MS = 100;    // how often progress goes to the page
+const SWEEP_STEP_BUDGET = 200_000;
+
+let wasmMemory = null;
+
+/** Current training: one at a time. */
+const train = {
+  lab: null,
+  key: '',          // JSON of the config the lab was built from
+  run: 0,           // the page's id for this run, echoed in progress messages
+  running: false,
+  pace: 'max',
+  budget: 200_000,  // steps per slice, adapted to SLICE_MS
+  lastReport: 0,
+  stepsDone: 0,
+  startedAt: 0,
+};
+
+/** Current sweep, if any (it takes precedence over training). */
+const sweep = { job: null, budget: SWEEP_STEP_BUDGET, lastReport: 0 };
+
+// Yield with a MessageChannel: unlike nested setTimeout(0) it is not clamped
+// to 4 ms, and the page's messages still get their turn between slices.
+const channel = new MessageChannel();
+let sliceQueued = false;
+let paceTimer = 0;
+channel.port1.onmessage = () => {
+  sliceQueued = false;
+  guard(runSlice);
+};
+
+function queueSlice() {
+  if (!sliceQueued) {
+    sliceQueued = true;
+    channel.port2.postMessage(0);
+  }
+}
+
+/** wasm-bindgen structs come back as plain objects, but serde maps come back as Map: normalise. */
+function plain(value) {
+  if (value instanceof Map) return Object.fromEntries([...value].map(([k, v]) => [k, plain(v)]));
+  if (Array.isArray(value)) return value.map(plain);
+  if (value && typeof value === 'object' && Object.getPrototypeOf(value) === Object.prototype) {
+    return Object.fromEntries(Object.entries(value).map(([k, v]) => [k, plain(v)]));
+  }
+  return value;
+}
+
+function errorMessage(e) {
+  return e instanceof Error ? e.message : String(e);
+}
+
+// console_error_panic_hook reports a Rust panic through console.error just
+// before the trap; remember it so the page can say what went wrong.
+let lastPanic = '';
+const consoleError = console.error.bind(console);
+console.error = (...args) => {
+  const text = args.map(String).join(' ');
+  if (text.startsWith('panicked at')) lastPanic = text.split('\n').slice(0, 2).join(' ').trim();
+  consoleError(...args);
+};
+
+/** A trap in wasm (a panic compiled with panic=abort, or `unreachable`) leaves the instance unusable. */
+function isFatal(e) {
+  return e instanceof WebAssembly.RuntimeError;
+}
+
+/**
+ * Run `fn`. A wasm trap is reported and ends the worker, so the page restarts
+ * it with a fresh instance; any other exception is reported as an error.
+ */
+function guard(fn, id) {
+  try {
+    fn();
+  } catch (e) {
+    if (isFatal(e)) {
+      self.postMessage({ type: 'crashed', message: lastPanic || `wasm trap: ${errorMessage(e)}` });
+      self.close();
+      return;
+    }
+    self.postMessage({ type: 'error', id, message: errorMessage(e) });
+  }
+}
+
+/** A copy of a typed array that is safe to transfer (never wasm memory itself). */
+function own(array, Ctor) {
+  if (!array) return new Ctor(0);
+  if (!(array instanceof Ctor)) return Ctor.from(array);
+  return wasmMemory && array.buffer === wasmMemory.buffer ? array.slice() : array;
+}
+
+function postProgress() {
+  const { lab } = train;
+  if (!lab) return;
+  const raw = lab.curves();
+  const curves = {};
+  const transfer = [];
+  for (const key of ['success_rate', 'mean_reward', 'mean_steps', 'mean_episode_distance', 'mean_step_distance']) {
+    curves[key] = own(raw instanceof Map ? raw.get(key) : raw[key], Float64Array);
+    transfer.push(curves[key].buffer);
+  }
+  const live = own(lab.live_episode(), Uint8Array);
+  transfer.push(live.buffer);
+  const seconds = (performance.now() - train.startedAt) / 1000;
+  self.postMessage({
+    type: 'progress',
+    run: train.run,
+    progress: plain(lab.progress()),
+    curves,
+    live,
+    running: train.running,
+    finished: lab.finished,
+    steps_per_second: seconds > 0 ? train.stepsDone / seconds : 0,
+  }, transfer);
+  train.lastReport = performance.now();
+}
+
+function postFinished() {
+  self.postMessage({ type: 'finished', run: train.run, json: train.lab.result_json(), progress: plain(train.lab.progress()) });
+}
+
+function stopPaceTimer() {
+  clearTimeout(paceTimer);
+  paceTimer = 0;
+}
+
+/** Schedule the next slice according to the pace. */
+function continueTraining() {
+  if (!train.running || sweep.job) return;
+  if (train.pace === 'max') queueSlice();
+  else if (!paceTimer) {
+    paceTimer = setTimeout(() => {
+      paceTimer = 0;
+      guard(runSlice);
+    }, 1000 / Number(train.pace));
+  }
+}
+
+/** One slice of work: the sweep if there is one, otherwise the training. */
+function runSlice() {
+  if (sweep.job) return runSweepSlice();
+  const { lab } = train;
+  if (!lab || !train.running) return;
+  let done;
+  if (train.pace === 'max') {
+    const t0 = performance.now();
+    done = lab.advance(train.budget);
+    const dt = performance.now() - t0;
+    train.stepsDone += train.budget;
+    // Steer the budget towards SLICE_MS, changing it by at most 4× per slice.
+    const factor = Math.min(4, Math.max(0.25, SLICE_MS / Math.max(dt, 0.25)));
+    train.budget = Math.max(1, Math.min(2e9, Math.round(train.budget * factor)));
+  } else {
+    done = lab.advance(1);
+  }
+  if (done) {
+    train.running = false;
+    postProgress();
+    postFinished();
+    return;
+  }
+  if (train.pace !== 'max' || performance.now() - train.lastReport >= REPORT_MS) postProgress();
+  continueTraining();
+}
+
+function runSweepSlice() {
+  const job = sweep.job;
+  const t0 = performance.now();
+  const done = job.advance(sweep.budget);
+  const dt = performance.now() - t0;
+  const factor = Math.min(4, Math.max(0.25, SLICE_MS / Math.max(dt, 0.25)));
+  sweep.budget = Math.max(1, Math.min(2e9, Math.round(sweep.budget * factor)));
+  if (done || performance.now() - sweep.lastReport >= REPORT_MS) {
+    self.postMessage({ type: 'sweep-progress', progress: plain(job.progress()) });
+    sweep.lastReport = performance.now();
+  }
+  if (done) {
+    const json = job.result_json();
+    job.free();
+    sweep.job = null;
+    self.postMessage({ type: 'sweep-done', json });
+    continueTraining();
+    return;
+  }
+  queueSlice();
+}
+
+function freeLab() {
+  stopPaceTimer();
+  if (train.lab) train.lab.free();
+  train.lab = null;
+  train.key = '';
+  train.running = false;
+}
+
+/**
+ * Make sure the lab matches `config`: keep an unfinished lab built from the
+ * same config (so Train after Pause resumes), otherwise build a new one.
+ * @returns {boolean} false when the core refused the config (already reported)
+ */
+function ensureLab(config, source) {
+  const key = JSON.stringify(config);
+  if (train.lab && train.key === key && !train.lab.finished) return true;
+  freeLab();
+  try {
+    train.lab = new qsd.Lab(config);
+  } catch (e) {
+    if (isFatal(e)) throw e;
+    self.postMessage({ type: 'config-error', message: errorMessage(e), source });
+    return false;
+  }
+  train.key = key;
+  train.stepsDone = 0;
+  train.startedAt = performance.now();
+  return true;
+}
+
+function handle(msg) {
+  switch (msg.type) {
+    case 'geometry':
+      self.postMessage({
+        type: 'geometry', rows: msg.rows, cols: msg.cols,
+        table: plain(qsd.table_geometry(msg.rows, msg.cols)),
+        poses: plain(qsd.arm_poses(msg.rows, msg.cols)),
+      });
+      break;
+    case 'validate': {
+      let error = null;
+      try {
+        error = qsd.validate_config(msg.config) ?? null;
+      } catch (e) {
+        if (isFatal(e)) throw e;
+        error = errorMessage(e);
+      }
+      self.postMessage({ type: 'validated', id: msg.id, error });
+      break;
+    }
+    case 'train':
+      if (msg.pace) train.pace = msg.pace;
+      if (!ensureLab(msg.config, 'train')) break;
+      train.run = msg.run ?? 0;
+      train.running = true;
+      postProgress();
+      continueTraining();
+      break;
+    case 'resume':
+      if (train.lab && !train.lab.finished) {
+        train.running = true;
+        continueTraining();
+      }
+      break;
+    case 'pause':
+      train.running = false;
+      stopPaceTimer();
+      postProgress();
+      break;
+    case 'step-episode': {
+      train.running = false;
+      stopPaceTimer();
+      if (!ensureLab(msg.config, 'step-episode')) break;
+      train.run = msg.run ?? 0;
+      const done = train.lab.advance(1);
+      postProgress();
+      if (done) postFinished();
+      break;
+    }
+    case 'pace':
+      train.pace = msg.pace;
+      stopPaceTimer();
+      continueTraining();
+      break;
+    case 'reset':
+      freeLab();
+      self.postMessage({ type: 'reset-done' });
+      break;
+    case 'sweep':
+      if (sweep.job) sweep.job.free();
+      sweep.job = null;
+      try {
+        sweep.job = new qsd.Sweep(msg.config, Float64Array.from(msg.scales));
+      } catch (e) {
+        if (isFatal(e)) throw e;
+        self.postMessage({ type: 'config-error', message: errorMessage(e), source: 'sweep' });
+        break;
+      }
+      // A sweep pauses the training; the page shows it as paused.
+      if (train.running) {
+        train.running = false;
+        stopPaceTimer();
+        postProgress();
+      }
+      sweep.lastReport = performance.now();
+      self.postMessage({ type: 'sweep-progress', progress: plain(sweep.job.progress()) });
+      queueSlice();
+      break;
+    case 'cancel-sweep':
+      if (sweep.job) sweep.job.free();
+      sweep.job = null;
+      self.postMessage({ type: 'sweep-cancelled' });
+      break;
+    case 'export':
+      if (train.lab && train.lab.finished) self.postMessage({ type: 'export-result', id: msg.id, json: train.lab.result_json() });
+      else self.postMessage({ type: 'error', id: msg.id, message: 'Nothing to export yet: train to the end first.' });
+      break;
+    case 'crash':
+      qsd.debug_panic();
+      break;
+    default:
+      self.postMessage({ type: 'error', id: msg.id, message: `Unknown message type ${msg.type}` });
+  }
+}
+
+// Load the wasm once; messages that arrive meanwhile wait for it, in order.
+const ready = init({ module_or_path: new URL('../pkg/qsd_bg.wasm', import.meta.url) }).then(
+  (exports) => {
+    wasmMemory = exports.memory ?? null;
+    const presets = [...qsd.presets()];
+    const defaults = Object.fromEntries(presets.map((p) => [p, plain(qsd.default_config(p))]));
+    // The paper's sweep scales per preset, when the core exports them.
+    const scales = typeof qsd.paper_scales === 'function'
+      ? Object.fromEntries(presets.map((p) => [p, Array.from(qsd.paper_scales(p))]))
+      : {};
+    self.postMessage({ type: 'ready', presets, defaults, scales });
+    return true;
+  },
+  (e) => {
+    self.postMessage({ type: 'load-error', message: errorMessage(e) });
+    return false;
+  },
+);
+
+self.onmessage = async (event) => {
+  if (!(await ready)) return;
+  guard(() => handle(event.data), event.data?.id);
+};
