@@ -32,6 +32,13 @@ impl Rewards {
     pub fn of(&self, outcome: Outcome) -> f64 {
         self.by_outcome[outcome as usize]
     }
+
+    /// The rewards indexed by [`Dynamics::transition_code`]: four entries, so that indexing with
+    /// a 2-bit code needs no bounds check.
+    pub fn by_code(&self) -> [f64; 4] {
+        let [clean, object, repeat] = self.by_outcome;
+        [clean, object, repeat, repeat]
+    }
 }
 
 /// The state machine of Tables I/II: how an action changes the clean mask.
@@ -69,15 +76,25 @@ impl Dynamics {
     /// `StateTransit(s, g)` of Algorithm 1: the next state and what happened.
     #[inline(always)]
     pub fn transition(&self, state: u32, action: usize) -> (u32, Outcome) {
+        let (next, code) = self.transition_code(state, action);
+        let outcome = match code {
+            0 => Outcome::Cleaned,
+            1 => Outcome::Object,
+            _ => Outcome::Repeat,
+        };
+        (next, outcome)
+    }
+
+    /// [`Self::transition`] with the outcome as a code in `0..4` that indexes
+    /// [`Rewards::by_code`]: bit 0 "object cell", bit 1 "already clean" (so it equals
+    /// `Outcome as usize`; code 3 cannot occur). Computed branch-free, because exploration makes
+    /// the outcome unpredictable step to step, and with no enum so the training loop looks its
+    /// rewards up directly.
+    #[inline(always)]
+    pub fn transition_code(&self, state: u32, action: usize) -> (u32, usize) {
         let bit = self.bits[action];
-        // Branch-free: exploration makes the outcome unpredictable step to step.
-        let outcome = [
-            Outcome::Cleaned,
-            Outcome::Object,
-            Outcome::Repeat,
-            Outcome::Repeat,
-        ][usize::from(bit == 0) | usize::from(state & bit != 0) << 1];
-        (state | bit, outcome)
+        let code = usize::from(bit == 0) | usize::from(state & bit != 0) << 1;
+        (state | bit, code)
     }
 }
 
@@ -187,6 +204,19 @@ mod tests {
         let s = last.unwrap();
         assert!(s.terminated && !s.truncated);
         assert_eq!(s.obs, 0xff);
+    }
+
+    #[test]
+    fn transition_code_is_the_outcome() {
+        let d = Dynamics::new(&Layout::new(3, 3, &[4]).unwrap());
+        for state in 0..256u32 {
+            for action in 0..9 {
+                let (next, outcome) = d.transition(state, action);
+                assert_eq!(d.transition_code(state, action), (next, outcome as usize));
+                let r = Rewards::PAPER;
+                assert_eq!(r.by_code()[outcome as usize], r.of(outcome));
+            }
+        }
     }
 
     #[test]

@@ -68,16 +68,84 @@ pub fn greedy_given(row: &[f32], m: RowMax, rng: &mut RunRng) -> usize {
     if m.ties == 1 {
         return m.first;
     }
-    let mut k = rng.below(m.ties);
-    for (a, &v) in row.iter().enumerate().skip(m.first) {
-        if v == m.best {
+    nth_max(row, m.best, m.first, rng.below(m.ties))
+}
+
+/// The `k`-th (0-based, in action order) action of `row` whose value equals `best`, searching
+/// from `from` (any index at or before the first such action). With `k` drawn uniformly from
+/// `0..ties` this is an exactly uniform choice among the tied actions.
+#[inline]
+pub fn nth_max(row: &[f32], best: f32, from: usize, mut k: u32) -> usize {
+    for (a, &v) in row.iter().enumerate().skip(from) {
+        if v == best {
             if k == 0 {
                 return a;
             }
             k -= 1;
         }
     }
-    m.first
+    debug_assert!(false, "fewer than k + 1 actions reach the maximum");
+    from
+}
+
+/// The actions of `row` (at most 64) whose value equals `best`, as a bit mask.
+#[inline]
+pub fn tie_mask(row: &[f32], best: f32) -> u64 {
+    debug_assert!(row.len() <= 64);
+    row.iter()
+        .enumerate()
+        .fold(0, |m, (a, &v)| m | u64::from(v == best) << a)
+}
+
+/// For every byte value: how many bits it has set, and where its `k`-th set bit is.
+struct ByteTables {
+    ones: [u8; 256],
+    nth: [[u8; 8]; 256],
+}
+
+const BYTES: ByteTables = {
+    let mut t = ByteTables {
+        ones: [0; 256],
+        nth: [[0; 8]; 256],
+    };
+    let mut b = 0;
+    while b < 256 {
+        let mut bit = 0;
+        while bit < 8 {
+            if b >> bit & 1 == 1 {
+                t.nth[b][t.ones[b] as usize] = bit as u8;
+                t.ones[b] += 1;
+            }
+            bit += 1;
+        }
+        b += 1;
+    }
+    t
+};
+
+/// The position of the `k`-th (0-based, from the lowest) set bit of `mask`, looking at its low
+/// `bits` bits only (`k` must be below their number of set bits). With `k` drawn uniformly from
+/// `0..ties` this is the same exactly uniform tie-break as [`nth_max`] on the row.
+///
+/// Branch-free, a byte at a time through two small tables (2.3 KiB, built at compile time): which
+/// tie wins is random, so a scan that stops at it mispredicts about once per tied action, and
+/// that cost more than the rest of a training step. Portable: no `popcnt`/`pdep` needed.
+#[inline(always)]
+pub fn nth_set_bit(mask: u64, mut k: u32, bits: usize) -> usize {
+    debug_assert!(k < (mask & (u64::MAX >> (64 - bits.max(1)))).count_ones());
+    let mut pos = 0;
+    let mut found = false;
+    for byte in 0..bits.div_ceil(8) {
+        let b = (mask >> (8 * byte)) as u8 as usize;
+        let ones = u32::from(BYTES.ones[b]);
+        let here = !found & (k < ones);
+        // `k & 7` keeps the index in bounds when this byte is not the one (its value is unused).
+        let at = 8 * byte + usize::from(BYTES.nth[b][(k & 7) as usize]);
+        pos = if here { at } else { pos };
+        k -= if found | here { 0 } else { ones };
+        found |= here;
+    }
+    pos
 }
 
 /// ε-greedy: with probability ε a uniformly random cell (objects included), otherwise greedy.
@@ -124,6 +192,27 @@ mod tests {
         assert_eq!(counts[0] + counts[2], 0);
         for a in [1, 3, 4] {
             assert!((9_500..10_500).contains(&counts[a]), "{counts:?}");
+        }
+    }
+
+    #[test]
+    fn nth_set_bit_is_the_nth_tie() {
+        let mut rng = RunRng::from_seed_u64(4);
+        for n in [1usize, 5, 9, 16, 17, 40, 64] {
+            for _ in 0..300 {
+                // Rows with few distinct values, so that ties of every size occur.
+                let row: Vec<f32> = (0..n).map(|_| (rng.below(3) as f32) * 0.5).collect();
+                let m = row_max(&row);
+                let mask = tie_mask(&row, m.best);
+                assert_eq!(mask.count_ones(), m.ties);
+                for k in 0..m.ties {
+                    assert_eq!(
+                        nth_set_bit(mask, k, n),
+                        nth_max(&row, m.best, 0, k),
+                        "{row:?} {k}"
+                    );
+                }
+            }
         }
     }
 

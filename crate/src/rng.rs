@@ -89,11 +89,18 @@ mod tests {
 
     #[test]
     fn pcg32_stream_is_pinned() {
-        // Guards native/wasm equality and reproducibility across releases of rand_pcg.
+        // Guards native/wasm equality and reproducibility across releases of rand_pcg: the
+        // first outputs of run 0 under seed 1, checked against an independent implementation
+        // of PCG32 (XSH-RR, 64-bit LCG, increment `2·stream + 1`) and of `mix`. If this fails,
+        // the generator changed and every seeded result with it.
         let mut r = RunRng::for_run(1, 0);
-        let first: Vec<u32> = (0..3).map(|_| r.next_u32()).collect();
+        let first: Vec<u32> = (0..4).map(|_| r.next_u32()).collect();
+        assert_eq!(
+            first,
+            [291_742_856, 931_157_630, 2_161_314_041, 206_258_709]
+        );
         let mut again = RunRng::for_run(1, 0);
-        assert_eq!(first, (0..3).map(|_| again.next_u32()).collect::<Vec<_>>());
+        assert_eq!(first, (0..4).map(|_| again.next_u32()).collect::<Vec<_>>());
     }
 
     #[test]
