@@ -54,7 +54,8 @@ impl GreedyTotals {
         }
     }
 
-    fn summary(&self) -> Greedy {
+    /// The summary, with run 0's gap to the shortest tour `optimal` (issue: reference line).
+    fn summary(&self, optimal: f64) -> Greedy {
         let n = self.runs as f64;
         let (ep, sequence) = match &self.first {
             Some((_, ep, seq)) => (*ep, seq.iter().map(|&g| g as usize).collect()),
@@ -67,6 +68,8 @@ impl GreedyTotals {
             sequence,
             sequence_distance: ep.distance,
             terminated: ep.terminated,
+            optimal_tour_length: optimal,
+            gap: (ep.terminated && optimal > 0.0).then(|| ep.distance / optimal - 1.0),
         }
     }
 }
@@ -141,8 +144,14 @@ impl Experiment {
             total_steps: all.totals.total_steps(),
             table: TableRow::from_curves(&curves, u64::from(self.checked.config().runs)),
             curves,
-            greedy: all.greedy.summary(),
+            greedy: all.greedy.summary(self.optimum().optimal_tour_length),
         }
+    }
+
+    /// The shortest cleaning tour of this layout, distance model and start rule.
+    pub fn optimum(&self) -> crate::optimum::Optimum {
+        let c = self.checked.config();
+        crate::optimum::shortest_tour(self.checked.layout(), c.distance, c.start)
     }
 
     /// Trains every run and reports.
@@ -186,11 +195,11 @@ pub struct Progress {
 impl Trainer {
     /// A trainer for `exp`, before its first episode.
     pub fn new(exp: Experiment) -> Self {
-        let table = crate::layout::q_table_bytes(
-            exp.checked.layout().free().len(),
-            exp.checked.layout().cells(),
-        );
-        let block_runs = (BLOCK_BYTES / table).max(1);
+        let layout = exp.checked.layout();
+        // A run's table is sparse (see `learner`): at worst every state holds an 8-byte summary,
+        // a row of f32 values and an 8-byte tie mask.
+        let per_run = layout.states() as u64 * (16 + 4 * layout.cells() as u64);
+        let block_runs = (BLOCK_BYTES / per_run).max(1);
         let episodes = exp.model.episodes();
         let mut t = Trainer {
             exp,

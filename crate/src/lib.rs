@@ -23,6 +23,7 @@ pub mod kinematics;
 pub mod layout;
 pub mod learner;
 pub mod metrics;
+pub mod optimum;
 pub mod policy;
 pub mod presets;
 pub mod report;

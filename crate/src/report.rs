@@ -20,6 +20,11 @@ pub struct Greedy {
     pub sequence_distance: f64,
     /// Whether that sequence cleaned every free cell.
     pub terminated: bool,
+    /// The shortest cleaning tour's length ([`crate::optimum`]), the reference line.
+    pub optimal_tour_length: f64,
+    /// How much further run 0's greedy sequence moves than that tour (0.31: 31% further);
+    /// `null` when the sequence did not clean every free cell.
+    pub gap: Option<f64>,
 }
 
 /// The result of `qsd train`.
@@ -63,6 +68,22 @@ pub struct SweepReport {
     pub results: Vec<ScaleResult>,
     /// The chosen scale factor (see [`crate::tables`] for the rule).
     pub optimum_scale: f64,
+}
+
+/// The result of `qsd optimum`: the layout and its shortest cleaning tour.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct OptimumReport {
+    /// `RxC`.
+    pub grid: String,
+    /// 0-based object cells.
+    pub objects: Vec<usize>,
+    /// The distance model.
+    pub distance: crate::distance::DistanceModel,
+    /// The arm's start cell, if any.
+    pub start: Option<usize>,
+    /// The tour (its fields are flattened into this object).
+    #[serde(flatten)]
+    pub optimum: crate::optimum::Optimum,
 }
 
 /// The JSON text `qsd train|sweep --format json` prints and the page exports, byte for byte.

@@ -89,13 +89,15 @@ const CURVES: [&str; 5] = [
     "mean_episode_distance",
     "mean_step_distance",
 ];
-const GREEDY: [&str; 6] = [
+const GREEDY: [&str; 8] = [
     "success_rate",
     "mean_steps",
     "mean_distance",
     "sequence",
     "sequence_distance",
     "terminated",
+    "optimal_tour_length",
+    "gap",
 ];
 const TABLE: [&str; 5] = [
     "max_success_rate",
@@ -564,4 +566,53 @@ fn q_learning_ignores_scale_and_equals_qsd_at_scale_0() {
     // …and the scale does matter to Q-SD (otherwise the equality above proves nothing).
     let qsd_half = run("qsd", "0.5");
     assert_ne!(qsd_half["curves"], qsd0["curves"]);
+}
+
+#[test]
+fn optimum_reports_the_hand_checkable_shortest_tours() {
+    // The paper's layouts: a ring of unit moves around the objects, first move free.
+    for (grid, length, steps) in [("3x3", 7.0, 8), ("4x4", 11.0, 12)] {
+        let v = json(&["optimum", "--grid", grid, "--format", "json"]);
+        keys_present(
+            &v,
+            "optimum",
+            &[
+                "grid",
+                "objects",
+                "distance",
+                "start",
+                "optimal_tour_length",
+                "tour",
+                "optimal_steps",
+            ],
+        );
+        assert_eq!(v["optimal_tour_length"], length, "{grid}");
+        assert_eq!(v["optimal_steps"], steps, "{grid}");
+        assert_eq!(v["tour"].as_array().unwrap().len(), steps, "{grid}");
+    }
+    // An arm that starts over the centre of an empty 3x3 pays one unit to reach the ring.
+    let v = json(&[
+        "optimum",
+        "--grid",
+        "3x3",
+        "--objects",
+        "none",
+        "--start",
+        "4",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(v["optimal_tour_length"], 8.0);
+}
+
+#[test]
+fn greedy_reports_its_gap_to_the_shortest_tour() {
+    let v = json(&["train", "--runs", "5", "--format", "json"]);
+    let g = &v["greedy"];
+    assert_eq!(g["optimal_tour_length"], 7.0);
+    let distance = g["sequence_distance"].as_f64().unwrap();
+    match g["gap"].as_f64() {
+        Some(gap) => assert!((gap - (distance / 7.0 - 1.0)).abs() < 1e-12 && gap >= 0.0),
+        None => assert_eq!(g["terminated"], false),
+    }
 }

@@ -13,8 +13,10 @@ use qsd::ConfigError;
 pub const RULES: &str = "\
 Table rules (the paper's wording is loose; these are exact):
   max success rate      maximum over episodes of the success-rate curve (Tables III/IV)
-  success episode count first episode from which the success rate stays within 2 points
-                        of that maximum for every later episode
+  success episode count first episode from which the success rate stays within a band of
+                        that maximum for every later episode; the band is 2 points or
+                        3 standard errors, 3*sqrt(p(1-p)/runs), whichever is wider
+                        (episodes+1: never)
   total distance        mean over episodes of the mean episode distance (Tables V/VI)
   minimum distance      minimum over episodes of the mean episode distance
   distance ep. count    first episode from which the mean episode distance stays below
@@ -50,6 +52,14 @@ pub enum Command {
         #[arg(long)]
         scales: Option<String>,
         /// Output format.
+        #[arg(long, value_enum, default_value_t = Format::Table)]
+        format: Format,
+    },
+    /// The exact optimum of a layout: the shortest cleaning tour and the optimal number of steps.
+    Optimum {
+        #[command(flatten)]
+        config: ConfigArgs,
+        /// Output format (csv is not offered: one tour is not a table).
         #[arg(long, value_enum, default_value_t = Format::Table)]
         format: Format,
     },
@@ -243,7 +253,7 @@ pub fn one_line(e: &clap::Error) -> String {
     let context = |kind| e.get(kind).map(|v| v.to_string());
     let field = context(ContextKind::InvalidArg).map(|a| field_of(&a));
     let value = context(ContextKind::InvalidValue).unwrap_or_default();
-    let commands = "train, sweep, figures";
+    let commands = "train, sweep, optimum, figures";
     match (e.kind(), field) {
         (ErrorKind::InvalidValue | ErrorKind::ValueValidation, Some(field)) => {
             let allowed = context(ContextKind::ValidValue)

@@ -108,6 +108,25 @@ fn run(command: Command) -> Result<(), Failure> {
                 }
             );
         }
+        Command::Optimum { config, format } => {
+            let exp = Experiment::new(config.resolve()?.check()?);
+            let c = exp.checked().config();
+            let report = qsd::report::OptimumReport {
+                grid: c.grid.clone(),
+                objects: c.objects.clone(),
+                distance: c.distance,
+                start: c.start,
+                optimum: exp.optimum(),
+            };
+            match format {
+                Format::Json => println!("{}", to_json(&report)),
+                Format::Table => print!("{}", output::optimum_table(&report)),
+                Format::Csv => {
+                    let msg = "format: optimum prints table or json, not csv";
+                    return Err(Failure::Usage(msg.to_string()));
+                }
+            }
+        }
         Command::Figures {
             config,
             scales,

@@ -1,7 +1,7 @@
 //! Rendering reports as text tables and CSV (JSON comes from `qsd::report::to_json`).
 
 use qsd::metrics::Curves;
-use qsd::report::{SweepReport, TrainReport};
+use qsd::report::{OptimumReport, SweepReport, TrainReport};
 use qsd::tables::TableRow;
 use std::fmt::Write;
 
@@ -82,15 +82,19 @@ pub fn train_table(r: &TrainReport) -> String {
         );
     }
     let g = &r.greedy;
+    let gap = match g.gap {
+        Some(gap) => format!("{:.0}% further than the shortest tour", gap * 100.0),
+        None => "not finished".to_string(),
+    };
     let _ = writeln!(
         out,
-        "\ngreedy policy (epsilon = 0): success {:.1}%, mean steps {:.2}, mean distance {:.3}\nrun 0 cleans {:?} ({}, distance {:.3})\ntotal steps {}",
+        "\ngreedy policy (epsilon = 0): success {:.1}%, mean steps {:.2}, mean distance {:.3}\nrun 0 cleans {:?} (distance {:.3}; {gap})\nshortest tour {:.3}; total steps {}",
         g.success_rate * 100.0,
         g.mean_steps,
         g.mean_distance,
         g.sequence,
-        if g.terminated { "all clean" } else { "not finished" },
         g.sequence_distance,
+        g.optimal_tour_length,
         r.total_steps
     );
     out
@@ -129,4 +133,18 @@ pub fn sweep_table(r: &SweepReport) -> String {
     }
     let _ = writeln!(out, "\noptimum s = {}", r.optimum_scale);
     out
+}
+
+/// `qsd optimum --format table`.
+pub fn optimum_table(r: &OptimumReport) -> String {
+    format!(
+        "grid {} objects {:?} distance {:?} start {:?}\nshortest tour {:.3} in {} steps: {:?}\n",
+        r.grid,
+        r.objects,
+        r.distance,
+        r.start,
+        r.optimum.optimal_tour_length,
+        r.optimum.optimal_steps,
+        r.optimum.tour
+    )
 }
