@@ -32,13 +32,15 @@ n3=$(native_ns paper-3x3)
 n4=$(native_ns paper-4x4)
 sweep=$(awk -v a="$(best_seconds "$qsd" sweep --preset paper-3x3 --format json)" \
             -v b="$(best_seconds "$qsd" sweep --preset paper-4x4 --format json)" 'BEGIN { printf "%.3f", a + b }')
-w3=null; w4=null
-if [ -f "$ROOT/web/pkg/qsd_bg.wasm" ] || build_wasm >&2; then
-  w3=$(node scripts/bench-wasm.mjs paper-3x3 1000)
-  w4=$(node scripts/bench-wasm.mjs paper-4x4 1000)
-fi
+build_wasm >&2
+w3=$(node scripts/bench-wasm.mjs paper-3x3 10000)
+w4=$(node scripts/bench-wasm.mjs paper-4x4 10000)
+l3=$(node scripts/bench-wasm.mjs paper-3x3 1000 lab)
+l4=$(node scripts/bench-wasm.mjs paper-4x4 1000 lab)
 if [ "$json" = 1 ]; then
-  printf '{"native": {"3x3": %s, "4x4": %s}, "wasm": {"3x3": %s, "4x4": %s}, "paper_sweep_seconds": %s}\n' "$n3" "$n4" "$w3" "$w4" "$sweep"
+  printf '{"native": {"3x3": %s, "4x4": %s}, "wasm": {"3x3": %s, "4x4": %s}, "wasm_lab": {"3x3": %s, "4x4": %s}, "paper_sweep_seconds": %s}\n' \
+    "$n3" "$n4" "$w3" "$w4" "$l3" "$l4" "$sweep"
 else
-  printf 'ns per step (s = 0.1, best of 3)\n  native 3x3 %s   4x4 %s\n  wasm   3x3 %s   4x4 %s\nwhole paper sweep (both grids, 1000 runs x 100 episodes per s): %s s\n' "$n3" "$n4" "$w3" "$w4" "$sweep"
+  printf 'ns per step (s = 0.1, best of 3)\n  native     3x3 %s   4x4 %s\n  wasm       3x3 %s   4x4 %s   (Node, run after run, as native)\n  wasm (Lab) 3x3 %s   4x4 %s   (the page: 1000 runs side by side)\nwhole paper sweep (both grids, 1000 runs x 100 episodes per s): %s s\n' \
+    "$n3" "$n4" "$w3" "$w4" "$l3" "$l4" "$sweep"
 fi

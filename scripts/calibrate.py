@@ -14,8 +14,8 @@ PAPER = {  # Table III and Table IV: scale -> maximum success rate (%)
     "4x4": {0: 58, 0.04: 57, 0.06: 59, 0.08: 56, 0.10: 47, 0.12: 35},
 }
 GRID = {
-    "3x3": dict(alpha=[0.1, 0.3, 0.5], gamma=[0.8, 0.9, 0.95], epsilon=[0.1, 0.12, 0.15], max_steps=[10, 11, 12]),
-    "4x4": dict(alpha=[0.1, 0.3, 0.5], gamma=[0.8, 0.9, 0.95], epsilon=[0.08, 0.1, 0.12], max_steps=[13, 14, 15]),
+    "3x3": dict(alpha=[0.1, 0.3, 0.5], gamma=[0.8, 0.9, 0.95], epsilon=[0.1, 0.12, 0.14, 0.15, 0.16, 0.18], max_steps=[10, 11, 12]),
+    "4x4": dict(alpha=[0.1, 0.3, 0.5], gamma=[0.8, 0.9, 0.95], epsilon=[0.08, 0.09, 0.1, 0.11, 0.12], max_steps=[12, 13, 14, 15]),
 }
 
 def score(grid, runs, alpha, gamma, epsilon, max_steps):

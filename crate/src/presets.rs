@@ -59,9 +59,11 @@ impl Preset {
 
     /// The full configuration.
     pub fn config(self) -> Config {
-        let (grid, objects, max_steps) = match self {
-            Preset::Paper3x3 => ("3x3", vec![4], 10),
-            Preset::Paper4x4 => ("4x4", vec![5, 6, 9, 10], 13),
+        // Calibrated with scripts/calibrate.py against Tables III/IV (1000 runs, seed 1): α and
+        // γ barely move the success rate here; ε and the step limit set it (see the README).
+        let (grid, objects, max_steps, epsilon) = match self {
+            Preset::Paper3x3 => ("3x3", vec![4], 10, 0.14),
+            Preset::Paper4x4 => ("4x4", vec![5, 6, 9, 10], 13, 0.1),
         };
         Config {
             preset: Some(self.name().to_string()),
@@ -72,7 +74,7 @@ impl Preset {
             start: None,
             alpha: 0.3,
             gamma: 0.9,
-            epsilon: 0.1,
+            epsilon,
             epsilon_decay: 1.0,
             epsilon_min: 0.0,
             max_steps,

@@ -169,7 +169,7 @@ fn train_json_has_every_key_and_the_3x3_defaults() {
     assert_eq!(c["algorithm"], "qsd");
     assert_eq!(c["alpha"], 0.3);
     assert_eq!(c["gamma"], 0.9);
-    assert_eq!(c["epsilon"], 0.1);
+    assert_eq!(c["epsilon"], 0.14);
     assert_eq!(c["max_steps"], 10);
     assert_eq!(c["episodes"], 100);
     assert_eq!(c["runs"], 20);

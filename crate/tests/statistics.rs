@@ -7,7 +7,10 @@
 //! performance work) and shift the numbers by sampling noise. With 300 runs the standard error
 //! of a success rate near 0.9 is about 0.017 (near 0.6: 0.028).
 //!
-//! Measured when the bands were chosen (release build, `qsd sweep --runs 300`, seeds 1 to 5):
+//! Measured when the bands were chosen (release build, `qsd sweep --runs 300`, seeds 1 to 5),
+//! with the first calibration (ε = 0.1 on 3x3). With today's 3x3 preset (ε = 0.14) seed 1 gives
+//! 0.880 at s = 0, 0.587 at s = 0.24, and last-20 distances 13.24 (s = 0) and 13.06 (s = 0.1):
+//! still well inside every band.
 //!
 //! | quantity                               | seed 1 | seeds 1–5     | paper | random policy |
 //! |----------------------------------------|--------|---------------|-------|---------------|

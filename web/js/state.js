@@ -24,7 +24,7 @@ export const PRESETS = {
 const presetDefaults = {
   'paper-3x3': {
     preset: 'paper-3x3', grid: '3x3', objects: [4], algorithm: 'qsd', distance: 'euclidean', start: null,
-    alpha: 0.3, gamma: 0.9, epsilon: 0.1, epsilon_decay: 1.0, epsilon_min: 0.0,
+    alpha: 0.3, gamma: 0.9, epsilon: 0.14, epsilon_decay: 1.0, epsilon_min: 0.0,
     max_steps: 10, episodes: 100, runs: 1000, scale: 0.0, seed: 1,
     reward_clean: 1.0, reward_object: -1.0, reward_repeat: -0.01,
   },
