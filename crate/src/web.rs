@@ -89,6 +89,30 @@ fn curves_object(c: &crate::metrics::Curves) -> Result<Object, JsValue> {
     Ok(out)
 }
 
+/// The exact optimum of a configuration's layout: `{optimal_tour_length, tour, optimal_steps}`
+/// (Held–Karp, under its distance model and start rule).
+#[wasm_bindgen]
+pub fn optimum(config: JsValue) -> Result<JsValue, JsValue> {
+    to_js(&Experiment::new(config_from(config)?).optimum())
+}
+
+/// Assembles a sweep from train results computed separately (e.g. one scale factor per worker):
+/// `reports` are `result_json()` texts of the same base `config` with different `scale`, in sweep
+/// order. Returns exactly what `qsd sweep --format json` prints for those scales.
+#[wasm_bindgen]
+pub fn assemble_sweep(config: JsValue, reports: Vec<String>) -> Result<String, JsValue> {
+    let base = config_from(config)?.config().clone();
+    if reports.is_empty() {
+        return Err(js_error("reports: give at least one train result"));
+    }
+    let parsed = reports
+        .iter()
+        .map(|r| serde_json::from_str::<crate::TrainReport>(r))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| js_error(format!("reports: not a train result: {e}")))?;
+    Ok(to_json(&crate::sweep::assemble(base, parsed)))
+}
+
 /// One training experiment, trained a slice at a time (see [`Trainer`]).
 #[wasm_bindgen]
 pub struct Lab {

@@ -99,3 +99,27 @@ fn arm_poses_cover_every_cell() {
         "the tool reaches the table surface, z = {z}"
     );
 }
+
+#[wasm_bindgen_test]
+fn optimum_of_the_paper_layouts() {
+    for (preset, length) in [("paper-3x3", 7.0), ("paper-4x4", 11.0)] {
+        let o = qsd::web::optimum(config(preset)).unwrap();
+        let got = Reflect::get(&o, &"optimal_tour_length".into()).unwrap();
+        assert_eq!(got.as_f64(), Some(length), "{preset}");
+    }
+}
+
+#[wasm_bindgen_test]
+fn a_sweep_assembled_from_separate_trainings_equals_the_native_sweep() {
+    let reports: Vec<String> = [0.0, 0.1, 0.2]
+        .iter()
+        .map(|&s| {
+            let c = config("paper-3x3");
+            Reflect::set(&c, &"scale".into(), &s.into()).unwrap();
+            train(c, 1e9)
+        })
+        .collect();
+    let assembled = qsd::web::assemble_sweep(config("paper-3x3"), reports).unwrap();
+    assert_eq!(assembled, native_reference("sweep-3x3.json").trim_end());
+    assert!(qsd::web::assemble_sweep(config("paper-3x3"), vec!["{}".into()]).is_err());
+}
