@@ -42,11 +42,13 @@ fn bounds(series: &[Series]) -> (f64, f64, f64, f64) {
     (x0, x1.max(x0 + 1e-9), y0 - pad, y1 + pad)
 }
 
+/// Where a chart's legend goes: where its curves leave room.
+type Legend = SeriesLabelPosition;
+
 fn line_chart(
     path: &Path,
-    title: &str,
-    x_label: &str,
-    y_label: &str,
+    (title, x_label, y_label): (&str, &str, &str),
+    legend: Legend,
     series: &[Series],
 ) -> Result<(), Error> {
     let root = SVGBackend::new(path, (800, 500)).into_drawing_area();
@@ -77,6 +79,7 @@ fn line_chart(
     }
     chart
         .configure_series_labels()
+        .position(legend)
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .draw()?;
@@ -108,32 +111,38 @@ pub fn write_all(report: &SweepReport, dir: &Path) -> Result<Vec<PathBuf>, Error
     std::fs::create_dir_all(dir)?;
     let grid = &report.config.grid;
     let mut written = Vec::new();
-    let figures: [(&str, String, &str, Pick, bool); 3] = [
+    let distance = serde_json::to_value(report.config.distance).unwrap_or_default();
+    let distance = distance.as_str().unwrap_or("euclidean");
+    let figures: [(&str, String, String, Pick, bool, Legend); 3] = [
         (
             "reward.svg",
             format!("Average reward, {grid} (Fig. 5)"),
-            "average reward",
+            "average reward".into(),
             |c| &c.mean_reward,
             false,
+            Legend::LowerRight,
         ),
         (
             "success.svg",
             format!("Success rate, {grid} (Fig. 6)"),
-            "success (%)",
+            "success (%)".into(),
             |c| &c.success_rate,
             true,
+            Legend::LowerRight,
         ),
         (
             "distance.svg",
             format!("Average distance per step, {grid} (Fig. 7)"),
-            "distance / step (cells)",
+            format!("distance / step ({distance})"),
             |c| &c.mean_step_distance,
             false,
+            Legend::UpperRight,
         ),
     ];
-    for (file, title, y, pick, pct) in figures {
+    for (file, title, y, pick, pct, legend) in figures {
         let path = dir.join(file);
-        line_chart(&path, &title, "episode", y, &per_episode(report, pick, pct))?;
+        let labels = (title.as_str(), "episode", y.as_str());
+        line_chart(&path, labels, legend, &per_episode(report, pick, pct))?;
         written.push(path);
     }
     let over_s = |f: fn(&crate::tables::Normalised) -> f64, label: &str| Series {
@@ -154,13 +163,8 @@ pub fn write_all(report: &SweepReport, dir: &Path) -> Result<Vec<PathBuf>, Error
         "Normalised metrics, {grid} (Fig. 8): optimum s = {}",
         report.optimum_scale
     );
-    line_chart(
-        &path,
-        &title,
-        "scale factor s",
-        "normalised value",
-        &normalised,
-    )?;
+    let labels = (title.as_str(), "scale factor s", "normalised value");
+    line_chart(&path, labels, Legend::LowerLeft, &normalised)?;
     written.push(path);
     Ok(written)
 }
