@@ -173,6 +173,23 @@ impl Config {
                 ));
             }
         }
+        if self.algorithm == Algorithm::Aware {
+            // The arm's cell (or "not moved yet") joins the state: cells + 1 positions.
+            let cells = layout.cells() as u64;
+            let bytes = layout.states() as u64 * (cells + 1) * cells * 4;
+            if bytes > crate::layout::MAX_Q_TABLE_BYTES {
+                return Err(ConfigError::invalid(
+                    "algorithm",
+                    format!(
+                        "aware keeps the arm's cell in the state, so this layout needs a {} Q-table (2^{} states x {} positions x {cells} actions x 4 bytes); the limit is {}",
+                        crate::layout::human_bytes(bytes),
+                        layout.free().len(),
+                        cells + 1,
+                        crate::layout::human_bytes(crate::layout::MAX_Q_TABLE_BYTES)
+                    ),
+                ));
+            }
+        }
         let mut config = self;
         config.objects = layout.objects().to_vec();
         Ok(Checked { config, layout })
@@ -218,6 +235,14 @@ mod tests {
                 "seed: must be in [0, 9007199254740991]",
             ),
             (|c| c.start = Some(9), "start: must be a cell 0 to 8, got 9"),
+            (
+                |c| {
+                    c.algorithm = crate::rules::Algorithm::Aware;
+                    c.grid = "4x5".into();
+                    c.objects = vec![0, 1, 2, 3, 4];
+                },
+                "algorithm: aware keeps the arm's cell in the state",
+            ),
         ];
         for (edit, want) in cases {
             let mut c = base();

@@ -2,8 +2,9 @@
 //! such runs"). Run `i` is seeded by `(seed, i)`, so runs may be computed in any grouping, order
 //! or place and still merge into identical results.
 
+use crate::agent::Agent;
 use crate::config::Checked;
-use crate::learner::{Episode, Learner, Model};
+use crate::learner::{Episode, Model};
 use crate::metrics::Totals;
 use crate::report::{Greedy, TrainReport};
 use crate::tables::TableRow;
@@ -116,8 +117,8 @@ impl Experiment {
     }
 
     /// A fresh learner for run `run`.
-    pub fn learner(&self, run: u64) -> Learner {
-        Learner::new(&self.model, self.checked.layout().states(), run)
+    pub fn learner(&self, run: u64) -> Agent {
+        Agent::new(&self.model, self.checked.layout().states(), run)
     }
 
     /// Trains runs `runs` one after another (run-major: one Q-table in memory at a time).
@@ -168,7 +169,7 @@ pub struct Trainer {
     exp: Experiment,
     block_runs: u64,
     block_start: u64,
-    block: Vec<Learner>,
+    block: Vec<Agent>,
     episode: usize,
     done: Partial,
     live: Totals,
@@ -195,10 +196,7 @@ pub struct Progress {
 impl Trainer {
     /// A trainer for `exp`, before its first episode.
     pub fn new(exp: Experiment) -> Self {
-        let layout = exp.checked.layout();
-        // A run's table is sparse (see `learner`): at worst every state holds an 8-byte summary,
-        // a row of f32 values and an 8-byte tie mask.
-        let per_run = layout.states() as u64 * (16 + 4 * layout.cells() as u64);
+        let per_run = Agent::max_bytes(&exp.model, exp.checked.layout().states());
         let block_runs = (BLOCK_BYTES / per_run).max(1);
         let episodes = exp.model.episodes();
         let mut t = Trainer {

@@ -149,7 +149,8 @@ pub fn q_table_bytes(free: usize, cells: usize) -> u64 {
     (1u64 << free.min(62)).saturating_mul(cells as u64 * 4)
 }
 
-fn human_bytes(bytes: u64) -> String {
+/// `bytes` as MiB or GiB, for messages.
+pub(crate) fn human_bytes(bytes: u64) -> String {
     const MIB: f64 = (1u64 << 20) as f64;
     let b = bytes as f64;
     if b >= 1024.0 * MIB {

@@ -26,7 +26,9 @@ use crate::distance::DistanceTable;
 use crate::env::{Dynamics, Rewards};
 use crate::policy::{max_value, nth_set_bit, schedule, tie_mask};
 use crate::rng::{Chance, RunRng};
-use crate::rules::learn;
+use crate::rules::{learn, Algorithm};
+
+pub mod rivals;
 
 /// The cost of one move, precomputed for every (previous cell, chosen cell) pair.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -53,6 +55,10 @@ pub struct Model {
     gamma: f32,
     max_steps: u32,
     seed: u64,
+    /// The rule, the scale factor and ε per episode, for the rival rules' loop ([`rivals`]).
+    algorithm: Algorithm,
+    scale: f32,
+    epsilons: Vec<f32>,
 }
 
 impl Model {
@@ -83,7 +89,23 @@ impl Model {
             gamma: c.gamma as f32,
             max_steps: c.max_steps,
             seed: c.seed,
+            algorithm: c.algorithm,
+            scale,
+            epsilons: crate::policy::epsilons(
+                c.epsilon,
+                c.epsilon_decay,
+                c.epsilon_min,
+                c.episodes,
+            )
+            .into_iter()
+            .map(|e| e as f32)
+            .collect(),
         }
+    }
+
+    /// The update rule.
+    pub fn algorithm(&self) -> Algorithm {
+        self.algorithm
     }
 
     /// Number of actions (cells).

@@ -14,6 +14,8 @@
 //! assert_eq!(report.curves.success_rate.len(), 100);
 //! ```
 
+pub mod agent;
+pub mod compare;
 pub mod config;
 pub mod distance;
 pub mod env;

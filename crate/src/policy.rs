@@ -158,15 +158,23 @@ pub fn epsilon_greedy(row: &[f32], m: RowMax, explore: Chance, rng: &mut RunRng)
     }
 }
 
-/// The exploration rate of every episode: `max(ε_min, ε · decay^e)`, precomputed as thresholds.
-pub fn schedule(epsilon: f64, decay: f64, min: f64, episodes: u32) -> Vec<Chance> {
+/// The exploration rate of every episode: `max(ε_min, ε · decay^e)`.
+pub fn epsilons(epsilon: f64, decay: f64, min: f64, episodes: u32) -> Vec<f64> {
     let mut eps = epsilon;
     (0..episodes)
         .map(|_| {
-            let c = Chance::new(eps.max(min));
+            let e = eps.max(min);
             eps *= decay;
-            c
+            e
         })
+        .collect()
+}
+
+/// [`epsilons`] as thresholds for the hot loop.
+pub fn schedule(epsilon: f64, decay: f64, min: f64, episodes: u32) -> Vec<Chance> {
+    epsilons(epsilon, decay, min, episodes)
+        .into_iter()
+        .map(Chance::new)
         .collect()
 }
 

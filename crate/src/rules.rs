@@ -1,5 +1,6 @@
-//! Update rules: Q-learning (Eq. 1) and Q-SD (Eq. 3). More rules (SARSA, shaped rewards, a
-//! position-aware state) are added as more [`Algorithm`] variants.
+//! Update rules: Q-learning (Eq. 1), Q-SD (Eq. 3) and its rivals (SARSA, Expected SARSA, a
+//! shaped-reward Q-SD and a position-aware Q-SD). Q and Q-SD run on the optimised loop of
+//! [`crate::learner`]; the rivals on the plain dense loop of [`crate::learner::rivals`].
 
 use serde::{Deserialize, Serialize};
 
@@ -13,38 +14,76 @@ pub enum Algorithm {
     /// The penalty stands *outside* the α bracket. With `s = 0` it is bit-identical to [`Algorithm::Q`].
     #[default]
     Qsd,
+    /// SARSA with the Q-SD penalty: the target bootstraps from the ε-greedy action actually
+    /// taken next, `r + γ Q(s', a')`; `− s × dmetric` outside the bracket as in Eq. 3.
+    Sarsa,
+    /// Expected SARSA with the Q-SD penalty: `r + γ Σ_a π(a | s') Q(s', a)` under the ε-greedy π.
+    ExpectedSarsa,
+    /// Shaped-reward Q-SD: the penalty inside the target, as a reward,
+    /// `Q ← Q + α[r − s·dmetric + γ max Q(s',·) − Q]`. Eq. 3 with scale `s` has the fixed point
+    /// of this rule with `s/α`: shaped is gentler per update by a factor α.
+    Shaped,
+    /// Position-aware Q-SD: Eq. 3 on states that also hold the arm's cell, so that the distance
+    /// penalty of a move depends only on the state and the action (it is Markov).
+    Aware,
 }
 
 impl Algorithm {
     /// The names accepted on the command line and in the URL.
-    pub const NAMES: &'static str = "q, qsd";
+    pub const NAMES: &'static str = "q, qsd, sarsa, expected-sarsa, shaped, aware";
+
+    /// Every algorithm, in the order the names list them.
+    pub const ALL: [Algorithm; 6] = [
+        Algorithm::Q,
+        Algorithm::Qsd,
+        Algorithm::Sarsa,
+        Algorithm::ExpectedSarsa,
+        Algorithm::Shaped,
+        Algorithm::Aware,
+    ];
+
+    /// The algorithm's name (CLI, URL and JSON).
+    pub fn name(self) -> &'static str {
+        match self {
+            Algorithm::Q => "q",
+            Algorithm::Qsd => "qsd",
+            Algorithm::Sarsa => "sarsa",
+            Algorithm::ExpectedSarsa => "expected-sarsa",
+            Algorithm::Shaped => "shaped",
+            Algorithm::Aware => "aware",
+        }
+    }
+
+    /// `true` for the rules the optimised loop runs (Q and Q-SD); the rivals use a dense table.
+    pub fn fast(self) -> bool {
+        matches!(self, Algorithm::Q | Algorithm::Qsd)
+    }
 
     /// Parses an algorithm name.
     pub fn parse(name: &str) -> Option<Self> {
-        match name {
-            "q" => Some(Algorithm::Q),
-            "qsd" => Some(Algorithm::Qsd),
-            _ => None,
-        }
+        Algorithm::ALL.into_iter().find(|a| a.name() == name)
     }
 
     /// The new value of `Q(s, a)` given its old value `q`, the bootstrapped `target`
     /// (`r` at the terminal state, `r + γ max Q(s', ·)` otherwise) and `penalty = s × dmetric`.
     #[inline(always)]
     pub fn update(self, q: f32, target: f32, alpha: f32, penalty: f32) -> f32 {
-        match self {
-            Algorithm::Q => learn(q, target, alpha, 0.0),
-            Algorithm::Qsd => learn(q, target, alpha, penalty),
-        }
+        learn(q, target, alpha, self.penalty_of(penalty))
     }
 
     /// The penalty this rule subtracts for a move of length `distance` under scale factor
     /// `scale`: `s × dmetric` for Q-SD, `+0.0` for Q-learning. The training loop precomputes it
     /// for every move and then calls [`learn`], so it never branches on the algorithm.
     pub fn penalty(self, scale: f32, distance: f32) -> f32 {
+        self.penalty_of(scale * distance)
+    }
+
+    /// What is subtracted outside the bracket of a `s × dmetric` penalty: all of it, except for
+    /// Q-learning (ignores it) and the shaped rule (puts it inside the target instead).
+    fn penalty_of(self, penalty: f32) -> f32 {
         match self {
-            Algorithm::Q => 0.0,
-            Algorithm::Qsd => scale * distance,
+            Algorithm::Q | Algorithm::Shaped => 0.0,
+            _ => penalty,
         }
     }
 }

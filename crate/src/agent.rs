@@ -1,0 +1,53 @@
+//! One run's learner, whichever rule it follows: the optimised loop for Q and Q-SD
+//! ([`Learner`]), the plain dense loop for the rivals ([`RivalLearner`]). Dispatched once per
+//! episode, never per step.
+
+use crate::learner::rivals::{self, RivalLearner};
+use crate::learner::{Episode, Learner, Model};
+
+/// A run's learner.
+#[derive(Debug, Clone)]
+pub enum Agent {
+    /// Q-learning or Q-SD on the optimised sparse table.
+    Fast(Learner),
+    /// SARSA, Expected SARSA, shaped or position-aware Q-SD on a dense table.
+    Rival(RivalLearner),
+}
+
+impl Agent {
+    /// Run `run` of the experiment described by `m`, over `states` states.
+    pub fn new(m: &Model, states: usize, run: u64) -> Self {
+        if m.algorithm().fast() {
+            Agent::Fast(Learner::new(m, states, run))
+        } else {
+            Agent::Rival(RivalLearner::new(m, states, run))
+        }
+    }
+
+    /// The most memory one run's table may take (for sizing blocks of runs side by side).
+    pub fn max_bytes(m: &Model, states: usize) -> u64 {
+        if m.algorithm().fast() {
+            // Sparse (see `learner`): at worst every state holds an 8-byte summary, a row of
+            // f32 values and an 8-byte tie mask.
+            states as u64 * (16 + 4 * m.actions() as u64)
+        } else {
+            rivals::table_bytes(m, states)
+        }
+    }
+
+    /// Learns from the next episode; records the chosen cells into `trace` if given.
+    pub fn episode(&mut self, m: &Model, trace: Option<&mut Vec<u8>>) -> Episode {
+        match self {
+            Agent::Fast(l) => l.episode(m, trace),
+            Agent::Rival(l) => l.episode(m, trace),
+        }
+    }
+
+    /// Follows the learned policy greedily for one episode; returns it and its cleaning order.
+    pub fn greedy_episode(&mut self, m: &Model) -> (Episode, Vec<u8>) {
+        match self {
+            Agent::Fast(l) => l.greedy_episode(m),
+            Agent::Rival(l) => l.greedy_episode(m),
+        }
+    }
+}

@@ -1,0 +1,127 @@
+//! Rival algorithms side by side: the same configuration, seed and runs under each update rule.
+
+use crate::config::{Checked, Config};
+use crate::error::ConfigError;
+use crate::experiment::Experiment;
+use crate::metrics::Curves;
+use crate::report::Greedy;
+use crate::rules::Algorithm;
+use crate::tables::TableRow;
+use serde::{Deserialize, Serialize};
+
+/// One algorithm's results in a comparison.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AlgorithmResult {
+    /// The update rule.
+    pub algorithm: Algorithm,
+    /// Environment steps taken during training.
+    pub total_steps: u64,
+    /// The averaged curves.
+    pub curves: Curves,
+    /// The greedy evaluation.
+    pub greedy: Greedy,
+    /// The row of Tables III–VI.
+    pub table: TableRow,
+}
+
+/// The result of `qsd compare`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CompareReport {
+    /// The base configuration as given; each result trains it with its own `algorithm`.
+    pub config: Config,
+    /// One result per algorithm, in the order given.
+    pub results: Vec<AlgorithmResult>,
+}
+
+/// Parses a comma-separated list of algorithm names, e.g. `q,qsd,sarsa`.
+pub fn parse_algorithms(text: &str) -> Result<Vec<Algorithm>, ConfigError> {
+    let list = text
+        .split(',')
+        .map(|name| {
+            Algorithm::parse(name.trim()).ok_or_else(|| {
+                ConfigError::invalid(
+                    "algorithms",
+                    format!("unknown {:?}; allowed: {}", name.trim(), Algorithm::NAMES),
+                )
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(list)
+}
+
+/// The experiments of a comparison, validated (the position-aware rule has a larger table).
+pub fn experiments(
+    base: &Checked,
+    algorithms: &[Algorithm],
+) -> Result<Vec<Experiment>, ConfigError> {
+    if algorithms.is_empty() {
+        return Err(ConfigError::invalid(
+            "algorithms",
+            "give at least one algorithm",
+        ));
+    }
+    algorithms
+        .iter()
+        .map(|&a| {
+            let mut c = base.config().clone();
+            c.algorithm = a;
+            c.check().map(Experiment::new)
+        })
+        .collect()
+}
+
+/// Trains `base` under every algorithm and reports them side by side.
+pub fn compare(base: &Checked, algorithms: &[Algorithm]) -> Result<CompareReport, ConfigError> {
+    let results = experiments(base, algorithms)?
+        .iter()
+        .map(|e| {
+            let r = e.train();
+            AlgorithmResult {
+                algorithm: r.config.algorithm,
+                total_steps: r.total_steps,
+                curves: r.curves,
+                greedy: r.greedy,
+                table: r.table,
+            }
+        })
+        .collect();
+    Ok(CompareReport {
+        config: base.config().clone(),
+        results,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::presets::Preset;
+
+    #[test]
+    fn results_follow_the_given_order_and_equal_single_trainings() {
+        let mut c = Preset::Paper3x3.config();
+        c.runs = 10;
+        c.episodes = 20;
+        c.scale = 0.1;
+        let base = c.check().unwrap();
+        let algs = parse_algorithms("sarsa, q,qsd").unwrap();
+        let report = compare(&base, &algs).unwrap();
+        assert_eq!(report.results.len(), 3);
+        for (r, &a) in report.results.iter().zip(&algs) {
+            assert_eq!(r.algorithm, a);
+            let mut alone = base.config().clone();
+            alone.algorithm = a;
+            let alone = Experiment::new(alone.check().unwrap()).train();
+            assert_eq!(r.curves, alone.curves);
+        }
+    }
+
+    #[test]
+    fn bad_lists_are_named() {
+        assert_eq!(
+            parse_algorithms("q,nope").unwrap_err().field(),
+            "algorithms"
+        );
+        let base = Preset::Paper3x3.config().check().unwrap();
+        assert_eq!(compare(&base, &[]).unwrap_err().field(), "algorithms");
+    }
+}

@@ -1,0 +1,254 @@
+//! The rival rules of [`Algorithm`]: SARSA, Expected SARSA, shaped-reward Q-SD and
+//! position-aware Q-SD, on a plain dense Q-table and a textbook loop. They are for comparison,
+//! not for speed: the paper's rules (Q, Q-SD) keep the optimised loop of the parent module.
+//! Same environment, rewards, distances, ε schedule and generator discipline, so a comparison
+//! differs only in the rule.
+
+use super::{Episode, Model};
+use crate::policy::{greedy, max_value};
+use crate::rng::RunRng;
+use crate::rules::{learn, Algorithm};
+
+/// How many arm positions a state distinguishes: every cell plus "not moved yet" for the
+/// position-aware rule, a single one otherwise.
+pub fn positions(m: &Model) -> usize {
+    if m.algorithm == Algorithm::Aware {
+        m.actions() + 1
+    } else {
+        1
+    }
+}
+
+/// Bytes of a rival learner's dense table: `states × positions × actions` values of 4 bytes.
+pub fn table_bytes(m: &Model, states: usize) -> u64 {
+    (states * positions(m) * m.actions()) as u64 * 4
+}
+
+/// One run of a rival rule: its dense Q-table (zero-initialised) and its own generator.
+#[derive(Debug, Clone)]
+pub struct RivalLearner {
+    q: Vec<f32>,
+    positions: usize,
+    rng: RunRng,
+    next_episode: usize,
+}
+
+/// `E_π Q(s', ·)` under ε-greedy π: every action with ε/n, the maximum with the rest
+/// (ties share it, and all have the maximum's value).
+fn expected_value(row: &[f32], epsilon: f32) -> f32 {
+    let mean = row.iter().sum::<f32>() / row.len() as f32;
+    epsilon * mean + (1.0 - epsilon) * max_value(row)
+}
+
+impl RivalLearner {
+    /// Run `run` of the experiment described by `m`.
+    pub fn new(m: &Model, states: usize, run: u64) -> Self {
+        let positions = positions(m);
+        RivalLearner {
+            q: vec![0.0; states * positions * m.actions()],
+            positions,
+            rng: RunRng::for_run(m.seed, run),
+            next_episode: 0,
+        }
+    }
+
+    /// Offset of the row of `state` with the arm over `prev` (a cell, or the start index).
+    fn row(&self, m: &Model, state: u32, prev: usize) -> usize {
+        let pos = if self.positions == 1 { 0 } else { prev };
+        (state as usize * self.positions + pos) * m.actions()
+    }
+
+    fn choose(&mut self, m: &Model, row: usize, explore: bool) -> usize {
+        let n = m.actions();
+        if explore {
+            self.rng.below(n as u32) as usize
+        } else {
+            greedy(&self.q[row..row + n], &mut self.rng)
+        }
+    }
+
+    fn epsilon_greedy(&mut self, m: &Model, row: usize, e: usize) -> usize {
+        let explore = m.explore[e].happens(&mut self.rng);
+        self.choose(m, row, explore)
+    }
+
+    /// Learns from the next episode. Records the chosen cells into `trace` if given.
+    pub fn episode(&mut self, m: &Model, mut trace: Option<&mut Vec<u8>>) -> Episode {
+        let e = self.next_episode;
+        self.next_episode += 1;
+        if let Some(t) = trace.as_deref_mut() {
+            t.clear();
+        }
+        let n = m.actions();
+        let goal = m.dynamics.all_clean();
+        let mut state = 0u32;
+        let mut prev = m.distances.start_index();
+        let mut out = Episode::default();
+        let mut action = self.epsilon_greedy(m, self.row(m, state, prev), e);
+        loop {
+            let row = self.row(m, state, prev);
+            let (next, code) = m.dynamics.transition_code(state, action);
+            let mv = m.moves[prev * n + action];
+            let terminated = next == goal;
+            let next_row = self.row(m, next, action);
+            // SARSA picks its next action before the update, as the rule's definition requires.
+            let sarsa_next = (m.algorithm == Algorithm::Sarsa && !terminated)
+                .then(|| self.epsilon_greedy(m, next_row, e));
+            let bootstrap = if terminated {
+                0.0
+            } else {
+                let values = &self.q[next_row..next_row + n];
+                match (m.algorithm, sarsa_next) {
+                    (Algorithm::Sarsa, Some(a)) => values[a],
+                    (Algorithm::ExpectedSarsa, _) => expected_value(values, m.epsilons[e]),
+                    _ => max_value(values),
+                }
+            };
+            let mut target = m.rewards_f32[code] + m.gamma * bootstrap;
+            if m.algorithm == Algorithm::Shaped {
+                target -= m.scale * mv.distance as f32;
+            }
+            let cell = &mut self.q[row + action];
+            *cell = learn(*cell, target, m.alpha, mv.penalty);
+            out.steps += 1;
+            out.reward += m.rewards[code];
+            out.distance += mv.distance;
+            if let Some(t) = trace.as_deref_mut() {
+                t.push(action as u8);
+            }
+            if terminated || out.steps >= m.max_steps {
+                out.terminated = terminated;
+                return out;
+            }
+            state = next;
+            prev = action;
+            action = match sarsa_next {
+                Some(a) => a,
+                None => self.epsilon_greedy(m, next_row, e),
+            };
+        }
+    }
+
+    /// Follows the learned policy greedily (ε = 0, no learning) for one episode.
+    pub fn greedy_episode(&mut self, m: &Model) -> (Episode, Vec<u8>) {
+        let n = m.actions();
+        let goal = m.dynamics.all_clean();
+        let mut state = 0u32;
+        let mut prev = m.distances.start_index();
+        let mut out = Episode::default();
+        let mut sequence = Vec::new();
+        while out.steps < m.max_steps {
+            let row = self.row(m, state, prev);
+            let action = self.choose(m, row, false);
+            let (next, code) = m.dynamics.transition_code(state, action);
+            out.steps += 1;
+            out.reward += m.rewards[code];
+            out.distance += m.moves[prev * n + action].distance;
+            sequence.push(action as u8);
+            if next == goal {
+                out.terminated = true;
+                break;
+            }
+            state = next;
+            prev = action;
+        }
+        (out, sequence)
+    }
+
+    /// The Q-table, row-major by (state, arm position).
+    pub fn q_table(&self) -> &[f32] {
+        &self.q
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::presets::Preset;
+
+    /// A one-step episode from the zero table, α = 0.5, γ = 0.9, with the arm starting over
+    /// cell 0 so the first move costs its distance: (model, learner, the action taken).
+    fn one_step(algorithm: Algorithm, scale: f64) -> (Model, RivalLearner, usize) {
+        let mut c = Preset::Paper3x3.config();
+        c.algorithm = algorithm;
+        c.scale = scale;
+        c.alpha = 0.5;
+        c.max_steps = 1;
+        c.start = Some(0);
+        let checked = c.check().unwrap();
+        let m = Model::new(&checked);
+        let mut l = RivalLearner::new(&m, checked.layout().states(), 11);
+        let mut trace = Vec::new();
+        l.episode(&m, Some(&mut trace));
+        let a = trace[0] as usize;
+        (m, l, a)
+    }
+
+    fn reward_of(a: usize) -> f32 {
+        if a == 4 {
+            -1.0
+        } else {
+            1.0
+        }
+    }
+
+    fn distance_from_0(a: usize) -> f32 {
+        let (r, c) = ((a / 3) as f32, (a % 3) as f32);
+        r.hypot(c)
+    }
+
+    #[test]
+    fn each_rule_matches_a_step_by_hand() {
+        // From a zero table every bootstrap is 0, so the first update isolates the penalty.
+        type Rule = fn(f32, f32) -> f32;
+        let cases: [(Algorithm, Rule); 4] = [
+            // SARSA / Expected SARSA / aware: α·r − s·d (penalty outside, as Eq. 3).
+            (Algorithm::Sarsa, |r: f32, d: f32| 0.5 * r - 0.2 * d),
+            (Algorithm::ExpectedSarsa, |r: f32, d: f32| 0.5 * r - 0.2 * d),
+            (Algorithm::Aware, |r: f32, d: f32| 0.5 * r - 0.2 * d),
+            // Shaped: α·(r − s·d), the penalty inside the target.
+            (Algorithm::Shaped, |r: f32, d: f32| 0.5 * (r - 0.2 * d)),
+        ];
+        for (alg, want) in cases {
+            let (m, l, a) = one_step(alg, 0.2);
+            let row = l.row(&m, 0, m.distances.start_index());
+            let got = l.q_table()[row + a];
+            let expect = want(reward_of(a), distance_from_0(a));
+            assert!((got - expect).abs() < 1e-6, "{alg:?}: {got} vs {expect}");
+        }
+    }
+
+    #[test]
+    fn expected_value_weights_the_maximum_by_one_minus_epsilon() {
+        let v = expected_value(&[1.0, 0.0, 0.0, 3.0], 0.2);
+        assert!((v - (0.2 * 1.0 + 0.8 * 3.0)).abs() < 1e-6);
+    }
+
+    #[test]
+    fn aware_rows_depend_on_the_arm_position() {
+        let (m, l, _) = one_step(Algorithm::Aware, 0.2);
+        assert_eq!(positions(&m), 10);
+        assert_ne!(l.row(&m, 3, 0), l.row(&m, 3, 1));
+        let (m, l, _) = one_step(Algorithm::Sarsa, 0.2);
+        assert_eq!(l.row(&m, 3, 0), l.row(&m, 3, 1));
+    }
+
+    #[test]
+    fn every_rival_learns_the_3x3_task() {
+        for alg in [
+            Algorithm::Sarsa,
+            Algorithm::ExpectedSarsa,
+            Algorithm::Shaped,
+            Algorithm::Aware,
+        ] {
+            let mut c = Preset::Paper3x3.config();
+            c.algorithm = alg;
+            c.scale = 0.05;
+            c.runs = 40;
+            c.episodes = 150;
+            let report = crate::Experiment::new(c.check().unwrap()).train();
+            let late = report.curves.success_rate[130..].iter().sum::<f64>() / 20.0;
+            assert!(late > 0.5, "{alg:?} late success {late}");
+        }
+    }
+}
