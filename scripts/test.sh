@@ -27,6 +27,8 @@ mkdir -p "$ref"
 qsd="$ROOT/target/release/qsd"
 "$qsd" train --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --format json >"$ref/train-3x3.json"
 "$qsd" train --preset paper-4x4 --scale 0.1 --runs 50 --seed 7 --format json >"$ref/train-4x4.json"
+"$qsd" train --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --algorithm aware --format json >"$ref/train-3x3-aware.json"
+"$qsd" train --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --algorithm expected-sarsa --format json >"$ref/train-3x3-expected-sarsa.json"
 "$qsd" sweep --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --scales 0,0.1,0.2 --format json >"$ref/sweep-3x3.json"
 
 say "wasm tests under Node (wasm-bindgen-test)"

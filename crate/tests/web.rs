@@ -123,3 +123,13 @@ fn a_sweep_assembled_from_separate_trainings_equals_the_native_sweep() {
     assert_eq!(assembled, native_reference("sweep-3x3.json").trim_end());
     assert!(qsd::web::assemble_sweep(config("paper-3x3"), vec!["{}".into()]).is_err());
 }
+
+#[wasm_bindgen_test]
+fn rival_algorithms_match_native_bit_for_bit() {
+    for algorithm in ["aware", "expected-sarsa"] {
+        let c = config("paper-3x3");
+        Reflect::set(&c, &"algorithm".into(), &algorithm.into()).unwrap();
+        let native = native_reference(&format!("train-3x3-{algorithm}.json"));
+        assert_eq!(train(c, 5_000.0), native.trim_end(), "{algorithm}");
+    }
+}
