@@ -45,7 +45,7 @@ fn any_number() -> impl Strategy<Value = f64> {
 }
 
 fn any_algorithm() -> impl Strategy<Value = Algorithm> {
-    prop_oneof![Just(Algorithm::Q), Just(Algorithm::Qsd)]
+    proptest::sample::select(Algorithm::ALL.to_vec())
 }
 
 fn any_distance() -> impl Strategy<Value = DistanceModel> {
