@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # ns per environment step, native and wasm (Node), for the paper's 3x3 and 4x4 at s = 0.1, and
-# the whole paper sweep's wall time. Best of 3. Usage: scripts/bench.sh [--json]
+# the whole paper sweep's wall time (both presets) on 1 and on 2 threads, with their ratio (the
+# issue's target: 2 threads <= 0.6 x 1 thread). Best of 3. Usage: scripts/bench.sh [--json]
 # Statistical criterion benchmarks: `cargo bench --bench steps`.
 source "$(dirname "$0")/lib/tools.sh"
 cd "$ROOT"
@@ -23,24 +24,32 @@ best_seconds() {
 
 native_ns() {
   local preset="$1" steps secs
-  steps=$("$qsd" train --preset "$preset" --scale 0.1 --runs $runs --format json | awk -F'[:,]' '/"total_steps"/ { print $2; exit }')
-  secs=$(best_seconds "$qsd" train --preset "$preset" --scale 0.1 --runs $runs --format json)
+  steps=$("$qsd" train --preset "$preset" --scale 0.1 --runs $runs --threads 1 --format json | awk -F'[:,]' '/"total_steps"/ { print $2; exit }')
+  secs=$(best_seconds "$qsd" train --preset "$preset" --scale 0.1 --runs $runs --threads 1 --format json)
   awk -v s="$secs" -v n="$steps" 'BEGIN { printf "%.2f", s * 1e9 / n }'
 }
 
 n3=$(native_ns paper-3x3)
 n4=$(native_ns paper-4x4)
-sweep=$(awk -v a="$(best_seconds "$qsd" sweep --preset paper-3x3 --format json)" \
-            -v b="$(best_seconds "$qsd" sweep --preset paper-4x4 --format json)" 'BEGIN { printf "%.3f", a + b }')
+# The whole paper sweep: both presets, every paper s, 1000 runs x 100 episodes each.
+paper_sweep() {
+  "$qsd" sweep --preset paper-3x3 --format json --threads "$1"
+  "$qsd" sweep --preset paper-4x4 --format json --threads "$1"
+}
+sweep1=$(best_seconds paper_sweep 1)
+sweep2=$(best_seconds paper_sweep 2)
+ratio=$(awk -v a="$sweep1" -v b="$sweep2" 'BEGIN { printf "%.3f", b / a }')
+sweep1=$(awk -v s="$sweep1" 'BEGIN { printf "%.3f", s }')
+sweep2=$(awk -v s="$sweep2" 'BEGIN { printf "%.3f", s }')
 build_wasm >&2
 w3=$(node scripts/bench-wasm.mjs paper-3x3 10000)
 w4=$(node scripts/bench-wasm.mjs paper-4x4 10000)
 l3=$(node scripts/bench-wasm.mjs paper-3x3 1000 lab)
 l4=$(node scripts/bench-wasm.mjs paper-4x4 1000 lab)
 if [ "$json" = 1 ]; then
-  printf '{"native": {"3x3": %s, "4x4": %s}, "wasm": {"3x3": %s, "4x4": %s}, "wasm_lab": {"3x3": %s, "4x4": %s}, "paper_sweep_seconds": %s}\n' \
-    "$n3" "$n4" "$w3" "$w4" "$l3" "$l4" "$sweep"
+  printf '{"native": {"3x3": %s, "4x4": %s}, "wasm": {"3x3": %s, "4x4": %s}, "wasm_lab": {"3x3": %s, "4x4": %s}, "paper_sweep_seconds": {"threads_1": %s, "threads_2": %s}}\n' \
+    "$n3" "$n4" "$w3" "$w4" "$l3" "$l4" "$sweep1" "$sweep2"
 else
-  printf 'ns per step (s = 0.1, best of 3)\n  native     3x3 %s   4x4 %s\n  wasm       3x3 %s   4x4 %s   (Node, run after run, as native)\n  wasm (Lab) 3x3 %s   4x4 %s   (the page: 1000 runs side by side)\nwhole paper sweep (both grids, 1000 runs x 100 episodes per s): %s s\n' \
-    "$n3" "$n4" "$w3" "$w4" "$l3" "$l4" "$sweep"
+  printf 'ns per step (s = 0.1, best of 3, native on one thread)\n  native     3x3 %s   4x4 %s\n  wasm       3x3 %s   4x4 %s   (Node, run after run, as native)\n  wasm (Lab) 3x3 %s   4x4 %s   (the page: 1000 runs side by side)\nwhole paper sweep (both grids, 1000 runs x 100 episodes per s)\n  1 thread   %s s\n  2 threads  %s s   (ratio %s; target <= 0.6)\n' \
+    "$n3" "$n4" "$w3" "$w4" "$l3" "$l4" "$sweep1" "$sweep2" "$ratio"
 fi

@@ -24,6 +24,18 @@ pub struct AlgorithmResult {
     pub table: TableRow,
 }
 
+impl From<crate::TrainReport> for AlgorithmResult {
+    fn from(r: crate::TrainReport) -> Self {
+        AlgorithmResult {
+            algorithm: r.config.algorithm,
+            total_steps: r.total_steps,
+            curves: r.curves,
+            greedy: r.greedy,
+            table: r.table,
+        }
+    }
+}
+
 /// The result of `qsd compare`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CompareReport {
@@ -32,6 +44,9 @@ pub struct CompareReport {
     /// One result per algorithm, in the order given.
     pub results: Vec<AlgorithmResult>,
 }
+
+/// The default list of `qsd compare`: every algorithm.
+pub const ALL_NAMES: &str = "q,qsd,sarsa,expected-sarsa,shaped,aware";
 
 /// Parses a comma-separated list of algorithm names, e.g. `q,qsd,sarsa`.
 pub fn parse_algorithms(text: &str) -> Result<Vec<Algorithm>, ConfigError> {
@@ -74,16 +89,7 @@ pub fn experiments(
 pub fn compare(base: &Checked, algorithms: &[Algorithm]) -> Result<CompareReport, ConfigError> {
     let results = experiments(base, algorithms)?
         .iter()
-        .map(|e| {
-            let r = e.train();
-            AlgorithmResult {
-                algorithm: r.config.algorithm,
-                total_steps: r.total_steps,
-                curves: r.curves,
-                greedy: r.greedy,
-                table: r.table,
-            }
-        })
+        .map(|e| e.train().into())
         .collect();
     Ok(CompareReport {
         config: base.config().clone(),

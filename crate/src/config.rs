@@ -173,6 +173,7 @@ impl Config {
                 ));
             }
         }
+        self.distance.check(&layout)?;
         if self.algorithm == Algorithm::Aware {
             // The arm's cell (or "not moved yet") joins the state: cells + 1 positions.
             let cells = layout.cells() as u64;

@@ -26,6 +26,9 @@ pub mod layout;
 pub mod learner;
 pub mod metrics;
 pub mod optimum;
+// Threads: none on wasm32, where the page trains a slice at a time in a Web Worker instead.
+#[cfg(not(target_arch = "wasm32"))]
+pub mod parallel;
 pub mod policy;
 pub mod presets;
 pub mod report;

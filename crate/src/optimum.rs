@@ -25,8 +25,24 @@ pub struct Optimum {
 pub fn shortest_tour(layout: &Layout, model: DistanceModel, start: Option<usize>) -> Optimum {
     let cells = layout.free();
     let n = cells.len();
-    let d = |a: usize, b: usize| model.between(layout, cells[a], cells[b]);
-    let first = |j: usize| start.map_or(0.0, |s| model.between(layout, s, cells[j]));
+    // Every cost precomputed once (a kinematic model solves inverse kinematics per cell, not
+    // per pair, let alone per inner iteration): `free × free` among the free cells, and the
+    // first move's cost into each of them.
+    let all = model.matrix(layout);
+    let total = layout.cells();
+    let dist: Vec<f64> = cells
+        .iter()
+        .flat_map(|&a| cells.iter().map(move |&b| a * total + b))
+        .map(|i| all[i])
+        .collect();
+    let d = |a: usize, b: usize| dist[a * n + b];
+    // A start outside the layout (checked configurations never have one) is costed directly.
+    let first = |j: usize| {
+        start.map_or(0.0, |s| match all.get(s * total + cells[j]) {
+            Some(&d) if s < total => d,
+            _ => model.between(layout, s, cells[j]),
+        })
+    };
     let full = (1usize << n) - 1;
     // best[mask * n + j]: shortest path visiting exactly `mask`, ending at free cell j.
     let mut best = vec![f64::INFINITY; (full + 1) * n];
@@ -73,16 +89,22 @@ pub fn shortest_tour(layout: &Layout, model: DistanceModel, start: Option<usize>
 }
 
 /// The length of `sequence` under `model`, the first move free unless `start` is given.
+/// A cell outside `layout` does not panic: it is costed by [`DistanceModel::between`].
 pub fn path_length(
     layout: &Layout,
     model: DistanceModel,
     start: Option<usize>,
     sequence: &[usize],
 ) -> f64 {
+    let all = model.matrix(layout); // once, not per move
+    let cells = layout.cells();
     let mut prev = start;
     let mut total = 0.0;
     for &g in sequence {
-        total += prev.map_or(0.0, |p| model.between(layout, p, g));
+        total += prev.map_or(0.0, |p| match all.get(p * cells + g) {
+            Some(&d) if p < cells && g < cells => d,
+            _ => model.between(layout, p, g),
+        });
         prev = Some(g);
     }
     total
@@ -154,7 +176,7 @@ mod tests {
             (3, 3, vec![2, 4], None),
         ] {
             let layout = Layout::new(rows, cols, &objects).unwrap();
-            for model in [DistanceModel::Euclidean, DistanceModel::PaperLiteral] {
+            for model in DistanceModel::ALL {
                 let exact = shortest_tour(&layout, model, start);
                 let brute = permutations(layout.free())
                     .iter()
@@ -165,6 +187,24 @@ mod tests {
                     "{rows}x{cols} {model:?}"
                 );
             }
+        }
+    }
+
+    #[test]
+    fn metres_scale_the_ring_by_the_cell_size() {
+        let layout = Layout::new(3, 3, &[4]).unwrap();
+        let o = shortest_tour(&layout, DistanceModel::Metres, None);
+        assert_eq!(o.optimal_tour_length, 1.75); // 7 unit moves of 0.25 m
+    }
+
+    #[test]
+    fn kinematic_tours_have_their_reported_length() {
+        let layout = Layout::new(4, 4, &[5, 6, 9, 10]).unwrap();
+        for model in [DistanceModel::Joint, DistanceModel::Time] {
+            let o = shortest_tour(&layout, model, Some(0));
+            let len = path_length(&layout, model, Some(0), &o.tour);
+            assert!((len - o.optimal_tour_length).abs() < 1e-12, "{model:?}");
+            assert!(o.optimal_tour_length > 0.0 && o.tour.len() == 12);
         }
     }
 

@@ -97,17 +97,18 @@ pub fn optimum(config: JsValue) -> Result<JsValue, JsValue> {
 }
 
 /// Assembles a sweep from train results computed separately (e.g. one scale factor per worker):
-/// `reports` are `result_json()` texts of the same base `config` with different `scale`, in sweep
-/// order. Returns exactly what `qsd sweep --format json` prints for those scales.
+/// `reports` are the `JSON.parse`d `result_json()` texts of the same base `config` with different
+/// `scale`, in sweep order (JavaScript's `JSON.parse` rounds exactly, so no number changes).
+/// Returns exactly what `qsd sweep --format json` prints for those scales.
 #[wasm_bindgen]
-pub fn assemble_sweep(config: JsValue, reports: Vec<String>) -> Result<String, JsValue> {
+pub fn assemble_sweep(config: JsValue, reports: Vec<JsValue>) -> Result<String, JsValue> {
     let base = config_from(config)?.config().clone();
     if reports.is_empty() {
         return Err(js_error("reports: give at least one train result"));
     }
     let parsed = reports
-        .iter()
-        .map(|r| serde_json::from_str::<crate::TrainReport>(r))
+        .into_iter()
+        .map(serde_wasm_bindgen::from_value::<crate::TrainReport>)
         .collect::<Result<Vec<_>, _>>()
         .map_err(|e| js_error(format!("reports: not a train result: {e}")))?;
     Ok(to_json(&crate::sweep::assemble(base, parsed)))

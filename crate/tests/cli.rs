@@ -616,3 +616,219 @@ fn greedy_reports_its_gap_to_the_shortest_tour() {
         None => assert_eq!(g["terminated"], false),
     }
 }
+
+#[test]
+fn optimum_in_metres_is_the_ring_times_the_cell_size() {
+    let v = json(&[
+        "optimum",
+        "--grid",
+        "3x3",
+        "--distance",
+        "metres",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(v["distance"], "metres");
+    assert_eq!(v["optimal_tour_length"], 1.75, "7 unit moves of 0.25 m");
+    for distance in ["joint", "time"] {
+        let v = json(&[
+            "optimum",
+            "--grid",
+            "4x4",
+            "--distance",
+            distance,
+            "--format",
+            "json",
+        ]);
+        assert_eq!(v["distance"], distance);
+        assert!(v["optimal_tour_length"].as_f64().is_some_and(|l| l > 0.0));
+        assert_eq!(v["tour"].as_array().unwrap().len(), 12);
+    }
+}
+
+#[test]
+fn train_with_joint_costs_reports_joint_in_its_config() {
+    let v = json(&[
+        "train",
+        "--distance",
+        "joint",
+        "--runs",
+        "5",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(v["config"]["distance"], "joint");
+    check_result(&v, 100, "joint");
+    // The reference line is in the same units: the joint-space shortest tour, not 7 cells.
+    let optimum = json(&["optimum", "--distance", "joint", "--format", "json"]);
+    assert_eq!(
+        v["greedy"]["optimal_tour_length"],
+        optimum["optimal_tour_length"]
+    );
+}
+
+#[test]
+fn every_distance_model_works_in_sweep_and_figures() {
+    for distance in ["metres", "time"] {
+        let v = json(&[
+            "sweep",
+            "--distance",
+            distance,
+            "--runs",
+            "3",
+            "--episodes",
+            "10",
+            "--scales",
+            "0,0.1",
+            "--format",
+            "json",
+        ]);
+        assert_eq!(v["config"]["distance"], distance);
+        assert_eq!(v["results"].as_array().unwrap().len(), 2);
+    }
+    let scratch = Scratch::new("figures-joint");
+    let out = scratch.path().to_str().expect("UTF-8 temp path");
+    let printed = ok(&[
+        "figures",
+        "--distance",
+        "joint",
+        "--runs",
+        "3",
+        "--episodes",
+        "10",
+        "--scales",
+        "0,0.1",
+        "--threads",
+        "2",
+        "--out",
+        out,
+    ]);
+    assert_eq!(printed.lines().count(), 4, "{printed}");
+}
+
+#[test]
+fn bad_distance_and_thread_counts_exit_2_naming_the_field() {
+    let cases: &[(&[&str], &str)] = &[
+        (&["train", "--distance", "meters"], "distance"),
+        (&["optimum", "--distance", "radians"], "distance"),
+        (&["train", "--threads", "0"], "threads"),
+        (&["train", "--threads", "257"], "threads"),
+        (&["train", "--threads", "-2"], "threads"),
+        (&["train", "--threads", "abc"], "[1, 256]"),
+        (&["sweep", "--threads"], "[1, 256]"),
+        (&["sweep", "--threads", "0"], "threads"),
+        (
+            &["figures", "--threads", "1000", "--out", "unused"],
+            "threads",
+        ),
+    ];
+    for (args, field) in cases {
+        let out = qsd(args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "qsd {args:?}: {stderr}");
+        assert_eq!(stderr.lines().count(), 1, "qsd {args:?}: {stderr}");
+        assert!(stderr.contains(field), "qsd {args:?}: {stderr}");
+        assert!(out.stdout.is_empty(), "qsd {args:?}");
+    }
+    let out = qsd(&["train", "--threads", "0"]);
+    assert_eq!(
+        String::from_utf8_lossy(&out.stderr).trim_end(),
+        "qsd: threads: must be in [1, 256], got 0"
+    );
+    let out = qsd(&["train", "--distance", "nope"]);
+    let msg = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        msg.contains("metres, joint, time"),
+        "allowed names listed: {msg}"
+    );
+}
+
+#[test]
+fn sweep_on_one_or_two_threads_prints_identical_bytes() {
+    let run = |threads: &str| {
+        ok(&[
+            "sweep",
+            "--runs",
+            "13",
+            "--episodes",
+            "20",
+            "--scales",
+            "0,0.05,0.1",
+            "--threads",
+            threads,
+            "--format",
+            "json",
+        ])
+    };
+    let one = run("1");
+    assert_eq!(one, run("2"));
+    assert_eq!(one, run("3"));
+    // And a train on two threads prints what one prints.
+    let train = |threads: &str| {
+        ok(&[
+            "train",
+            "--runs",
+            "7",
+            "--threads",
+            threads,
+            "--format",
+            "csv",
+        ])
+    };
+    assert_eq!(train("1"), train("2"));
+}
+
+#[test]
+fn compare_prints_one_result_per_algorithm_in_order() {
+    let v = json(&[
+        "compare",
+        "--runs",
+        "5",
+        "--episodes",
+        "20",
+        "--scale",
+        "0.1",
+        "--algorithms",
+        "aware,q,sarsa",
+        "--format",
+        "json",
+    ]);
+    keys_present(&v, "compare", &["config", "results"]);
+    let names: Vec<&str> = v["results"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["algorithm"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["aware", "q", "sarsa"]);
+    for r in v["results"].as_array().unwrap() {
+        check_result(r, 20, "compare");
+    }
+    // Each result is the single training of that algorithm.
+    let alone = json(&[
+        "train",
+        "--runs",
+        "5",
+        "--episodes",
+        "20",
+        "--scale",
+        "0.1",
+        "--algorithm",
+        "sarsa",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(v["results"][2]["curves"], alone["curves"]);
+}
+
+#[test]
+fn compare_refuses_an_unknown_algorithm_in_one_line() {
+    let out = qsd(&["compare", "--algorithms", "q,nope"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.starts_with("qsd: algorithms: unknown \"nope\""),
+        "{err}"
+    );
+}

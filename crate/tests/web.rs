@@ -111,17 +111,18 @@ fn optimum_of_the_paper_layouts() {
 
 #[wasm_bindgen_test]
 fn a_sweep_assembled_from_separate_trainings_equals_the_native_sweep() {
-    let reports: Vec<String> = [0.0, 0.1, 0.2]
+    let reports: Vec<JsValue> = [0.0, 0.1, 0.2]
         .iter()
         .map(|&s| {
             let c = config("paper-3x3");
             Reflect::set(&c, &"scale".into(), &s.into()).unwrap();
-            train(c, 1e9)
+            js_sys::JSON::parse(&train(c, 1e9)).unwrap()
         })
         .collect();
     let assembled = qsd::web::assemble_sweep(config("paper-3x3"), reports).unwrap();
     assert_eq!(assembled, native_reference("sweep-3x3.json").trim_end());
-    assert!(qsd::web::assemble_sweep(config("paper-3x3"), vec!["{}".into()]).is_err());
+    let empty = js_sys::Object::new().into();
+    assert!(qsd::web::assemble_sweep(config("paper-3x3"), vec![empty]).is_err());
 }
 
 #[wasm_bindgen_test]

@@ -7,6 +7,7 @@ use qsd::distance::DistanceModel;
 use qsd::layout::Layout;
 use qsd::presets::Preset;
 use qsd::rules::Algorithm;
+use qsd::Checked;
 use qsd::ConfigError;
 
 /// How the table rows and the episode count are computed (also in the README).
@@ -39,6 +40,9 @@ pub enum Command {
     Train {
         #[command(flatten)]
         config: ConfigArgs,
+        /// Threads to train on, 1 to 256 [default: every core]; the output is identical for any count.
+        #[arg(long, allow_hyphen_values = true)]
+        threads: Option<i64>,
         /// Output format.
         #[arg(long, value_enum, default_value_t = Format::Table)]
         format: Format,
@@ -48,9 +52,26 @@ pub enum Command {
     Sweep {
         #[command(flatten)]
         config: ConfigArgs,
+        /// Threads to train on, 1 to 256 [default: every core]; the output is identical for any count.
+        #[arg(long, allow_hyphen_values = true)]
+        threads: Option<i64>,
         /// Comma-separated scale factors [default: the paper's for the preset].
         #[arg(long)]
         scales: Option<String>,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = Format::Table)]
+        format: Format,
+    },
+    /// Train the same configuration under several update rules and compare them side by side.
+    Compare {
+        #[command(flatten)]
+        config: ConfigArgs,
+        /// Comma-separated algorithms [default: q,qsd,sarsa,expected-sarsa,shaped,aware].
+        #[arg(long)]
+        algorithms: Option<String>,
+        /// Threads to train on, 1 to 256 [default: every core]; the output is identical for any count.
+        #[arg(long, allow_hyphen_values = true)]
+        threads: Option<i64>,
         /// Output format.
         #[arg(long, value_enum, default_value_t = Format::Table)]
         format: Format,
@@ -67,6 +88,9 @@ pub enum Command {
     Figures {
         #[command(flatten)]
         config: ConfigArgs,
+        /// Threads to train on, 1 to 256 [default: every core]; the output is identical for any count.
+        #[arg(long, allow_hyphen_values = true)]
+        threads: Option<i64>,
         /// Comma-separated scale factors [default: the paper's for the preset].
         #[arg(long)]
         scales: Option<String>,
@@ -103,7 +127,9 @@ pub struct ConfigArgs {
     /// Update rule: qsd (Eq. 3) or q (Eq. 1).
     #[arg(long)]
     pub algorithm: Option<String>,
-    /// Distance model: euclidean (cell units) or paper-literal (Algorithm 2 as printed).
+    /// Distance model: euclidean (cell units), paper-literal (Algorithm 2 as printed), or the
+    /// UR10's motion cost on the real table: metres (tool travel), joint (sum of |dq|, radians)
+    /// or time (seconds at the joint speed limits).
     #[arg(long)]
     pub distance: Option<String>,
     /// Cell the arm starts over; by default the first move of an episode is free.
@@ -180,6 +206,11 @@ impl ConfigArgs {
         }
     }
 
+    /// The validated configuration: [`Self::resolve`], then [`Config::check`].
+    pub fn checked(&self) -> Result<Checked, ConfigError> {
+        self.resolve()?.check()
+    }
+
     /// The configuration: the preset, overridden by every flag given.
     pub fn resolve(&self) -> Result<Config, ConfigError> {
         let preset = self.preset()?;
@@ -242,6 +273,14 @@ impl ConfigArgs {
     }
 }
 
+/// The thread count of `--threads`: validated (1 to 256), or every core when not given.
+pub fn threads(flag: Option<i64>) -> Result<usize, ConfigError> {
+    flag.map_or_else(
+        || Ok(qsd::parallel::default_threads()),
+        qsd::parallel::check_threads,
+    )
+}
+
 /// The field a clap argument stands for: `--max-steps <MAX_STEPS>` → `max-steps`.
 fn field_of(arg: &str) -> String {
     let name = arg.trim_start_matches('-');
@@ -253,11 +292,14 @@ pub fn one_line(e: &clap::Error) -> String {
     let context = |kind| e.get(kind).map(|v| v.to_string());
     let field = context(ContextKind::InvalidArg).map(|a| field_of(&a));
     let value = context(ContextKind::InvalidValue).unwrap_or_default();
-    let commands = "train, sweep, optimum, figures";
+    let commands = "train, sweep, compare, optimum, figures";
     match (e.kind(), field) {
         (ErrorKind::InvalidValue | ErrorKind::ValueValidation, Some(field)) => {
+            // clap reports an empty list of valid values for a flag given without a value.
             let allowed = context(ContextKind::ValidValue)
+                .filter(|v| !v.is_empty())
                 .or_else(|| allowed(&field).map(str::to_string))
+                .or_else(|| (field == "threads").then(|| "[1, 256]".to_string()))
                 .unwrap_or_else(|| "see qsd --help".to_string());
             format!("{field}: invalid value {value:?}; allowed: {allowed}")
         }

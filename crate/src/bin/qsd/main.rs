@@ -6,10 +6,12 @@ mod progress;
 
 use args::{Cli, Command, ConfigArgs, Format};
 use clap::Parser;
+use qsd::compare;
 use qsd::report::to_json;
-use qsd::sweep::{parse_scales, Sweep};
-use qsd::{ConfigError, Experiment};
+use qsd::sweep::parse_scales;
+use qsd::{parallel, ConfigError, Experiment};
 use std::process::ExitCode;
+use std::sync::Mutex;
 
 /// A failure the user can act on (exit 2) or an I/O failure (exit 1).
 enum Failure {
@@ -56,34 +58,49 @@ fn scales_for(args: &ConfigArgs, text: &Option<String>) -> Result<Vec<f64>, Conf
     }
 }
 
-fn sweep(args: &ConfigArgs, scales: &Option<String>) -> Result<qsd::SweepReport, Failure> {
-    let checked = args.resolve()?.check()?;
+fn sweep(
+    args: &ConfigArgs,
+    scales: &Option<String>,
+    threads: Option<i64>,
+) -> Result<qsd::SweepReport, Failure> {
+    let checked = args.checked()?;
     let scales = scales_for(args, scales)?;
-    let mut sweep = Sweep::new(&checked, &scales)?;
-    let mut bar = progress::Bar::new("sweep");
-    let chunk = (u64::from(checked.config().runs) / 20).max(1);
-    while !sweep.advance_runs(chunk) {
-        let (_, done, total) = sweep.progress();
+    let threads = args::threads(threads)?;
+    let bar = Mutex::new(progress::Bar::new("sweep"));
+    let report = parallel::sweep(&checked, &scales, threads, |done, total| {
+        show(&bar, done, total)
+    })?;
+    finish(bar);
+    Ok(report)
+}
+
+/// Updates the shared bar (workers report from their own threads).
+fn show(bar: &Mutex<progress::Bar>, done: u64, total: u64) {
+    if let Ok(mut bar) = bar.lock() {
         bar.show(done, total);
     }
-    bar.finish();
-    Ok(sweep.report().expect("finished"))
+}
+
+/// Clears the bar's line once training is over.
+fn finish(bar: Mutex<progress::Bar>) {
+    if let Ok(bar) = bar.into_inner() {
+        bar.finish();
+    }
 }
 
 fn run(command: Command) -> Result<(), Failure> {
     match command {
-        Command::Train { config, format } => {
-            let exp = Experiment::new(config.resolve()?.check()?);
-            let runs = u64::from(exp.checked().config().runs);
-            let mut bar = progress::Bar::new("train");
-            let chunk = (runs / 50).max(1);
-            let mut all = exp.run_range(0..0);
-            for start in (0..runs).step_by(chunk as usize) {
-                all.merge(exp.run_range(start..(start + chunk).min(runs)));
-                bar.show((start + chunk).min(runs), runs);
-            }
-            bar.finish();
-            let report = exp.report(&all);
+        Command::Train {
+            config,
+            threads,
+            format,
+        } => {
+            let exp = Experiment::new(config.checked()?);
+            let threads = args::threads(threads)?;
+            let bar = Mutex::new(progress::Bar::new("train"));
+            let report =
+                parallel::train_with_progress(&exp, threads, |done, total| show(&bar, done, total));
+            finish(bar);
             print!(
                 "{}",
                 match format {
@@ -95,10 +112,11 @@ fn run(command: Command) -> Result<(), Failure> {
         }
         Command::Sweep {
             config,
+            threads,
             scales,
             format,
         } => {
-            let report = sweep(&config, &scales)?;
+            let report = sweep(&config, &scales, threads)?;
             print!(
                 "{}",
                 match format {
@@ -108,8 +126,34 @@ fn run(command: Command) -> Result<(), Failure> {
                 }
             );
         }
+        Command::Compare {
+            config,
+            algorithms,
+            threads,
+            format,
+        } => {
+            let checked = config.checked()?;
+            let names = algorithms.as_deref().unwrap_or(compare::ALL_NAMES);
+            let experiments = compare::experiments(&checked, &compare::parse_algorithms(names)?)?;
+            let threads = args::threads(threads)?;
+            let report = compare::CompareReport {
+                config: checked.config().clone(),
+                results: experiments
+                    .iter()
+                    .map(|e| parallel::train(e, threads).into())
+                    .collect(),
+            };
+            print!(
+                "{}",
+                match format {
+                    Format::Table => output::compare_table(&report),
+                    Format::Json => to_json(&report) + "\n",
+                    Format::Csv => output::compare_csv(&report),
+                }
+            );
+        }
         Command::Optimum { config, format } => {
-            let exp = Experiment::new(config.resolve()?.check()?);
+            let exp = Experiment::new(config.checked()?);
             let c = exp.checked().config();
             let report = qsd::report::OptimumReport {
                 grid: c.grid.clone(),
@@ -129,10 +173,11 @@ fn run(command: Command) -> Result<(), Failure> {
         }
         Command::Figures {
             config,
+            threads,
             scales,
             out,
         } => {
-            let report = sweep(&config, &scales)?;
+            let report = sweep(&config, &scales, threads)?;
             let written = qsd::figures::write_all(&report, &out).map_err(|e| {
                 Failure::Io(format!(
                     "out: cannot write figures to {}: {e}",

@@ -1,5 +1,6 @@
 //! Rendering reports as text tables and CSV (JSON comes from `qsd::report::to_json`).
 
+use qsd::compare::CompareReport;
 use qsd::metrics::Curves;
 use qsd::report::{OptimumReport, SweepReport, TrainReport};
 use qsd::tables::TableRow;
@@ -147,4 +148,42 @@ pub fn optimum_table(r: &OptimumReport) -> String {
         r.optimum.optimal_steps,
         r.optimum.tour
     )
+}
+
+/// `qsd compare --format csv`: one row per algorithm and episode.
+pub fn compare_csv(r: &CompareReport) -> String {
+    let mut out = format!("algorithm,{CSV_HEADER}\n");
+    for res in &r.results {
+        csv_rows(&mut out, &format!("{},", res.algorithm.name()), &res.curves);
+    }
+    out
+}
+
+/// `qsd compare --format table`: each algorithm's table row and greedy evaluation.
+pub fn compare_table(r: &CompareReport) -> String {
+    let c = &r.config;
+    let mut out = format!(
+        "grid {} objects {:?}  alpha {} gamma {} epsilon {} max-steps {} episodes {} runs {} scale {} seed {}\n\n",
+        c.grid, c.objects, c.alpha, c.gamma, c.epsilon, c.max_steps, c.episodes, c.runs, c.scale, c.seed
+    );
+    let _ = writeln!(
+        out,
+        "algorithm       max succ% episode  total dist   min dist   greedy succ%  greedy dist  shortest"
+    );
+    for res in &r.results {
+        let (t, g) = (&res.table, &res.greedy);
+        let _ = writeln!(
+            out,
+            "{:<15} {:>9.1} {:>7} {:>11.2} {:>10.2} {:>14.1} {:>12.3} {:>9.3}",
+            res.algorithm.name(),
+            t.max_success_rate * 100.0,
+            t.success_episode_count,
+            t.total_distance,
+            t.min_distance,
+            g.success_rate * 100.0,
+            g.mean_distance,
+            g.optimal_tour_length
+        );
+    }
+    out
 }
