@@ -25,12 +25,12 @@ test('serialise → parse is the identity, and the core settings are always writ
 });
 
 test('bad values fall back to their defaults with a warning naming them', () => {
-  const { state, warnings } = parseHash('alpha=abc&gamma=2&runs=1.5&seed=-1&grid=5x5&bogus=1&scale=-0.1&max-steps=');
+  const { state, warnings } = parseHash('alpha=abc&gamma=2&runs=1.5&seed=-1&grid=7x7&bogus=1&scale=-0.1&max-steps=');
   assert.ok(warnings.includes('URL value alpha=abc is not a number; using 0.3'), warnings.join('\n'));
   assert.ok(warnings.some((w) => w.startsWith('URL value gamma=2 is out of range')));
   assert.ok(warnings.some((w) => w.startsWith('URL value runs=1.5 is not a whole number')));
   assert.ok(warnings.some((w) => w.startsWith('URL value seed=-1 is out of range')));
-  assert.ok(warnings.some((w) => w.startsWith('URL value grid=5x5')));
+  assert.ok(warnings.some((w) => w.startsWith('URL value grid=7x7')));
   assert.ok(warnings.some((w) => w.startsWith('URL value scale=-0.1 is out of range')));
   assert.ok(warnings.some((w) => w.startsWith('URL value max-steps= is not a number')));
   assert.ok(warnings.includes('URL key bogus is not recognised; ignored'));

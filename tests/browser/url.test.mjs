@@ -49,13 +49,13 @@ test('a link opens with its values', async () => {
 });
 
 test('a bad value in the link shows a warning naming it and uses the default', async () => {
-  const { page } = await openLab(env, 'alpha=abc&runs=0&gamma=0.95&grid=5x5');
+  const { page } = await openLab(env, 'alpha=abc&runs=0&gamma=0.95&grid=7x7');
   const warning = page.getByRole('alert').filter({ hasText: 'could not be used' });
   await warning.waitFor();
   const text = await warning.textContent();
   assert.match(text, /URL value alpha=abc is not a number; using 0\.3/);
   assert.match(text, /URL value runs=0 is out of range/);
-  assert.match(text, /URL value grid=5x5/);
+  assert.match(text, /URL value grid=7x7/);
   assert.equal(await page.getByLabel('Learning rate α').inputValue(), '0.3');
   assert.equal(await page.getByLabel('Runs', { exact: true }).inputValue(), '1000');
   assert.equal(await page.getByLabel('Discount γ').inputValue(), '0.95', 'good values in the same link are kept');

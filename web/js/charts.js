@@ -5,14 +5,21 @@
 import { COLORS, SERIES_COLORS, fitCanvas } from './canvas-util.js';
 import { CanvasPainter, SvgPainter, drawLineChart } from './plot.js';
 
+/** The distance chart's two views: per step (the paper's Fig. 7) or per episode. */
+const DISTANCE_VIEWS = {
+  step: { curve: 'mean_step_distance', yLabel: 'Distance / step', exportLabel: 'Average distance per step (cells)', title: 'Average distance per step', reference: 'perStep' },
+  episode: { curve: 'mean_episode_distance', yLabel: 'Distance / episode', exportLabel: 'Average distance per episode (cells)', title: 'Average distance per episode', reference: 'perEpisode' },
+};
+
 /** The charts: which curve each shows and how. */
 export const CHARTS = [
   { id: 'reward', curve: 'mean_reward', yLabel: 'Reward', exportLabel: 'Average reward', title: 'Average reward per episode' },
   { id: 'success', curve: 'success_rate', yLabel: 'Success (%)', exportLabel: 'Success rate (%)', title: 'Success rate per episode', yScale: 100, yRange: [0, 100] },
-  { id: 'distance', curve: 'mean_step_distance', yLabel: 'Distance / step', exportLabel: 'Average distance per step (cells)', title: 'Average distance per step' },
+  { id: 'distance', ...DISTANCE_VIEWS.step },
 ];
 
 const ASPECT = 0.72;
+const REFERENCE_COLOR = '#7b5ea7';
 const EXPORT_SIZE = { width: 720, height: 320 };
 
 /**
@@ -37,6 +44,8 @@ export class ChartPanel {
     /** @type {CurveSet[]} */
     this.kept = [];
     this.frame = 0;
+    /** @type {{ perStep: number, label: string }|null} the optimum, drawn as a dashed line */
+    this.reference = null;
     new ResizeObserver(() => this.redraw()).observe(Object.values(canvases)[0].parentElement);
   }
 
@@ -44,6 +53,39 @@ export class ChartPanel {
   setCurrent(curves, label) {
     this.current = curves ? { label, color: COLORS.current, curves } : null;
     this.redraw();
+  }
+
+  /**
+   * Set (or clear, with null) the shortest tour's distance per step, drawn as a
+   * dashed line on the distance chart. The value is also put on the canvas as
+   * `data-reference` so tests (and curious readers) can check what is drawn.
+   * @param {number|null} perStep optimal_tour_length / optimal_steps
+   * @param {number|null} [perEpisode] optimal_tour_length (the episode view's line)
+   */
+  setReference(perStep, perEpisode = null) {
+    this.reference = Number.isFinite(perStep) ? { perStep, perEpisode, label: 'shortest tour' } : null;
+    this.markReference();
+    this.redraw();
+  }
+
+  /**
+   * Show the distance chart per step (Fig. 7) or per episode.
+   * @param {'step'|'episode'} view
+   */
+  setDistanceView(view) {
+    const chart = CHARTS.find((c) => c.id === 'distance');
+    Object.assign(chart, DISTANCE_VIEWS[view] ?? DISTANCE_VIEWS.step);
+    this.markReference();
+    this.redraw();
+  }
+
+  /** Put the drawn reference value on its canvas (data-reference; '' for none). */
+  markReference() {
+    for (const chart of CHARTS) {
+      if (!chart.reference) continue;
+      const value = this.reference?.[chart.reference];
+      this.canvases[chart.id].dataset.reference = Number.isFinite(value) ? String(value) : '';
+    }
   }
 
   /** Replace the kept curves (the page owns the list; this only draws it). */
@@ -70,6 +112,9 @@ export class ChartPanel {
       width, height, xLabel: 'Episode', yLabel: forExport ? chart.exportLabel : chart.yLabel, series: this.series(chart),
       yScale: chart.yScale, yRange: chart.yRange, empty: 'Press Train to draw the learning curve',
       title: forExport ? chart.title : undefined,
+      reference: chart.reference && Number.isFinite(this.reference?.[chart.reference])
+        ? { y: this.reference[chart.reference], label: this.reference.label, color: REFERENCE_COLOR }
+        : undefined,
     };
   }
 
@@ -95,6 +140,9 @@ export class ChartPanel {
       const shown = Number.isFinite(last) ? (chart.yScale ? `${(last * chart.yScale).toFixed(1)}%` : last.toFixed(3)) : 'no data yet';
       return `${s.label}: ${shown} at the last episode`;
     });
+    if (chart.reference && Number.isFinite(this.reference?.[chart.reference])) {
+      parts.push(`shortest tour: ${this.reference[chart.reference].toFixed(3)} per ${chart.reference === 'perStep' ? 'step' : 'episode'}`);
+    }
     return parts.length ? parts.join('; ') : 'No data yet.';
   }
 

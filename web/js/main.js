@@ -8,9 +8,11 @@ import { ChartPanel, keptColor } from './charts.js';
 import { Controls } from './controls.js';
 import { Engine } from './engine.js';
 import { curvesToCsv, download } from './export.js';
+import { GridEditor } from './grid-editor.js';
 import { gridSize } from './layout.js';
 import { say, showEngineError, showRunError, showUrlWarnings } from './notices.js';
 import { FIELDS, PRESETS, applyPreset, parseHash, serialiseHash, setPresetDefaults, toConfig } from './state.js';
+import { SweepPool, sweepWorkerCount } from './sweep-pool.js';
 import { SweepView } from './sweep-view.js';
 import { TableView } from './table-view.js';
 
@@ -47,6 +49,16 @@ let coreError = null;
 let validateSeq = 0;
 let coreDefaultsLoaded = false;
 let engineRestarts = 0;
+/** The shortest cleaning tour of the shown layout (from the core's optimum), keyed by what it depends on. */
+let optimum = null;
+let optimumSeq = 0;
+/** The config last sent to training (the tests read it). */
+let lastTrainConfig = null;
+/** How many workers the last sweep used. */
+let lastSweepWorkers = 0;
+/** The last sweep's worker pool (the tests check Cancel emptied it). */
+let lastPool = null;
+const WORKER_URL = new URL('./worker.js', import.meta.url);
 
 // ---------------------------------------------------------------- views --
 
@@ -73,6 +85,21 @@ const animator = new EpisodeAnimator((frame) => {
 animator.setSpeed(state.speed);
 
 const controls = new Controls(state, onFieldChange, updateButtons);
+const gridEditor = new GridEditor({ rows: $('f-rows'), cols: $('f-cols'), cells: $('cell-editor') }, state, onFieldChange);
+
+/** Show the state in every control, the layout editor included. */
+function showControls() {
+  controls.show();
+  gridEditor.show();
+}
+
+// Clicking a cell of the table picture toggles an object there (the layout
+// editor's buttons do the same from the keyboard).
+$('table-canvas').addEventListener('click', (e) => {
+  const rect = e.currentTarget.getBoundingClientRect();
+  const g = tableView.cellAt(e.clientX - rect.left, e.clientY - rect.top);
+  if (g !== null) gridEditor.toggle(g);
+});
 
 // ------------------------------------------------------------ the hash --
 
@@ -92,7 +119,7 @@ function loadHash(hash, { warn = true } = {}) {
   for (const key of Object.keys(state)) delete state[key];
   Object.assign(state, parsed);
   if (warn) showUrlWarnings(warnings);
-  controls.show();
+  showControls();
   applyPageSettings();
   gridChanged();
   requestValidation();
@@ -110,17 +137,22 @@ window.addEventListener('hashchange', () => {
 function applyPageSettings() {
   document.body.classList.toggle('classroom', Boolean(state.classroom));
   animator.setSpeed(state.speed);
+  charts.setDistanceView(state.distance_view);
+  const perEpisode = state.distance_view === 'episode';
+  $('distance-title').textContent = perEpisode ? 'Average distance per episode' : 'Average distance';
+  $('distance-what').textContent = perEpisode ? 'cells moved in a whole episode; the dashed line is the shortest tour.' : 'cells moved per step (the paper’s measure). A larger s should push it down.';
 }
 
 function onFieldChange(name) {
   if (name === 'preset') {
     applyPreset(state, state.preset);
-    controls.show();
+    showControls();
     gridChanged();
   }
+  if (name === 'grid' || name === 'objects') gridChanged();
   writeHash();
   if (name === 'pace') engine.post({ type: 'pace', pace: state.pace });
-  if (name === 'speed' || name === 'classroom') applyPageSettings();
+  if (name === 'speed' || name === 'classroom' || name === 'distance_view') applyPageSettings();
   if (FIELDS[name].config) {
     showRunError(null);
     requestValidation();
@@ -145,19 +177,57 @@ function requestValidation() {
     (answer) => {
       if (seq !== validateSeq) return;
       coreError = answer.error;
-      $('core-error').textContent = coreError ? `The core refuses these settings: ${coreError}` : '';
-      $('core-error').hidden = !coreError;
+      // A layout problem (too large a Q-table, no free cell, …) shows next to
+      // the layout editor; anything else under the settings.
+      const layout = Boolean(coreError) && /^(grid|objects|start)\b/.test(coreError);
+      const text = coreError ? `The core refuses these settings: ${coreError}` : '';
+      $('layout-error').textContent = layout ? text : '';
+      $('layout-error').hidden = !layout;
+      $('core-error').textContent = layout ? '' : text;
+      $('core-error').hidden = !coreError || layout;
+      if (coreError) showOptimum(null);
+      else requestOptimum();
       updateButtons();
     },
     () => {},
   );
 }
 
+/** The fields the shortest tour depends on (not s, α, …). */
+function optimumKey(config) {
+  return JSON.stringify([config.grid, config.objects, config.distance, config.start]);
+}
+
+/** Ask the core for the shortest tour of a valid layout (cheap: Held–Karp over at most the Q-table limit). */
+function requestOptimum() {
+  const config = toConfig(state);
+  const key = optimumKey(config);
+  if (optimum?.key === key) return showOptimum(optimum);
+  const seq = ++optimumSeq;
+  engine.request({ type: 'optimum', config }).then(
+    (answer) => {
+      if (seq !== optimumSeq) return;
+      showOptimum(answer.optimum ? { key, ...answer.optimum } : null);
+    },
+    () => {},
+  );
+}
+
+/** Draw (or clear) the shortest tour's reference line. */
+function showOptimum(opt) {
+  optimum = opt;
+  const perStep = opt && opt.optimal_steps > 0 ? opt.optimal_tour_length / opt.optimal_steps : null;
+  charts.setReference(perStep, opt ? opt.optimal_tour_length : null);
+  $('reference-label').textContent = perStep === null ? 'shortest tour: not known' : `shortest tour (${perStep.toFixed(3)} per step, ${opt.optimal_tour_length.toFixed(2)} in all)`;
+  updateButtons();
+}
+
 /** Why Train cannot start now, or null. */
 function configProblem() {
   const bad = controls.firstInvalid();
   if (bad) return { message: `Fix ${FIELDS[bad.name].label} first: ${bad.message}`, field: bad.name };
-  if (coreError) return { message: `The core refuses these settings: ${coreError}` };
+  // A refused layout sends the keyboard to the layout editor, where the message is.
+  if (coreError) return { message: `The core refuses these settings: ${coreError}`, focusId: /^(grid|objects)\b/.test(coreError) ? 'f-rows' : null };
   return null;
 }
 
@@ -175,6 +245,7 @@ function updateButtons() {
   setAvailable('export-json', Boolean(lastResult));
   setAvailable('export-csv', Boolean(run.curves || lastResult));
   setAvailable('show-greedy', Boolean(lastResult));
+  setAvailable('show-optimum', Boolean(optimum));
   setAvailable('keep', Boolean(run.curves));
   setAvailable('clear-kept', kept.length > 0);
   setAvailable('use-optimum', Boolean(lastSweep));
@@ -211,6 +282,7 @@ function refuse(problem) {
   showRunError(problem.message);
   say(problem.message, true);
   if (problem.field) controls.focus(problem.field);
+  else if (problem.focusId) $(problem.focusId).focus();
 }
 
 /** Checks shared by Train, Step episode and Run sweep. */
@@ -239,6 +311,7 @@ function startTraining() {
   if (!(run.key === key && run.status === 'paused')) newRun(config);
   run.status = 'running';
   run.stepping = false;
+  lastTrainConfig = config;
   engine.post({ type: 'train', config, pace: state.pace, run: run.id });
   say('Training…', true);
   updateButtons();
@@ -263,13 +336,15 @@ $('step').addEventListener('click', () => {
   if (!(run.key === key && (run.status === 'paused' || run.status === 'running'))) newRun(config);
   run.status = 'paused';
   run.stepping = true;
+  lastTrainConfig = config;
   engine.post({ type: 'step-episode', config, run: run.id });
   updateButtons();
 });
 
 $('reset').addEventListener('click', () => {
   engine.post({ type: 'reset' });
-  if (sweepActive) engine.post({ type: 'cancel-sweep' });
+  if (sweepActive) cancelSweep();
+  $('gap-text').hidden = true;
   newRun(null);
   lastResult = null;
   charts.setCurrent(null, '');
@@ -279,9 +354,19 @@ $('reset').addEventListener('click', () => {
   updateButtons();
 });
 
+/** The layout in a label: nothing for the paper's 3×3, else "4x4" or "3x3, objects 2,7". */
+function layoutLabel(config) {
+  const objects = (config.objects ?? []).join(',') || 'none';
+  const paper = Object.values(PRESETS).find((p) => p.grid === config.grid);
+  const paperObjects = { '3x3': '4', '4x4': '5,6,9,10' }[config.grid];
+  if (config.grid === '3x3' && objects === '4') return '';
+  if (paper && objects === paperObjects) return `, ${config.grid}`;
+  return `, ${config.grid} objects ${objects}`;
+}
+
+/** A run's label, e.g. "qsd, s = 0.10, joint" (what Keep puts in the legend). */
 function runLabel(config, finished) {
-  const grid = config.preset === 'paper-3x3' ? '' : `, ${PRESETS[config.preset].label.replace('Paper ', '')}`;
-  return `s = ${config.scale.toFixed(2)}${grid}${finished ? '' : ' (partial)'}`;
+  return `${config.algorithm}, s = ${config.scale.toFixed(2)}, ${config.distance}${layoutLabel(config)}${finished ? '' : ' (partial)'}`;
 }
 
 function progressText(p, verb) {
@@ -316,9 +401,29 @@ function onFinished(msg) {
   const greedy = g
     ? ` Greedy policy: ${g.terminated ? 'cleans the table' : 'does not clean the table'} in ${g.sequence.length} moves, distance ${Number(g.sequence_distance).toFixed(2)}.`
     : '';
-  say(`Finished: ${run.config.runs} runs × ${run.config.episodes} episodes.${greedy}`, true);
+  const gap = gapText(g);
+  $('gap-text').textContent = gap;
+  $('gap-text').hidden = !gap;
+  say(`Finished: ${run.config.runs} runs × ${run.config.episodes} episodes.${greedy}${gap ? ` ${gap}` : ''}`, true);
   updateButtons();
 }
+
+/** How far the greedy policy is from the shortest tour, as a sentence ('' when the result has no optimum). */
+function gapText(g) {
+  if (!g || !Number.isFinite(g.optimal_tour_length)) return '';
+  const best = g.optimal_tour_length.toFixed(2);
+  if (g.gap === null || g.gap === undefined || !Number.isFinite(g.gap)) return `The greedy policy does not clean the table, so it cannot be compared with the shortest tour (${best}).`;
+  const pct = Math.round(g.gap * 100);
+  if (pct <= 0) return `The greedy policy moves as little as the shortest tour (${best}).`;
+  return `The greedy policy moves ${pct}% further than the shortest tour (${best}).`;
+}
+
+$('show-optimum').addEventListener('click', () => {
+  if (!optimum) return say('The shortest tour is not known for these settings (fix them first).', true);
+  const { tour, optimal_tour_length: length } = optimum;
+  animator.play(tour, { kind: 'optimum', label: `Shortest tour: ${tour.length} moves, distance ${length.toFixed(2)}` });
+  say(`Showing the shortest tour: ${tour.map((c) => `G${c + 1}`).join(' → ')}.`, true);
+});
 
 $('show-greedy').addEventListener('click', () => {
   if (!lastResult) return say('Train to the end first: the greedy policy comes from a finished run.', true);
@@ -351,25 +456,61 @@ $('clear-kept').addEventListener('click', () => {
 $('run-sweep').addEventListener('click', () => {
   if (controls.invalid.has('scales')) return refuse({ message: `Fix Scales first: ${controls.invalid.get('scales')}`, field: 'scales' });
   if (!canStart()) return;
-  if (run.status === 'running') run.status = 'paused'; // the worker pauses training for the sweep
-  sweepActive = { scales: [...state.scales], config: toConfig(state) };
-  engine.post({ type: 'sweep', config: sweepActive.config, scales: sweepActive.scales });
+  // A sweep pauses the training, as before: the pool wants the cores.
+  if (run.status === 'running') {
+    engine.post({ type: 'pause' });
+    run.status = 'paused';
+  }
+  const scales = [...state.scales];
+  const config = toConfig(state);
+  const workers = sweepWorkerCount(scales.length);
+  lastSweepWorkers = workers;
+  const active = { scales, config, workers, pool: null };
+  sweepActive = active;
+  active.pool = new SweepPool(WORKER_URL, config, scales, workers, {
+    onProgress(fraction, done) {
+      if (sweepActive !== active) return;
+      $('sweep-progress').value = fraction;
+      say(`Sweep: ${done} of ${scales.length} scale factors done (${workers} worker${workers === 1 ? '' : 's'}), ${Math.round(fraction * 100)}% done`);
+    },
+    onDone(reports) {
+      if (sweepActive !== active) return;
+      // One worker (the page's engine) builds the sweep JSON from the per-scale results.
+      engine.request({ type: 'assemble', config, reports }).then(
+        (answer) => { if (sweepActive === active) onSweepDone(answer.json); },
+        (e) => { if (sweepActive === active) sweepFailed(e.message); },
+      );
+    },
+    onError(message) {
+      if (sweepActive === active) sweepFailed(message);
+    },
+  });
+  lastPool = active.pool;
   $('sweep-progress').value = 0;
-  say(`Sweep: starting ${sweepActive.scales.length} scale factors…`, true);
+  say(`Sweep: starting ${scales.length} scale factors on ${workers} worker${workers === 1 ? '' : 's'}…`, true);
   updateButtons();
 });
 
+/** Stop every sweep worker and forget the sweep. */
+function cancelSweep() {
+  sweepActive?.pool?.stop();
+  sweepActive = null;
+  $('sweep-progress').value = 0;
+}
+
+function sweepFailed(message) {
+  cancelSweep();
+  showRunError(`The sweep failed: ${message}`);
+  say(`The sweep failed: ${message}`, true);
+  updateButtons();
+}
+
 $('cancel-sweep').addEventListener('click', () => {
   if (!sweepActive) return say('No sweep is running.', true);
-  engine.post({ type: 'cancel-sweep' });
+  cancelSweep();
+  say('Sweep cancelled.', true);
+  updateButtons();
 });
-
-function onSweepProgress(p) {
-  if (!sweepActive) return;
-  $('sweep-progress').value = p.fraction;
-  const i = Math.min(p.scale_index, sweepActive.scales.length - 1);
-  say(`Sweep: s = ${sweepActive.scales[i]} (${i + 1} of ${p.scales}), ${Math.round(p.fraction * 100)}% done`);
-}
 
 function onSweepDone(json) {
   sweepActive = null;
@@ -385,7 +526,7 @@ $('use-optimum').addEventListener('click', () => {
   const opt = lastSweep?.parsed.optimum_scale;
   if (!Number.isFinite(opt)) return say('Run a sweep first.', true);
   state.scale = opt;
-  controls.show();
+  showControls();
   onFieldChange('scale');
   say(`Scale factor s set to the optimum, ${opt}.`, true);
 });
@@ -472,18 +613,6 @@ function onMessage(msg) {
       say(`Could not start: ${msg.message}`, true);
       updateButtons();
       break;
-    case 'sweep-progress':
-      onSweepProgress(msg.progress);
-      break;
-    case 'sweep-done':
-      onSweepDone(msg.json);
-      break;
-    case 'sweep-cancelled':
-      sweepActive = null;
-      $('sweep-progress').value = 0;
-      say('Sweep cancelled.', true);
-      updateButtons();
-      break;
     case 'reset-done':
       break;
     case 'error':
@@ -501,10 +630,7 @@ const engine = new Engine(new URL('./worker.js', import.meta.url), {
     // holds (settings, kept curves, the last result, the shown curves) stays.
     if (run.status === 'running' || run.status === 'paused') run.status = 'lost';
     if (loaded) engineRestarts += 1;
-    if (sweepActive) {
-      sweepActive = null;
-      $('sweep-progress').value = 0;
-    }
+    // A sweep runs in its own workers and carries on.
     if (loaded) {
       showEngineError(`The training engine crashed (${message}) and was restarted. Your settings, kept curves and last results are safe; the run in progress was lost, so press Train to start it again.`);
     } else if (willRestart) {
@@ -524,7 +650,7 @@ const engine = new Engine(new URL('./worker.js', import.meta.url), {
 
 // ------------------------------------------------------------ start up --
 
-controls.show();
+showControls();
 applyPageSettings();
 gridChanged();
 showUrlWarnings(initial.warnings);
@@ -538,4 +664,12 @@ window.qsdLab = {
   get lastResultJson() { return lastResult?.json ?? null; },
   get keptCount() { return kept.length; },
   get engineReady() { return engine.ready; },
+  /** The shortest tour's distance per step drawn on the distance chart, or null. */
+  get reference() { return charts.reference?.perStep ?? null; },
+  get optimum() { return optimum; },
+  get lastTrainConfig() { return lastTrainConfig; },
+  get sweepWorkers() { return lastSweepWorkers; },
+  /** Sweep workers alive now (0 after Cancel or the end of a sweep). */
+  get sweepRunningWorkers() { return lastPool?.workers.length ?? 0; },
+  get armPoseCount() { return geometry.get(state.grid)?.poses?.length ?? 0; },
 };

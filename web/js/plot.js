@@ -172,6 +172,12 @@ export function drawLineChart(p, spec) {
       yHi = Math.max(yHi, y);
     }
   }
+  // A reference line (e.g. the shortest tour) is always in view.
+  const ref = spec.reference && Number.isFinite(spec.reference.y) ? spec.reference : null;
+  if (ref && count) {
+    yLo = Math.min(yLo, ref.y * yScale);
+    yHi = Math.max(yHi, ref.y * yScale);
+  }
   if (!count) [xMin, xMax] = spec.xRange ?? [1, 10];
   if (spec.series.length && !Array.isArray(spec.series[0].data[0])) {
     // Episode axes start at 1 and run to the longest series, even before data arrives.
@@ -209,6 +215,12 @@ export function drawLineChart(p, spec) {
     const x = xs(spec.marker.x);
     p.line([[x, margin.top], [x, margin.top + plotH]], { color: COLORS.warn, width: 1.5, dash: [4, 3] });
     p.text(spec.marker.label, Math.min(x + 4, margin.left + plotW - 4), margin.top + 4, { align: x + 4 > margin.left + plotW - 90 ? 'right' : 'left', baseline: 'top', size: 11, color: COLORS.warn, weight: 'bold' });
+  }
+
+  if (ref && count) {
+    const y = ys(ref.y * yScale);
+    p.line([[margin.left, y], [margin.left + plotW, y]], { color: ref.color ?? COLORS.warn, width: 1.5, dash: [6, 4] });
+    p.text(ref.label, margin.left + plotW - 4, y - 3, { align: 'right', baseline: 'bottom', size: 11, color: ref.color ?? COLORS.warn, weight: 'bold' });
   }
 
   if (!count && spec.empty) {

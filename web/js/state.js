@@ -38,7 +38,8 @@ const presetDefaults = {
 
 /**
  * @typedef {object} FieldSpec
- * @property {'number'|'integer'|'enum'|'bool'|'scales'|'cell'} type  ('cell': a cell index or none)
+ * @property {'number'|'integer'|'enum'|'bool'|'scales'|'cell'|'grid'|'cells'} type
+ *   ('cell': a cell index or none; 'grid': RxC; 'cells': a list of cell indices or none)
  * @property {string} url        key in the URL hash (the CLI flag name)
  * @property {string} label      accessible name of the control
  * @property {number} [min]
@@ -53,6 +54,9 @@ const presetDefaults = {
 /** @type {Record<string, FieldSpec>} */
 export const FIELDS = {
   preset: { type: 'enum', url: 'preset', label: 'Preset', values: Object.keys(PRESETS), config: true, always: true },
+  // The layout: written by the grid editor (grid-editor.js), not by a data-field control.
+  grid: { type: 'grid', url: 'grid', label: 'Grid', config: true },
+  objects: { type: 'cells', url: 'objects', label: 'Objects', config: true },
   scale: { type: 'number', url: 'scale', label: 'Scale factor s', min: 0, config: true, always: true },
   alpha: { type: 'number', url: 'alpha', label: 'Learning rate α', min: 0, minOpen: true, max: 1, config: true, advanced: true, always: true },
   gamma: { type: 'number', url: 'gamma', label: 'Discount γ', min: 0, max: 1, config: true, advanced: true, always: true },
@@ -63,8 +67,8 @@ export const FIELDS = {
   episodes: { type: 'integer', url: 'episodes', label: 'Episodes', min: 1, max: 10000, config: true, advanced: true, always: true },
   runs: { type: 'integer', url: 'runs', label: 'Runs', min: 1, max: 100000, config: true, advanced: true, always: true },
   seed: { type: 'integer', url: 'seed', label: 'Seed', min: 0, max: Number.MAX_SAFE_INTEGER, config: true, advanced: true, always: true },
-  algorithm: { type: 'enum', url: 'algorithm', label: 'Update rule', values: ['qsd', 'q'], config: true, advanced: true },
-  distance: { type: 'enum', url: 'distance', label: 'Distance model', values: ['euclidean', 'paper-literal'], config: true, advanced: true },
+  algorithm: { type: 'enum', url: 'algorithm', label: 'Update rule', values: ['qsd', 'q', 'sarsa', 'expected-sarsa', 'shaped', 'aware'], config: true, advanced: true },
+  distance: { type: 'enum', url: 'distance', label: 'Distance model', values: ['euclidean', 'paper-literal', 'metres', 'joint', 'time'], config: true, advanced: true },
   start: { type: 'cell', url: 'start', label: 'Start cell', config: true, advanced: true },
   reward_clean: { type: 'number', url: 'reward-clean', label: 'Reward: unclean cell', config: true, advanced: true },
   reward_object: { type: 'number', url: 'reward-object', label: 'Reward: object cell', config: true, advanced: true },
@@ -73,13 +77,15 @@ export const FIELDS = {
   pace: { type: 'enum', url: 'pace', label: 'Training pace', values: ['max', '20', '5', '1'] },
   speed: { type: 'number', url: 'speed', label: 'Animation speed', min: 0.5, max: 20 },
   scales: { type: 'scales', url: 'scales', label: 'Scales' },
+  distance_view: { type: 'enum', url: 'distance-view', label: 'Distance shown', values: ['step', 'episode'] },
   classroom: { type: 'bool', url: 'classroom', label: 'Classroom mode' },
 };
 
-const PAGE_DEFAULTS = { pace: 'max', speed: 4, classroom: false };
+const PAGE_DEFAULTS = { pace: 'max', speed: 4, classroom: false, distance_view: 'step' };
 
-/** Keys that the URL may carry but that have no control of their own. */
-const ALIASES = { grid: 'grid' };
+/** Smallest and largest rows/columns the page offers (arm_poses covers 2..6). */
+export const GRID_MIN = 2;
+export const GRID_MAX = 6;
 
 /**
  * Replace a preset's fallback defaults with the core's own `default_config`
@@ -102,6 +108,12 @@ export function setPresetDefaults(preset, config, scales) {
 export function defaultsFor(preset = 'paper-3x3') {
   const base = presetDefaults[preset] ?? presetDefaults['paper-3x3'];
   return { ...structuredClone(base), ...PAGE_DEFAULTS, scales: [...PAPER_SCALES[base.preset]] };
+}
+
+/** Rows and columns of an "RxC" grid name. */
+function gridDims(grid) {
+  const [rows, cols] = String(grid).split('x').map(Number);
+  return { rows, cols };
 }
 
 /** Human description of a field's range, e.g. "(0, 1]" or "1 to 10000". */
@@ -137,6 +149,18 @@ export function parseField(name, raw) {
       return { error: 'is not 0 or 1', kind: 'enum' };
     case 'scales':
       return parseScales(text);
+    case 'grid': {
+      const m = /^(\d+)x(\d+)$/.exec(text);
+      const ok = (n) => n >= GRID_MIN && n <= GRID_MAX;
+      if (!m || !ok(Number(m[1])) || !ok(Number(m[2]))) return { error: `is not RxC with ${GRID_MIN} to ${GRID_MAX} rows and columns`, kind: 'range' };
+      return { value: `${Number(m[1])}x${Number(m[2])}` };
+    }
+    case 'cells': {
+      if (text === '' || text === 'none') return { value: [] };
+      const values = text.split(',').map((p) => Number(p.trim()));
+      if (values.some((v) => !Number.isSafeInteger(v) || v < 0)) return { error: 'is not a comma-separated list of cell numbers (or none)', kind: 'int' };
+      return { value: [...new Set(values)].sort((a, b) => a - b) };
+    }
     case 'cell': {
       // Empty (or "none") means no start cell: the first move is free.
       if (text === '' || text === 'none') return { value: null };
@@ -176,6 +200,7 @@ export function formatField(name, value) {
   if (spec.type === 'scales') return value.map((v) => String(v)).join(',');
   if (spec.type === 'bool') return value ? '1' : '0';
   if (spec.type === 'cell') return value === null || value === undefined ? '' : String(value);
+  if (spec.type === 'cells') return value && value.length ? value.join(',') : 'none';
   return String(value);
 }
 
@@ -200,20 +225,13 @@ export function parseHash(hash) {
     if ('error' in r) warnings.push(`URL value preset=${params.get('preset')} ${r.error}; using ${preset}`);
     else preset = r.value;
   }
-  if (params.has('grid')) {
-    const grid = params.get('grid');
-    if (!gridToPreset[grid]) {
-      warnings.push(`URL value grid=${grid} is not one of ${Object.keys(gridToPreset).join(', ')}; using ${PRESETS[preset].grid}`);
-    } else if (params.has('preset') && gridToPreset[grid] !== preset) {
-      warnings.push(`URL value grid=${grid} does not match preset=${preset}; using ${PRESETS[preset].grid}`);
-    } else {
-      preset = gridToPreset[grid];
-    }
-  }
+  // `grid` alone names a paper layout when it is one (grid=4x4 means
+  // preset=paper-4x4); any other RxC is a custom table on the preset's settings.
+  if (params.has('grid') && !params.has('preset') && gridToPreset[params.get('grid')]) preset = gridToPreset[params.get('grid')];
 
   const state = defaultsFor(preset);
   for (const [key, raw] of params) {
-    if (key === 'preset' || key in ALIASES) continue;
+    if (key === 'preset') continue;
     const name = byUrl[key];
     if (!name) {
       warnings.push(`URL key ${key} is not recognised; ignored`);
@@ -222,6 +240,15 @@ export function parseHash(hash) {
     const r = parseField(name, raw);
     if ('error' in r) warnings.push(`URL value ${key}=${raw} ${r.error}; using ${formatField(name, state[name]) || 'none'}`);
     else state[name] = r.value;
+  }
+  // A grid other than the preset's starts empty unless the link names objects
+  // (as the CLI's --preset P --grid RxC does); objects off the grid are dropped.
+  if (state.grid !== defaultsFor(preset).grid && !params.has('objects')) state.objects = [];
+  const { rows, cols } = gridDims(state.grid);
+  const off = state.objects.filter((g) => g >= rows * cols);
+  if (off.length) {
+    warnings.push(`URL value objects=${params.get('objects')} has cells outside the ${state.grid} grid; dropped ${off.join(',')}`);
+    state.objects = state.objects.filter((g) => g < rows * cols);
   }
   return { state, warnings };
 }
@@ -237,8 +264,13 @@ export function serialiseHash(state) {
   const parts = [];
   const enc = (v) => encodeURIComponent(v).replace(/%2C/gi, ',');
   parts.push(`preset=${enc(state.preset)}`, `grid=${enc(state.grid)}`);
+  // Objects go in whenever the layout is not the preset's own (a custom grid
+  // always states them, `none` included, so the link is unambiguous).
+  if (state.grid !== defaults.grid || formatField('objects', state.objects) !== formatField('objects', defaults.objects)) {
+    parts.push(`objects=${enc(formatField('objects', state.objects))}`);
+  }
   for (const [name, spec] of Object.entries(FIELDS)) {
-    if (name === 'preset') continue;
+    if (name === 'preset' || name === 'grid' || name === 'objects') continue;
     const text = formatField(name, state[name]);
     if (spec.always || text !== formatField(name, defaults[name])) {
       if (spec.type === 'bool' && !state[name]) continue;
@@ -267,6 +299,6 @@ export function toConfig(state) {
  * @param {string} preset
  */
 export function applyPreset(state, preset) {
-  const keep = { scale: state.scale, seed: state.seed, pace: state.pace, speed: state.speed, classroom: state.classroom };
+  const keep = { scale: state.scale, seed: state.seed, pace: state.pace, speed: state.speed, classroom: state.classroom, distance_view: state.distance_view };
   Object.assign(state, defaultsFor(preset), keep);
 }

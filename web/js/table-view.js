@@ -31,6 +31,21 @@ export class TableView {
     this.draw();
   }
 
+  /**
+   * The cell under a point of the canvas (CSS pixels from its top-left), or null.
+   * @param {number} x
+   * @param {number} y
+   * @returns {number|null}
+   */
+  cellAt(x, y) {
+    if (!this.box) return null;
+    const { left, top, size } = this.box;
+    const col = Math.floor((x - left) / size);
+    const row = Math.floor((y - top) / size);
+    const p = this.places.find((q) => q.row === row && q.col === col);
+    return p ? p.cell : null;
+  }
+
   /** @param {import('./animator.js').Frame} frame */
   setFrame(frame) {
     this.frame = frame;
@@ -44,6 +59,8 @@ export class TableView {
     const size = Math.min((width - 20) / this.cols, (height - 16 - baseRoom) / this.rows);
     const left = (width - size * this.cols) / 2;
     const top = baseRoom + 8;
+    // Remembered for cellAt (clicks toggle objects).
+    this.box = { left, top, size };
     const centre = (cell) => {
       const p = this.places[cell];
       return [left + (p.col + 0.5) * size, top + (p.row + 0.5) * size];

@@ -19,6 +19,10 @@
 //   { type: 'reset' }                        → { type: 'reset-done' }
 //   { type: 'sweep', config, scales }        → { type: 'sweep-progress', progress } … { type: 'sweep-done', json }
 //   { type: 'cancel-sweep' }                 → { type: 'sweep-cancelled' }
+//   { type: 'optimum', id, config }          → { type: 'optimum', id, optimum }  (or error: string)
+//   { type: 'assemble', id, config, reports: result_json texts } → { type: 'assembled', id, json }  (assemble_sweep, on the parsed texts)
+//   { type: 'scale-job', config, job }       train one whole config in a pool worker (parallel sweep):
+//                                            → { type: 'job-progress', job, fraction } … { type: 'job-done', job, json }
 //   { type: 'export', id }                   → { type: 'export-result', id, json } or { type: 'error', id, message }
 //   { type: 'crash' }                        calls debug_panic() (for the crash-recovery test)
 // Worker → page, unprompted:
@@ -49,6 +53,9 @@ const train = {
   stepsDone: 0,
   startedAt: 0,
 };
+
+/** A sweep pool worker's one scale factor: a plain Lab trained to the end. */
+const job = { lab: null, id: 0, budget: SWEEP_STEP_BUDGET, lastReport: 0 };
 
 /** Current sweep, if any (it takes precedence over training). */
 const sweep = { job: null, budget: SWEEP_STEP_BUDGET, lastReport: 0 };
@@ -172,6 +179,7 @@ function continueTraining() {
 
 /** One slice of work: the sweep if there is one, otherwise the training. */
 function runSlice() {
+  if (job.lab) return runJobSlice();
   if (sweep.job) return runSweepSlice();
   const { lab } = train;
   if (!lab || !train.running) return;
@@ -195,6 +203,32 @@ function runSlice() {
   }
   if (train.pace !== 'max' || performance.now() - train.lastReport >= REPORT_MS) postProgress();
   continueTraining();
+}
+
+/** Share of a Lab's work done, from its progress (runs are trained in blocks). */
+function labFraction(p) {
+  const total = p.runs * p.episodes;
+  return total > 0 ? Math.min(1, (p.block_start * p.episodes + (p.block_end - p.block_start) * p.episode) / total) : 0;
+}
+
+function runJobSlice() {
+  const t0 = performance.now();
+  const done = job.lab.advance(job.budget);
+  const dt = performance.now() - t0;
+  const factor = Math.min(4, Math.max(0.25, SLICE_MS / Math.max(dt, 0.25)));
+  job.budget = Math.max(1, Math.min(2e9, Math.round(job.budget * factor)));
+  if (done) {
+    const json = job.lab.result_json();
+    job.lab.free();
+    job.lab = null;
+    self.postMessage({ type: 'job-done', job: job.id, json });
+    return;
+  }
+  if (performance.now() - job.lastReport >= REPORT_MS) {
+    self.postMessage({ type: 'job-progress', job: job.id, fraction: labFraction(plain(job.lab.progress())) });
+    job.lastReport = performance.now();
+  }
+  queueSlice();
 }
 
 function runSweepSlice() {
@@ -331,6 +365,35 @@ function handle(msg) {
       if (sweep.job) sweep.job.free();
       sweep.job = null;
       self.postMessage({ type: 'sweep-cancelled' });
+      break;
+    case 'optimum': {
+      let optimum = null;
+      let error = null;
+      try {
+        optimum = plain(qsd.optimum(msg.config));
+      } catch (e) {
+        if (isFatal(e)) throw e;
+        error = errorMessage(e);
+      }
+      self.postMessage({ type: 'optimum', id: msg.id, optimum, error });
+      break;
+    }
+    case 'assemble':
+      self.postMessage({ type: 'assembled', id: msg.id, json: qsd.assemble_sweep(msg.config, msg.reports.map((r) => JSON.parse(r))) });
+      break;
+    case 'scale-job':
+      if (job.lab) job.lab.free();
+      job.lab = null;
+      try {
+        job.lab = new qsd.Lab(msg.config);
+      } catch (e) {
+        if (isFatal(e)) throw e;
+        self.postMessage({ type: 'config-error', message: errorMessage(e), source: 'sweep', job: msg.job });
+        break;
+      }
+      job.id = msg.job;
+      job.lastReport = performance.now();
+      queueSlice();
       break;
     case 'export':
       if (train.lab && train.lab.finished) self.postMessage({ type: 'export-result', id: msg.id, json: train.lab.result_json() });
