@@ -131,28 +131,10 @@ impl RivalLearner {
 
     /// Follows the learned policy greedily (ε = 0, no learning) for one episode.
     pub fn greedy_episode(&mut self, m: &Model) -> (Episode, Vec<u8>) {
-        let n = m.actions();
-        let goal = m.dynamics.all_clean();
-        let mut state = 0u32;
-        let mut prev = m.distances.start_index();
-        let mut out = Episode::default();
-        let mut sequence = Vec::new();
-        while out.steps < m.max_steps {
+        super::greedy_walk(m, |state, prev| {
             let row = self.row(m, state, prev);
-            let action = self.choose(m, row, false);
-            let (next, code) = m.dynamics.transition_code(state, action);
-            out.steps += 1;
-            out.reward += m.rewards[code];
-            out.distance += m.moves[prev * n + action].distance;
-            sequence.push(action as u8);
-            if next == goal {
-                out.terminated = true;
-                break;
-            }
-            state = next;
-            prev = action;
-        }
-        (out, sequence)
+            self.choose(m, row, false)
+        })
     }
 
     /// The Q-table, row-major by (state, arm position).
