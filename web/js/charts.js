@@ -7,8 +7,8 @@ import { CanvasPainter, SvgPainter, drawLineChart } from './plot.js';
 
 /** The distance chart's two views: per step (the paper's Fig. 7) or per episode. */
 const DISTANCE_VIEWS = {
-  step: { curve: 'mean_step_distance', yLabel: 'Distance / step', exportLabel: 'Average distance per step (cells)', title: 'Average distance per step', reference: 'perStep' },
-  episode: { curve: 'mean_episode_distance', yLabel: 'Distance / episode', exportLabel: 'Average distance per episode (cells)', title: 'Average distance per episode', reference: 'perEpisode' },
+  step: { curve: 'mean_step_distance', yLabel: 'Distance / step', exportLabel: 'Average distance per step', title: 'Average distance per step', reference: 'perStep' },
+  episode: { curve: 'mean_episode_distance', yLabel: 'Distance / episode', exportLabel: 'Average distance per episode', title: 'Average distance per episode', reference: 'perEpisode' },
 };
 
 /** The charts: which curve each shows and how. */

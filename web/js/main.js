@@ -134,13 +134,23 @@ window.addEventListener('hashchange', () => {
 
 // ------------------------------------------------------------ controls --
 
+/** What one unit of `dmetric` is under each distance model (the core's `DistanceModel`). */
+const DISTANCE_UNITS = {
+  euclidean: 'cells moved',
+  'paper-literal': 'units of the paper’s Algorithm 2',
+  metres: 'metres moved',
+  joint: 'radians of joint motion',
+  time: 'seconds of arm motion',
+};
+
 function applyPageSettings() {
   document.body.classList.toggle('classroom', Boolean(state.classroom));
   animator.setSpeed(state.speed);
   charts.setDistanceView(state.distance_view);
   const perEpisode = state.distance_view === 'episode';
+  const unit = DISTANCE_UNITS[state.distance] ?? DISTANCE_UNITS.euclidean;
   $('distance-title').textContent = perEpisode ? 'Average distance per episode' : 'Average distance';
-  $('distance-what').textContent = perEpisode ? 'cells moved in a whole episode; the dashed line is the shortest tour.' : 'cells moved per step (the paper’s measure). A larger s should push it down.';
+  $('distance-what').textContent = perEpisode ? `${unit} in a whole episode; the dashed line is the shortest tour.` : `${unit} per step (the paper’s measure). A larger s should push it down.`;
 }
 
 function onFieldChange(name) {
@@ -152,7 +162,7 @@ function onFieldChange(name) {
   if (name === 'grid' || name === 'objects') gridChanged();
   writeHash();
   if (name === 'pace') engine.post({ type: 'pace', pace: state.pace });
-  if (name === 'speed' || name === 'classroom' || name === 'distance_view') applyPageSettings();
+  if (['speed', 'classroom', 'distance_view', 'distance'].includes(name)) applyPageSettings();
   if (FIELDS[name].config) {
     showRunError(null);
     requestValidation();
