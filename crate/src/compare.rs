@@ -85,11 +85,16 @@ pub fn experiments(
         .collect()
 }
 
-/// Trains `base` under every algorithm and reports them side by side.
-pub fn compare(base: &Checked, algorithms: &[Algorithm]) -> Result<CompareReport, ConfigError> {
+/// Trains `base` under every algorithm with `train` (e.g. [`Experiment::train`], or a parallel
+/// trainer) and reports them side by side.
+pub fn compare(
+    base: &Checked,
+    algorithms: &[Algorithm],
+    train: impl Fn(&Experiment) -> crate::TrainReport,
+) -> Result<CompareReport, ConfigError> {
     let results = experiments(base, algorithms)?
         .iter()
-        .map(|e| e.train().into())
+        .map(|e| train(e).into())
         .collect();
     Ok(CompareReport {
         config: base.config().clone(),
@@ -110,7 +115,7 @@ mod tests {
         c.scale = 0.1;
         let base = c.check().unwrap();
         let algs = parse_algorithms("sarsa, q,qsd").unwrap();
-        let report = compare(&base, &algs).unwrap();
+        let report = compare(&base, &algs, Experiment::train).unwrap();
         assert_eq!(report.results.len(), 3);
         for (r, &a) in report.results.iter().zip(&algs) {
             assert_eq!(r.algorithm, a);
@@ -128,6 +133,9 @@ mod tests {
             "algorithms"
         );
         let base = Preset::Paper3x3.config().check().unwrap();
-        assert_eq!(compare(&base, &[]).unwrap_err().field(), "algorithms");
+        assert_eq!(
+            compare(&base, &[], Experiment::train).unwrap_err().field(),
+            "algorithms"
+        );
     }
 }

@@ -13,7 +13,7 @@ use crate::config::Checked;
 use crate::error::ConfigError;
 use crate::experiment::{Experiment, Partial};
 use crate::report::{SweepReport, TrainReport};
-use crate::sweep::{assemble, MAX_SCALES};
+use crate::sweep::assemble;
 use std::ops::Range;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
@@ -67,25 +67,6 @@ pub fn train_with_progress(
     exp.report(&parts[0])
 }
 
-/// The experiments of a sweep of `base` over `scales`, validated exactly as
-/// [`crate::sweep::Sweep::new`] validates them (same errors, same order).
-pub fn sweep_experiments(base: &Checked, scales: &[f64]) -> Result<Vec<Experiment>, ConfigError> {
-    if scales.is_empty() || scales.len() > MAX_SCALES {
-        return Err(ConfigError::invalid(
-            "scales",
-            format!("give 1 to {MAX_SCALES} scale factors, got {}", scales.len()),
-        ));
-    }
-    scales
-        .iter()
-        .map(|&s| {
-            base.with_scale(s)
-                .map(Experiment::new)
-                .map_err(|_| ConfigError::range("scales", "[0, 1000] (each)", s))
-        })
-        .collect()
-}
-
 /// Trains `base` at every scale factor of `scales` on up to `threads` threads, calling
 /// `progress(runs done, runs in the whole sweep)` as [`train_with_progress`] does. Equals the
 /// report of a single-threaded [`crate::sweep::Sweep`] exactly; refuses bad scales as it does.
@@ -95,7 +76,7 @@ pub fn sweep(
     threads: usize,
     progress: impl Fn(u64, u64) + Sync,
 ) -> Result<SweepReport, ConfigError> {
-    let experiments = sweep_experiments(base, scales)?;
+    let experiments = crate::sweep::experiments(base, scales)?;
     let parts = run_all(&experiments, threads, &progress);
     let reports = experiments
         .iter()
@@ -108,12 +89,12 @@ pub fn sweep(
 /// Threads worth starting for `units` units of `exps`: no more than asked, than there is work,
 /// or than [`MEMORY_BUDGET`] has room for (one Q-table per worker).
 fn workers(exps: &[Experiment], threads: usize, units: usize) -> usize {
-    let per_run = exps.first().map_or(1, |e| {
-        // As `Trainer` estimates it: at worst every state holds an 8-byte summary, a row of f32
-        // values and an 8-byte tie mask.
-        let layout = e.checked().layout();
-        (layout.states() as u64 * (16 + 4 * layout.cells() as u64)).max(1)
-    });
+    let per_run = exps
+        .iter()
+        .map(|e| crate::agent::Agent::max_bytes(e.model(), e.checked().layout().states()))
+        .max()
+        .unwrap_or(1)
+        .max(1);
     let by_memory = usize::try_from(MEMORY_BUDGET / per_run).unwrap_or(usize::MAX);
     threads
         .clamp(1, MAX_THREADS)

@@ -26,6 +26,25 @@ pub fn parse_scales(text: &str) -> Result<Vec<f64>, ConfigError> {
     Ok(scales)
 }
 
+/// The experiments of a sweep of `base` over `scales`, one per scale factor, each validated
+/// like `scale` (the error names `scales`).
+pub fn experiments(base: &Checked, scales: &[f64]) -> Result<Vec<Experiment>, ConfigError> {
+    if scales.is_empty() || scales.len() > MAX_SCALES {
+        return Err(ConfigError::invalid(
+            "scales",
+            format!("give 1 to {MAX_SCALES} scale factors, got {}", scales.len()),
+        ));
+    }
+    scales
+        .iter()
+        .map(|&s| {
+            base.with_scale(s)
+                .map(Experiment::new)
+                .map_err(|_| ConfigError::range("scales", "[0, 1000] (each)", s))
+        })
+        .collect()
+}
+
 /// A sweep in progress: one experiment per scale factor, trained run by run.
 #[derive(Debug, Clone)]
 pub struct Sweep {
@@ -39,20 +58,7 @@ pub struct Sweep {
 impl Sweep {
     /// Prepares a sweep of `base` over `scales` (each validated like `scale`).
     pub fn new(base: &Checked, scales: &[f64]) -> Result<Self, ConfigError> {
-        if scales.is_empty() || scales.len() > MAX_SCALES {
-            return Err(ConfigError::invalid(
-                "scales",
-                format!("give 1 to {MAX_SCALES} scale factors, got {}", scales.len()),
-            ));
-        }
-        let experiments = scales
-            .iter()
-            .map(|&s| {
-                base.with_scale(s)
-                    .map(Experiment::new)
-                    .map_err(|_| ConfigError::range("scales", "[0, 1000] (each)", s))
-            })
-            .collect::<Result<Vec<_>, _>>()?;
+        let experiments = experiments(base, scales)?;
         let partials = experiments.iter().map(|e| e.run_range(0..0)).collect();
         Ok(Sweep {
             base: base.config().clone(),

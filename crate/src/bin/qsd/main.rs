@@ -134,15 +134,9 @@ fn run(command: Command) -> Result<(), Failure> {
         } => {
             let checked = config.checked()?;
             let names = algorithms.as_deref().unwrap_or(compare::ALL_NAMES);
-            let experiments = compare::experiments(&checked, &compare::parse_algorithms(names)?)?;
+            let algorithms = compare::parse_algorithms(names)?;
             let threads = args::threads(threads)?;
-            let report = compare::CompareReport {
-                config: checked.config().clone(),
-                results: experiments
-                    .iter()
-                    .map(|e| parallel::train(e, threads).into())
-                    .collect(),
-            };
+            let report = compare::compare(&checked, &algorithms, |e| parallel::train(e, threads))?;
             print!(
                 "{}",
                 match format {
