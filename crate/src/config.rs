@@ -5,19 +5,12 @@ use crate::distance::DistanceModel;
 use crate::error::ConfigError;
 use crate::layout::Layout;
 use crate::rules::Algorithm;
+use crate::schema;
 use serde::{Deserialize, Serialize};
 
-/// Largest `max-steps`, `episodes` accepted: keeps every sum exact and every run bounded.
-pub const MAX_STEPS_LIMIT: u32 = 100_000;
-/// Largest number of episodes.
-pub const MAX_EPISODES: u32 = 100_000;
-/// Largest number of runs.
-pub const MAX_RUNS: u32 = 1_000_000;
-/// Largest seed: 2^53 − 1, so a seed survives a round trip through JavaScript numbers and JSON.
-pub const MAX_SEED: u64 = (1 << 53) - 1;
-
 /// Every parameter of one training experiment, in the paper's vocabulary. JSON keys are these
-/// names; the CLI flags and the page's URL use the same names with `-` for `_`.
+/// names; the CLI flags and the page's URL use the same names with `-` for `_`. What each field
+/// allows, its unit and its help live once, in [`crate::schema::FIELDS`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Config {
@@ -87,80 +80,18 @@ impl Checked {
     }
 }
 
-/// The allowed range of every numeric field, as error messages and `--help` state it.
-pub const ALLOWED: [(&str, &str); 15] = [
-    ("alpha", "(0, 1]"),
-    ("gamma", "[0, 1]"),
-    ("epsilon", "[0, 1]"),
-    ("epsilon-decay", "(0, 1]"),
-    ("epsilon-min", "[0, epsilon]"),
-    ("scale", "[0, 1000]"),
-    ("reward-clean", "[-1000, 1000]"),
-    ("reward-object", "[-1000, 1000]"),
-    ("reward-repeat", "[-1000, 1000]"),
-    ("max-steps", "[1, 100000]"),
-    ("episodes", "[1, 100000]"),
-    ("runs", "[1, 1000000]"),
-    ("seed", "[0, 9007199254740991]"),
-    ("start", "a cell of the grid, 0-based"),
-    ("scales", "a comma-separated list of numbers in [0, 1000]"),
-];
-
-/// The allowed range of a field (CLI and JSON name), if it is numeric.
-pub fn allowed(field: &str) -> Option<&'static str> {
-    ALLOWED.iter().find(|(f, _)| *f == field).map(|(_, a)| *a)
-}
-
-fn range_error(field: &'static str, got: impl std::fmt::Display) -> ConfigError {
-    ConfigError::range(field, allowed(field).unwrap_or("range"), got)
-}
-
-fn unit(field: &'static str, v: f64, ok: bool) -> Result<(), ConfigError> {
-    if v.is_finite() && ok {
-        Ok(())
-    } else {
-        Err(range_error(field, v))
-    }
-}
-
-fn count(field: &'static str, v: u32, max: u32) -> Result<(), ConfigError> {
-    if (1..=max).contains(&v) {
-        Ok(())
-    } else {
-        Err(range_error(field, v))
-    }
-}
-
 impl Config {
     /// Validates every field once; the error names the first bad field and what is allowed.
     pub fn check(self) -> Result<Checked, ConfigError> {
-        let a = self.alpha;
-        unit("alpha", a, a > 0.0 && a <= 1.0)?;
-        let g = self.gamma;
-        unit("gamma", g, (0.0..=1.0).contains(&g))?;
-        let e = self.epsilon;
-        unit("epsilon", e, (0.0..=1.0).contains(&e))?;
-        let d = self.epsilon_decay;
-        unit("epsilon-decay", d, d > 0.0 && d <= 1.0)?;
-        let m = self.epsilon_min;
-        unit("epsilon-min", m, m >= 0.0 && m <= e)?;
-        let s = self.scale;
-        unit("scale", s, (0.0..=1000.0).contains(&s))?;
-        for (field, r) in [
-            ("reward-clean", self.reward_clean),
-            ("reward-object", self.reward_object),
-            ("reward-repeat", self.reward_repeat),
-        ] {
-            unit(field, r, (-1000.0..=1000.0).contains(&r))?;
+        for (flag, v) in crate::resolve::numbers(&self) {
+            schema::field(flag).check(v)?;
         }
-        count("max-steps", self.max_steps, MAX_STEPS_LIMIT)?;
-        count("episodes", self.episodes, MAX_EPISODES)?;
-        count("runs", self.runs, MAX_RUNS)?;
-        if self.seed > MAX_SEED {
+        if self.epsilon_min > self.epsilon {
+            let f = schema::field("epsilon-min");
             return Err(ConfigError::range(
-                "seed",
-                "[0, 9007199254740991]",
-                self.seed,
+                f.flag,
+                f.allowed,
+                schema::show_number(self.epsilon_min),
             ));
         }
         let (rows, cols) = Layout::parse_grid(&self.grid)?;
@@ -169,7 +100,11 @@ impl Config {
             if start >= layout.cells() {
                 return Err(ConfigError::invalid(
                     "start",
-                    format!("must be a cell 0 to {}, got {start}", layout.cells() - 1),
+                    format!(
+                        "must be a cell 0 to {} of the {} grid, or none; got {start}",
+                        layout.cells() - 1,
+                        self.grid
+                    ),
                 ));
             }
         }
@@ -192,6 +127,7 @@ impl Config {
             }
         }
         let mut config = self;
+        config.grid = format!("{rows}x{cols}");
         config.objects = layout.objects().to_vec();
         Ok(Checked { config, layout })
     }
@@ -235,7 +171,10 @@ mod tests {
                 |c| c.seed = u64::MAX,
                 "seed: must be in [0, 9007199254740991]",
             ),
-            (|c| c.start = Some(9), "start: must be a cell 0 to 8, got 9"),
+            (
+                |c| c.start = Some(9),
+                "start: must be a cell 0 to 8 of the 3x3 grid, or none; got 9",
+            ),
             (
                 |c| {
                     c.algorithm = crate::rules::Algorithm::Aware;

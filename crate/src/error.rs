@@ -42,10 +42,26 @@ impl ConfigError {
         }
     }
 
-    /// The field this error is about.
+    /// The field this error is about (its CLI flag and URL key).
     pub fn field(&self) -> &'static str {
         match self {
             ConfigError::OutOfRange { field, .. } | ConfigError::Invalid { field, .. } => field,
+        }
+    }
+
+    /// What the field allows, as the schema states it (`None` for a field outside the schema).
+    pub fn allowed(&self) -> Option<&'static str> {
+        match self {
+            ConfigError::OutOfRange { allowed, .. } => Some(allowed),
+            ConfigError::Invalid { field, .. } => crate::schema::by_flag(field).map(|f| f.allowed),
+        }
+    }
+
+    /// The value refused, when the error is about one number.
+    pub fn got(&self) -> Option<&str> {
+        match self {
+            ConfigError::OutOfRange { got, .. } => Some(got),
+            ConfigError::Invalid { .. } => None,
         }
     }
 }

@@ -32,8 +32,10 @@ pub mod parallel;
 pub mod policy;
 pub mod presets;
 pub mod report;
+pub mod resolve;
 pub mod rng;
 pub mod rules;
+pub mod schema;
 pub mod sweep;
 pub mod tables;
 
@@ -46,3 +48,4 @@ pub use config::{Checked, Config};
 pub use error::ConfigError;
 pub use experiment::{Experiment, Trainer};
 pub use report::{SweepReport, TrainReport};
+pub use resolve::{resolve, Resolved};

@@ -35,16 +35,35 @@ impl Preset {
             .ok_or_else(|| {
                 ConfigError::invalid(
                     "preset",
-                    format!("unknown preset {name:?}; allowed: paper-3x3, paper-4x4"),
+                    format!(
+                        "unknown {name:?}; allowed: {}",
+                        crate::schema::field("preset").allowed
+                    ),
                 )
             })
     }
 
-    /// The preset for a grid text, if the paper studied that grid.
-    pub fn for_grid(grid: &str) -> Option<Preset> {
-        match grid.trim() {
-            "3x3" => Some(Preset::Paper3x3),
-            "4x4" => Some(Preset::Paper4x4),
+    /// A one-line description for menus.
+    pub fn label(self) -> &'static str {
+        match self {
+            Preset::Paper3x3 => "Paper 3×3",
+            Preset::Paper4x4 => "Paper 4×4",
+        }
+    }
+
+    /// What the preset is, in one sentence.
+    pub fn about(self) -> &'static str {
+        match self {
+            Preset::Paper3x3 => "The paper's 3×3 table with an object on G5; α, γ, ε and the step limit calibrated to Table III.",
+            Preset::Paper4x4 => "The paper's 4×4 table with objects on G6, G7, G10, G11; α, γ, ε and the step limit calibrated to Table IV.",
+        }
+    }
+
+    /// The preset of a grid the paper studied (3×3, 4×4), if it is one.
+    pub fn for_dims(rows: usize, cols: usize) -> Option<Preset> {
+        match (rows, cols) {
+            (3, 3) => Some(Preset::Paper3x3),
+            (4, 4) => Some(Preset::Paper4x4),
             _ => None,
         }
     }

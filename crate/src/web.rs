@@ -1,13 +1,16 @@
 //! The wasm bindings: the only place that touches JavaScript. Everything here converts JS values
 //! to core types and back; the work is done by [`Trainer`], [`Sweep`](crate::sweep::Sweep) and
-//! [`crate::kinematics`]. Errors cross as JS `Error`s with the core's one-line messages.
+//! [`crate::kinematics`]. Configuration errors cross typed, as `{field, allowed, got, message}`.
 
 use crate::config::Config;
+use crate::distance::DistanceModel;
+use crate::error::ConfigError;
 use crate::kinematics::{self, TableGeometry};
 use crate::presets::Preset;
 use crate::report::to_json;
+use crate::schema;
 use crate::{Experiment, Trainer};
-use js_sys::{Array, Float64Array, Object, Reflect, Uint8Array};
+use js_sys::{Float64Array, Object, Reflect, Uint8Array};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
@@ -17,8 +20,39 @@ pub fn start() {
     console_error_panic_hook::set_once();
 }
 
+/// A plain JS error for failures that are not about one field (a result not yet ready).
 fn js_error(message: impl std::fmt::Display) -> JsValue {
     js_sys::Error::new(&message.to_string()).into()
+}
+
+/// A [`ConfigError`] as JavaScript sees it: `{field, allowed, got, message}`, so the page
+/// finds the control from `field` and never reads the message to do so.
+#[derive(Serialize)]
+struct TypedError<'a> {
+    field: &'a str,
+    allowed: Option<&'a str>,
+    got: Option<&'a str>,
+    message: String,
+}
+
+fn typed(e: &ConfigError) -> TypedError<'_> {
+    TypedError {
+        field: e.field(),
+        allowed: e.allowed(),
+        got: e.got(),
+        message: e.to_string(),
+    }
+}
+
+/// A thrown [`ConfigError`]: a JS `Error` with the message, carrying `field`, `allowed` and
+/// `got` as properties (the worker copies them into its messages).
+fn config_error(e: ConfigError) -> JsValue {
+    let error = js_sys::Error::new(&e.to_string());
+    let t = typed(&e);
+    let _ = Reflect::set(&error, &"field".into(), &t.field.into());
+    let _ = Reflect::set(&error, &"allowed".into(), &t.allowed.into());
+    let _ = Reflect::set(&error, &"got".into(), &t.got.into());
+    error.into()
 }
 
 fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsValue> {
@@ -27,46 +61,112 @@ fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsValue> {
         .map_err(js_error)
 }
 
+fn parse_config(value: JsValue) -> Result<Config, ConfigError> {
+    serde_wasm_bindgen::from_value(value)
+        .map_err(|e| ConfigError::invalid("config", format!("not a configuration: {e}")))
+}
+
 fn config_from(value: JsValue) -> Result<crate::Checked, JsValue> {
-    let config: Config =
-        serde_wasm_bindgen::from_value(value).map_err(|e| js_error(format!("config: {e}")))?;
-    config.check().map_err(js_error)
+    parse_config(value)
+        .and_then(Config::check)
+        .map_err(config_error)
 }
 
-/// The preset names, in menu order.
-#[wasm_bindgen]
-pub fn presets() -> Array {
-    Preset::ALL
-        .iter()
-        .map(|p| JsValue::from_str(p.name()))
-        .collect()
+#[derive(Serialize)]
+struct PresetOut {
+    name: &'static str,
+    label: &'static str,
+    about: &'static str,
+    config: Config,
+    scales: &'static [f64],
 }
 
-/// The full configuration of a preset (`paper-3x3`, `paper-4x4`).
-#[wasm_bindgen]
-pub fn default_config(preset: &str) -> Result<JsValue, JsValue> {
-    to_js(&Preset::parse(preset).map_err(js_error)?.config())
+#[derive(Serialize)]
+struct ModelOut {
+    name: &'static str,
+    unit: &'static str,
 }
 
-/// The paper's scale factors for a preset.
-#[wasm_bindgen]
-pub fn paper_scales(preset: &str) -> Result<Vec<f64>, JsValue> {
-    Ok(Preset::parse(preset)
-        .map_err(js_error)?
-        .paper_scales()
-        .to_vec())
+#[derive(Serialize)]
+struct SchemaOut {
+    fields: &'static [schema::Field],
+    presets: Vec<PresetOut>,
+    distance_models: Vec<ModelOut>,
+    resolution_rule: &'static str,
 }
 
-/// `undefined` when `config` is valid, else the one-line message naming the bad field.
+/// The core's configuration schema: every field (names, kind, range, unit, help), every preset
+/// with its full configuration and the paper's scale factors, every distance model with its
+/// unit, and the resolution rule's text. The page builds its controls from this.
 #[wasm_bindgen]
-pub fn validate_config(config: JsValue) -> Option<String> {
-    config_from(config).err().and_then(|e| {
-        e.as_string().or_else(|| {
-            Reflect::get(&e, &"message".into())
-                .ok()
-                .and_then(|m| m.as_string())
-        })
+pub fn schema() -> Result<JsValue, JsValue> {
+    to_js(&SchemaOut {
+        fields: &schema::FIELDS,
+        presets: Preset::ALL
+            .iter()
+            .map(|&p| PresetOut {
+                name: p.name(),
+                label: p.label(),
+                about: p.about(),
+                config: p.config(),
+                scales: p.paper_scales(),
+            })
+            .collect(),
+        distance_models: DistanceModel::ALL
+            .iter()
+            .map(|&m| ModelOut {
+                name: m.name(),
+                unit: m.unit(),
+            })
+            .collect(),
+        resolution_rule: crate::resolve::RULE,
     })
+}
+
+#[derive(Serialize)]
+struct ResolvedOut<'a> {
+    config: Config,
+    problems: Vec<TypedError<'a>>,
+}
+
+/// The core's resolution rule on a link's keys: `pairs` is `[[key, text], …]` (URL keys are
+/// the CLI's flags). Returns `{config, problems: [{field, allowed, got, message}]}`; a field
+/// with a problem keeps the preset's value. Exactly what `qsd` does with the same flags.
+#[wasm_bindgen]
+pub fn resolve_config(pairs: JsValue) -> Result<JsValue, JsValue> {
+    let pairs: Vec<(String, String)> = serde_wasm_bindgen::from_value(pairs)
+        .map_err(|e| js_error(format!("pairs: expected [[key, text], ...]: {e}")))?;
+    let r = crate::resolve(pairs.iter().map(|(k, v)| (k.as_str(), v.as_str())));
+    to_js(&ResolvedOut {
+        config: r.config,
+        problems: r.problems.iter().map(typed).collect(),
+    })
+}
+
+/// `null` when `config` is valid, else `{field, allowed, got, message}` for its first problem.
+#[wasm_bindgen]
+pub fn validate_config(config: JsValue) -> Result<JsValue, JsValue> {
+    match parse_config(config).and_then(Config::check) {
+        Ok(_) => Ok(JsValue::NULL),
+        Err(e) => to_js(&typed(&e)),
+    }
+}
+
+/// A sweep's plan, checked before any work as `qsd sweep` checks it: `scales` is the Scales
+/// text (empty: the paper's scales of the config's preset). Returns the scale factors, or
+/// throws `{field: "scales", …}` (or the config's own error).
+#[wasm_bindgen]
+pub fn plan_sweep(config: JsValue, scales: &str) -> Result<Vec<f64>, JsValue> {
+    let checked = config_from(config)?;
+    let scales = if scales.trim().is_empty() {
+        let preset = checked.config().preset.as_deref().map(Preset::parse);
+        let preset = preset.transpose().map_err(config_error)?;
+        preset.unwrap_or(Preset::Paper3x3).paper_scales().to_vec()
+    } else {
+        schema::parse_scales(scales).map_err(config_error)?
+    };
+    crate::sweep::experiments(&checked, &scales).map_err(config_error)?;
+    Ok(scales)
 }
 
 /// Panics on purpose: the page's test of worker-crash recovery.
@@ -162,64 +262,6 @@ impl Lab {
             .report()
             .map(|r| to_json(&r))
             .ok_or_else(|| js_error("training has not finished"))
-    }
-}
-
-/// A sweep over scale factors, trained a slice at a time.
-#[wasm_bindgen]
-pub struct Sweep {
-    sweep: crate::sweep::Sweep,
-}
-
-#[derive(Serialize)]
-struct SweepProgress {
-    scale_index: usize,
-    scales: usize,
-    runs_done: u64,
-    runs: u64,
-    fraction: f64,
-}
-
-#[wasm_bindgen]
-impl Sweep {
-    /// Validates `config` and `scales` and prepares the sweep.
-    #[wasm_bindgen(constructor)]
-    pub fn new(config: JsValue, scales: Vec<f64>) -> Result<Sweep, JsValue> {
-        let checked = config_from(config)?;
-        Ok(Sweep {
-            sweep: crate::sweep::Sweep::new(&checked, &scales).map_err(js_error)?,
-        })
-    }
-
-    /// Trains about `step_budget` steps (whole runs, at least one).
-    pub fn advance(&mut self, step_budget: f64) -> bool {
-        self.sweep.advance(step_budget.max(0.0) as u64)
-    }
-
-    /// `true` once every scale factor is trained.
-    #[wasm_bindgen(getter)]
-    pub fn finished(&self) -> bool {
-        self.sweep.finished()
-    }
-
-    /// `{scale_index, scales, runs_done, runs, fraction}` over the whole sweep.
-    pub fn progress(&self) -> Result<JsValue, JsValue> {
-        let (scale_index, runs_done, runs) = self.sweep.progress();
-        to_js(&SweepProgress {
-            scale_index,
-            scales: (runs / self.sweep.runs_per_scale()) as usize,
-            runs_done,
-            runs,
-            fraction: runs_done as f64 / runs as f64,
-        })
-    }
-
-    /// Exactly what `qsd sweep --format json` prints.
-    pub fn result_json(&self) -> Result<String, JsValue> {
-        self.sweep
-            .report()
-            .map(|r| to_json(&r))
-            .ok_or_else(|| js_error("the sweep has not finished"))
     }
 }
 

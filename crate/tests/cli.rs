@@ -484,6 +484,18 @@ fn bad_input_exits_2_with_one_line_naming_the_field() {
         (&["sweep", "--scales", "0,-1"], "scale"),
         (&["sweep", "--format", "nope"], "format"),
         (&["figures", "--scales", "0,x", "--out", "unused"], "scales"),
+        // Negative values get their field's own message, not "unknown flag".
+        (&["train", "--start", "-1"], "start"),
+        (&["train", "--objects", "-1"], "objects"),
+        (&["train", "--grid", "-3x3"], "grid"),
+        (&["sweep", "--scales", "-1"], "scales"),
+        // Numbers are decimal, as in JSON: no hexadecimal, no infinities.
+        (&["train", "--alpha", "0x1"], "alpha"),
+        (&["train", "--runs", "0x10"], "runs"),
+        (&["train", "--runs", "2.5"], "runs"),
+        (&["train", "--runs", "1", "--runs", "2"], "runs"),
+        (&["sweep", "--scales", "0,5000"], "scales"),
+        (&["optimum", "--format", "csv"], "format"),
     ];
     let mut failures = Vec::new();
     let mut check = |args: &[&str], field: &str| {
@@ -519,6 +531,69 @@ fn bad_input_exits_2_with_one_line_naming_the_field() {
     let msg = check(&["train", "--alpha", "1.5"], "alpha");
     assert_eq!(msg.trim_end(), "qsd: alpha: must be in (0, 1], got 1.5");
     assert!(failures.is_empty(), "\n{}", failures.join("\n"));
+}
+
+/// The core's resolution rule: a paper grid however written picks its preset; a named preset
+/// keeps its values on another grid, which brings the paper's objects.
+#[test]
+fn presets_and_grids_resolve_by_one_rule() {
+    let config = |args: &[&str]| {
+        let mut all = vec![
+            "train",
+            "--runs",
+            "1",
+            "--episodes",
+            "1",
+            "--format",
+            "json",
+        ];
+        all.extend_from_slice(args);
+        json(&all)["config"].clone()
+    };
+    let paper_4x4 = config(&["--preset", "paper-4x4"]);
+    for grid in ["4x4", "4X4", "04x4", "4x04"] {
+        assert_eq!(config(&["--grid", grid]), paper_4x4, "--grid {grid}");
+    }
+    let c = config(&["--preset", "paper-3x3", "--grid", "4x4"]);
+    assert_eq!(
+        (&c["preset"], &c["objects"]),
+        (&Value::from("paper-3x3"), &serde_json::json!([5, 6, 9, 10]))
+    );
+    let c = config(&["--preset", "paper-4x4", "--grid", "3x3"]);
+    assert_eq!(
+        (&c["objects"], &c["max_steps"]),
+        (&serde_json::json!([4]), &Value::from(13))
+    );
+    assert_eq!(config(&["--scale", "1e-1"])["scale"], 0.1);
+    // -0 is a valid scale factor, not a flag.
+    ok(&[
+        "sweep",
+        "--runs",
+        "1",
+        "--episodes",
+        "1",
+        "--scales",
+        "-0,0.1",
+    ]);
+}
+
+#[test]
+fn help_lists_what_the_schema_allows() {
+    let train = ok(&["train", "--help"]);
+    for name in [
+        "q, qsd, sarsa, expected-sarsa, shaped, aware",
+        "paper-3x3, paper-4x4",
+        "euclidean, paper-literal, metres, joint, time",
+    ] {
+        assert!(train.contains(name), "train --help lacks {name}");
+    }
+    let top = ok(&["--help"]);
+    assert!(top.contains("How a configuration is resolved"));
+    let optimum = ok(&["optimum", "--help"]);
+    assert!(
+        optimum.contains("table, json") && !optimum.contains("csv"),
+        "{optimum}"
+    );
 }
 
 #[test]

@@ -4,7 +4,7 @@
 #![cfg(target_arch = "wasm32")]
 
 use js_sys::Reflect;
-use qsd::web::{arm_poses, default_config, validate_config, Lab, Sweep};
+use qsd::web::{arm_poses, plan_sweep, resolve_config, validate_config, Lab};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen_test::*;
 
@@ -22,13 +22,27 @@ fn native_reference(name: &str) -> String {
     })
 }
 
-/// The configuration of the reference runs: a preset with s = 0.1, 50 runs, seed 7.
+/// The core's resolution rule on `[[key, text], …]`, as the page's link uses it.
+fn resolve(pairs: &[(&str, &str)]) -> JsValue {
+    resolve_config(serde_wasm_bindgen::to_value(pairs).unwrap()).unwrap()
+}
+
+/// The configuration of the reference runs, resolved as `qsd train --preset P --scale 0.1
+/// --runs 50 --seed 7` resolves it.
 fn config(preset: &str) -> JsValue {
-    let c = default_config(preset).unwrap();
-    for (key, value) in [("scale", 0.1), ("runs", 50.0), ("seed", 7.0)] {
-        Reflect::set(&c, &key.into(), &value.into()).unwrap();
-    }
-    c
+    let r = resolve(&[
+        ("preset", preset),
+        ("scale", "0.1"),
+        ("runs", "50"),
+        ("seed", "7"),
+    ]);
+    let problems = js_sys::Array::from(&Reflect::get(&r, &"problems".into()).unwrap());
+    assert_eq!(problems.length(), 0);
+    Reflect::get(&r, &"config".into()).unwrap()
+}
+
+fn prop(value: &JsValue, key: &str) -> JsValue {
+    Reflect::get(value, &key.into()).unwrap()
 }
 
 fn train(config: JsValue, budget: f64) -> String {
@@ -58,33 +72,67 @@ fn slice_size_does_not_change_the_result() {
 }
 
 #[wasm_bindgen_test]
-fn wasm_sweep_matches_native() {
-    let mut sweep = Sweep::new(config("paper-3x3"), vec![0.0, 0.1, 0.2]).unwrap();
-    while !sweep.advance(20_000.0) {}
-    let native = native_reference("sweep-3x3.json");
-    assert_eq!(sweep.result_json().unwrap(), native.trim_end());
-}
-
-#[wasm_bindgen_test]
-fn bad_configurations_come_back_as_errors() {
+fn bad_configurations_come_back_as_typed_errors() {
     let c = config("paper-3x3");
     Reflect::set(&c, &"alpha".into(), &1.5.into()).unwrap();
     let want = "alpha: must be in (0, 1], got 1.5";
-    assert_eq!(validate_config(c.clone()).unwrap(), want);
+    let e = validate_config(c.clone()).unwrap();
+    assert_eq!(prop(&e, "message").as_string().unwrap(), want);
+    assert_eq!(prop(&e, "field").as_string().unwrap(), "alpha");
+    assert_eq!(prop(&e, "allowed").as_string().unwrap(), "(0, 1]");
+    assert_eq!(prop(&e, "got").as_string().unwrap(), "1.5");
     let err = Lab::new(c).err().expect("alpha 1.5 must be refused");
-    let message = Reflect::get(&err, &"message".into()).unwrap();
-    assert_eq!(message.as_string().unwrap(), want);
+    assert_eq!(prop(&err, "message").as_string().unwrap(), want);
+    assert_eq!(prop(&err, "field").as_string().unwrap(), "alpha");
 
     let c = config("paper-3x3");
     Reflect::set(&c, &"runs".into(), &"many".into()).unwrap();
-    assert!(validate_config(c).unwrap().starts_with("config: "));
-    assert!(default_config("nope").is_err());
-    assert!(Sweep::new(config("paper-3x3"), vec![]).is_err());
+    let e = validate_config(c).unwrap();
+    assert_eq!(prop(&e, "field").as_string().unwrap(), "config");
+}
+
+#[wasm_bindgen_test]
+fn a_sweep_plan_is_checked_before_any_work() {
+    let scales = plan_sweep(config("paper-4x4"), "").unwrap();
+    assert_eq!(scales, vec![0.0, 0.04, 0.06, 0.08, 0.10, 0.12]);
+    assert_eq!(
+        plan_sweep(config("paper-3x3"), "0, 0.1").unwrap(),
+        vec![0.0, 0.1]
+    );
+    for bad in ["0,5000", "0,x", &vec!["0.1"; 100].join(",")] {
+        let e = plan_sweep(config("paper-3x3"), bad).unwrap_err();
+        assert_eq!(prop(&e, "field").as_string().unwrap(), "scales", "{bad}");
+    }
+}
+
+#[wasm_bindgen_test]
+fn links_resolve_like_the_command_line() {
+    let r = resolve(&[("preset", "paper-3x3"), ("grid", "4X4"), ("alpha", "0x1")]);
+    let c = prop(&r, "config");
+    assert_eq!(prop(&c, "grid").as_string().unwrap(), "4x4");
+    let objects: Vec<f64> = js_sys::Array::from(&prop(&c, "objects"))
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    assert_eq!(objects, vec![5.0, 6.0, 9.0, 10.0]);
+    let problems = js_sys::Array::from(&prop(&r, "problems"));
+    assert_eq!(problems.length(), 1);
+    assert_eq!(
+        prop(&problems.get(0), "field").as_string().unwrap(),
+        "alpha"
+    );
+}
+
+#[wasm_bindgen_test]
+fn the_schema_lists_every_field_and_preset() {
+    let s = qsd::web::schema().unwrap();
+    assert_eq!(js_sys::Array::from(&prop(&s, "fields")).length(), 20);
+    assert_eq!(js_sys::Array::from(&prop(&s, "presets")).length(), 2);
 }
 
 #[wasm_bindgen_test]
 fn a_valid_configuration_validates() {
-    assert_eq!(validate_config(config("paper-4x4")), None);
+    assert!(validate_config(config("paper-4x4")).unwrap().is_null());
 }
 
 #[wasm_bindgen_test]

@@ -4,11 +4,10 @@ mod args;
 mod output;
 mod progress;
 
-use args::{Cli, Command, ConfigArgs, Format};
+use args::{Cli, Command, ConfigArgs, Format, Scales, Threads};
 use clap::Parser;
 use qsd::compare;
 use qsd::report::to_json;
-use qsd::sweep::parse_scales;
 use qsd::{parallel, ConfigError, Experiment};
 use std::process::ExitCode;
 use std::sync::Mutex;
@@ -51,21 +50,14 @@ fn main() -> ExitCode {
     }
 }
 
-fn scales_for(args: &ConfigArgs, text: &Option<String>) -> Result<Vec<f64>, ConfigError> {
-    match text {
-        Some(t) => parse_scales(t),
-        None => Ok(args.preset()?.paper_scales().to_vec()),
-    }
-}
-
 fn sweep(
     args: &ConfigArgs,
-    scales: &Option<String>,
-    threads: Option<i64>,
+    scales: &Scales,
+    threads: &Threads,
 ) -> Result<qsd::SweepReport, Failure> {
     let checked = args.checked()?;
-    let scales = scales_for(args, scales)?;
-    let threads = args::threads(threads)?;
+    let scales = args.scales(scales)?;
+    let threads = args::threads(threads.count)?;
     let bar = Mutex::new(progress::Bar::new("sweep"));
     let report = parallel::sweep(&checked, &scales, threads, |done, total| {
         show(&bar, done, total)
@@ -93,17 +85,17 @@ fn run(command: Command) -> Result<(), Failure> {
         Command::Train {
             config,
             threads,
-            format,
+            output,
         } => {
             let exp = Experiment::new(config.checked()?);
-            let threads = args::threads(threads)?;
+            let threads = args::threads(threads.count)?;
             let bar = Mutex::new(progress::Bar::new("train"));
             let report =
                 parallel::train_with_progress(&exp, threads, |done, total| show(&bar, done, total));
             finish(bar);
             print!(
                 "{}",
-                match format {
+                match output.format {
                     Format::Table => output::train_table(&report),
                     Format::Json => to_json(&report) + "\n",
                     Format::Csv => output::train_csv(&report),
@@ -114,12 +106,12 @@ fn run(command: Command) -> Result<(), Failure> {
             config,
             threads,
             scales,
-            format,
+            output,
         } => {
-            let report = sweep(&config, &scales, threads)?;
+            let report = sweep(&config, &scales, &threads)?;
             print!(
                 "{}",
-                match format {
+                match output.format {
                     Format::Table => output::sweep_table(&report),
                     Format::Json => to_json(&report) + "\n",
                     Format::Csv => output::sweep_csv(&report),
@@ -130,16 +122,16 @@ fn run(command: Command) -> Result<(), Failure> {
             config,
             algorithms,
             threads,
-            format,
+            output,
         } => {
             let checked = config.checked()?;
             let names = algorithms.as_deref().unwrap_or(compare::ALL_NAMES);
             let algorithms = compare::parse_algorithms(names)?;
-            let threads = args::threads(threads)?;
+            let threads = args::threads(threads.count)?;
             let report = compare::compare(&checked, &algorithms, |e| parallel::train(e, threads))?;
             print!(
                 "{}",
-                match format {
+                match output.format {
                     Format::Table => output::compare_table(&report),
                     Format::Json => to_json(&report) + "\n",
                     Format::Csv => output::compare_csv(&report),
@@ -171,7 +163,7 @@ fn run(command: Command) -> Result<(), Failure> {
             scales,
             out,
         } => {
-            let report = sweep(&config, &scales, threads)?;
+            let report = sweep(&config, &scales, &threads)?;
             let written = qsd::figures::write_all(&report, &out).map_err(|e| {
                 Failure::Io(format!(
                     "out: cannot write figures to {}: {e}",
