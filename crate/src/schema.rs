@@ -12,9 +12,9 @@ use crate::presets::Preset;
 use crate::rules::Algorithm;
 use serde::Serialize;
 
-/// What kind of value a field holds, and so how its text is read.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
+/// What kind of value a field holds, and so how its text is read. In JSON a kind is its name
+/// (`"real"`, `"choice"`, …); a choice's options are listed apart, by field.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kind {
     /// A finite real number in a range.
     Real,
@@ -30,6 +30,27 @@ pub enum Kind {
     Cell,
     /// A comma-separated list of scale factors (a sweep's, not part of [`crate::Config`]).
     Scales,
+}
+
+impl Kind {
+    /// The kind's name, as JavaScript sees it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Kind::Real => "real",
+            Kind::Integer => "integer",
+            Kind::Choice(_) => "choice",
+            Kind::Grid => "grid",
+            Kind::Cells => "cells",
+            Kind::Cell => "cell",
+            Kind::Scales => "scales",
+        }
+    }
+}
+
+impl Serialize for Kind {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.name())
+    }
 }
 
 /// The enumerations a [`Kind::Choice`] field picks from; each lists its names in one place.
@@ -52,6 +73,56 @@ impl Choice {
             Choice::Algorithm => Algorithm::ALL.iter().map(|a| a.name()).collect(),
             Choice::Distance => DistanceModel::ALL.iter().map(|d| d.name()).collect(),
         }
+    }
+
+    /// `(name, label)` of every option, for menus.
+    pub fn options(self) -> Vec<(&'static str, &'static str)> {
+        match self {
+            Choice::Preset => Preset::ALL.iter().map(|p| (p.name(), p.label())).collect(),
+            Choice::Algorithm => Algorithm::ALL
+                .iter()
+                .map(|&a| (a.name(), algorithm_label(a)))
+                .collect(),
+            Choice::Distance => DistanceModel::ALL
+                .iter()
+                .map(|&d| (d.name(), distance_label(d)))
+                .collect(),
+        }
+    }
+}
+
+/// A menu label for an update rule.
+pub fn algorithm_label(a: Algorithm) -> &'static str {
+    match a {
+        Algorithm::Q => "Q-learning (Eq. 1)",
+        Algorithm::Qsd => "Q-SD (Eq. 3)",
+        Algorithm::Sarsa => "SARSA (with the Q-SD penalty)",
+        Algorithm::ExpectedSarsa => "Expected SARSA (with the Q-SD penalty)",
+        Algorithm::Shaped => "Shaped reward: r − s·d inside the target",
+        Algorithm::Aware => "Position-aware Q-SD (the arm's cell in the state)",
+    }
+}
+
+/// A menu label for a distance model.
+pub fn distance_label(d: DistanceModel) -> &'static str {
+    match d {
+        DistanceModel::Euclidean => "Euclidean",
+        DistanceModel::PaperLiteral => "Paper, literal",
+        DistanceModel::Metres => "Metres (table)",
+        DistanceModel::Joint => "Joint angles",
+        DistanceModel::Time => "Move time",
+    }
+}
+
+/// What one unit of `dmetric` is under a distance model, in words (its symbol is
+/// [`DistanceModel::unit`]).
+pub fn unit_words(d: DistanceModel) -> &'static str {
+    match d {
+        DistanceModel::Euclidean => "cells moved",
+        DistanceModel::PaperLiteral => "units of the paper's Algorithm 2",
+        DistanceModel::Metres => "metres moved",
+        DistanceModel::Joint => "radians of joint motion",
+        DistanceModel::Time => "seconds of arm motion",
     }
 }
 

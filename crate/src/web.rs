@@ -85,6 +85,13 @@ struct PresetOut {
 struct ModelOut {
     name: &'static str,
     unit: &'static str,
+    unit_words: &'static str,
+}
+
+#[derive(Serialize)]
+struct OptionOut {
+    name: &'static str,
+    label: &'static str,
 }
 
 #[derive(Serialize)]
@@ -92,6 +99,8 @@ struct SchemaOut {
     fields: &'static [schema::Field],
     presets: Vec<PresetOut>,
     distance_models: Vec<ModelOut>,
+    /// Each choice field's options, by its JSON name.
+    choices: std::collections::BTreeMap<&'static str, Vec<OptionOut>>,
     resolution_rule: &'static str,
 }
 
@@ -117,6 +126,21 @@ pub fn schema() -> Result<JsValue, JsValue> {
             .map(|&m| ModelOut {
                 name: m.name(),
                 unit: m.unit(),
+                unit_words: schema::unit_words(m),
+            })
+            .collect(),
+        choices: schema::FIELDS
+            .iter()
+            .filter_map(|f| match f.kind {
+                schema::Kind::Choice(c) => Some((f.key, c.options())),
+                _ => None,
+            })
+            .map(|(key, options)| {
+                let options = options
+                    .into_iter()
+                    .map(|(name, label)| OptionOut { name, label })
+                    .collect();
+                (key, options)
             })
             .collect(),
         resolution_rule: crate::resolve::RULE,

@@ -1,24 +1,61 @@
 // Binds the form controls (every element with data-field) to the state
-// object. A valid value goes into the state at once; a bad one stays in its
-// control with a message next to it (aria-invalid + aria-describedby) and
-// the state keeps the last good value, so nothing is lost by a typo.
+// object. A valid value goes into the state; a bad one stays in its control
+// with a message next to it (aria-invalid + aria-describedby) and the state
+// keeps the last good value, so nothing is lost by a typo. The core reads its
+// own fields (`checkCore`, through the worker), so a box accepts exactly what
+// the command line accepts; page-only settings are read here.
 
-import { FIELDS, formatField, parseField } from './state.js';
+import { CHOICES, FIELDS, PAGE_LIMITS, PRESETS, describeRange, formatField, pageLimitProblem, parsePageField } from './state.js';
 
 export class Controls {
   /**
    * @param {Record<string, any>} state the page's state object (mutated)
    * @param {(name: string, value: any) => void} onChange a field took a new valid value
    * @param {() => void} onValidity the set of invalid fields changed
+   * @param {(name: string, text: string) => Promise<{ value: any } | { error: string }>} checkCore
+   *   the core's reading of one of its fields' text, given the rest of the state
    */
-  constructor(state, onChange, onValidity) {
+  constructor(state, onChange, onValidity, checkCore) {
     this.state = state;
     this.onChange = onChange;
     this.onValidity = onValidity;
+    this.checkCore = checkCore;
+    /** Latest read per field, so a slow answer never overwrites a newer one. */
+    this.reads = new Map();
     /** @type {Map<string, string>} field name → message shown next to its control */
     this.invalid = new Map();
     this.inputs = [...document.querySelectorAll('[data-field]')];
     for (const input of this.inputs) input.addEventListener('input', () => this.read(input));
+  }
+
+  /**
+   * Build what the core's schema states: option lists of its choices and the
+   * hints left empty in the page (help and allowed range, the page's own limit
+   * where it is tighter).
+   */
+  describe() {
+    for (const input of this.inputs) {
+      const name = input.dataset.field;
+      const spec = FIELDS[name];
+      if (!spec?.core) continue;
+      if (input.tagName === 'SELECT' && CHOICES[name]) {
+        const options = CHOICES[name].map((o) => new Option(name === 'preset' ? PRESETS[o.name].label : o.label, o.name));
+        if (name === 'preset') {
+          // Shown only for a link that names no preset on a custom grid (the core's rule 1).
+          const none = new Option(`None (a custom table on ${PRESETS[CHOICES.preset[0].name].label}'s values)`, '');
+          none.disabled = true;
+          options.push(none);
+        }
+        input.replaceChildren(...options);
+      }
+      const hint = document.getElementById(`h-${spec.url}`);
+      if (hint && (hint.dataset.schema !== undefined || hint.textContent.trim() === '')) {
+        hint.dataset.schema = '';
+        const limit = PAGE_LIMITS[name];
+        const allowed = limit ? `${spec.min} to ${limit} here (the qsd command line: up to ${spec.max})` : describeRange(spec);
+        hint.textContent = `${spec.help}. Allowed: ${allowed}.`;
+      }
+    }
   }
 
   /** Show the state's values in every control and clear their messages. */
@@ -41,10 +78,21 @@ export class Controls {
   }
 
   /** Read one control after the user changed it. */
-  read(input) {
+  async read(input) {
     const name = input.dataset.field;
+    if (!FIELDS[name]) return; // a core field before the core's schema has arrived
     const raw = input.type === 'checkbox' ? (input.checked ? '1' : '0') : input.value;
-    const r = parseField(name, raw);
+    const seq = (this.reads.get(name) ?? 0) + 1;
+    this.reads.set(name, seq);
+    let r;
+    if (name === 'preset') r = { value: raw === '' ? null : raw };
+    else if (FIELDS[name].core) r = await this.checkCore(name, raw);
+    else r = parsePageField(name, raw);
+    if (this.reads.get(name) !== seq) return; // the user has typed again since
+    if (!('error' in r)) {
+      const limit = pageLimitProblem(name, r.value);
+      if (limit) r = { error: limit };
+    }
     if ('error' in r) {
       const shown = raw.trim() === '' ? 'An empty value' : `“${raw.trim()}”`;
       this.setError(name, `${shown} ${r.error}. ${FIELDS[name].label} keeps ${formatField(name, this.state[name])} until this is fixed.`);
@@ -67,7 +115,7 @@ export class Controls {
 
   /** Show (or clear, with null) the message next to a field's control. */
   setError(name, message) {
-    const el = document.getElementById(`e-${FIELDS[name].url}`);
+    const el = document.getElementById(`e-${FIELDS[name]?.url ?? name}`);
     for (const input of this.inputs) {
       if (input.dataset.field !== name || input.type === 'range') continue;
       if (message) input.setAttribute('aria-invalid', 'true');

@@ -10,7 +10,9 @@
 //
 // Protocol (page → worker):
 //   { type: 'geometry', rows, cols }         → { type: 'geometry', rows, cols, table, poses }
-//   { type: 'validate', id, config }         → { type: 'validated', id, error }   (error: string | null)
+//   { type: 'resolve', id, pairs }           → { type: 'resolved', id, config, problems }  the core's rule on [[key, text], …]
+//   { type: 'validate', id, config }         → { type: 'validated', id, error }   (error: a typed error or null)
+//   { type: 'plan-sweep', id, config, scales } → { type: 'planned', id, scales, error }  (scales text; error typed or null)
 //   { type: 'train', config, pace, run }     start (or resume, if the same config is paused);
 //                                            `run` is the page's id, echoed in progress/finished
 //   { type: 'pause' } / { type: 'resume' }
@@ -26,11 +28,12 @@
 //   { type: 'export', id }                   → { type: 'export-result', id, json } or { type: 'error', id, message }
 //   { type: 'crash' }                        calls debug_panic() (for the crash-recovery test)
 // Worker → page, unprompted:
-//   { type: 'ready', presets, defaults, scales }  after the wasm has loaded (default_config and paper_scales per preset)
+//   { type: 'ready', schema }                after the wasm has loaded: the core's schema()
 //   { type: 'load-error', message }          the wasm failed to load
 //   { type: 'progress', run, progress, curves, live, running, finished, steps_per_second }
 //   { type: 'finished', run, json, progress }     result_json() of the finished training
-//   { type: 'config-error', message, source } the core refused a config ('train', 'step-episode' or 'sweep')
+//   { type: 'config-error', message, error, source } the core refused a config ('train', 'step-episode' or 'sweep')
+// A typed error is `{ field, allowed, got, message }`: the page finds the control from `field`.
 //   { type: 'crashed', message }             the core panicked; the worker closes itself
 
 import init, * as qsd from '../pkg/qsd.js';
@@ -89,6 +92,11 @@ function plain(value) {
 
 function errorMessage(e) {
   return e instanceof Error ? e.message : String(e);
+}
+
+/** The core's typed error as a plain object (an Error's own properties do not survive postMessage). */
+function typedError(e) {
+  return { field: e?.field ?? null, allowed: e?.allowed ?? null, got: e?.got ?? null, message: errorMessage(e) };
 }
 
 // console_error_panic_hook reports a Rust panic through console.error just
@@ -274,7 +282,7 @@ function ensureLab(config, source) {
     train.lab = new qsd.Lab(config);
   } catch (e) {
     if (isFatal(e)) throw e;
-    self.postMessage({ type: 'config-error', message: errorMessage(e), source });
+    self.postMessage({ type: 'config-error', message: errorMessage(e), error: typedError(e), source });
     return false;
   }
   train.key = key;
@@ -292,15 +300,22 @@ function handle(msg) {
         poses: plain(qsd.arm_poses(msg.rows, msg.cols)),
       });
       break;
-    case 'validate': {
+    case 'resolve':
+      self.postMessage({ type: 'resolved', id: msg.id, ...plain(qsd.resolve_config(msg.pairs)) });
+      break;
+    case 'validate':
+      self.postMessage({ type: 'validated', id: msg.id, error: plain(qsd.validate_config(msg.config)) ?? null });
+      break;
+    case 'plan-sweep': {
+      let scales = null;
       let error = null;
       try {
-        error = qsd.validate_config(msg.config) ?? null;
+        scales = Array.from(qsd.plan_sweep(msg.config, msg.scales));
       } catch (e) {
         if (isFatal(e)) throw e;
-        error = errorMessage(e);
+        error = typedError(e);
       }
-      self.postMessage({ type: 'validated', id: msg.id, error });
+      self.postMessage({ type: 'planned', id: msg.id, scales, error });
       break;
     }
     case 'train':
@@ -388,7 +403,7 @@ function handle(msg) {
         job.lab = new qsd.Lab(msg.config);
       } catch (e) {
         if (isFatal(e)) throw e;
-        self.postMessage({ type: 'config-error', message: errorMessage(e), source: 'sweep', job: msg.job });
+        self.postMessage({ type: 'config-error', message: errorMessage(e), error: typedError(e), source: 'sweep', job: msg.job });
         break;
       }
       job.id = msg.job;
@@ -411,13 +426,7 @@ function handle(msg) {
 const ready = init({ module_or_path: new URL('../pkg/qsd_bg.wasm', import.meta.url) }).then(
   (exports) => {
     wasmMemory = exports.memory ?? null;
-    const presets = [...qsd.presets()];
-    const defaults = Object.fromEntries(presets.map((p) => [p, plain(qsd.default_config(p))]));
-    // The paper's sweep scales per preset, when the core exports them.
-    const scales = typeof qsd.paper_scales === 'function'
-      ? Object.fromEntries(presets.map((p) => [p, Array.from(qsd.paper_scales(p))]))
-      : {};
-    self.postMessage({ type: 'ready', presets, defaults, scales });
+    self.postMessage({ type: 'ready', schema: plain(qsd.schema()) });
     return true;
   },
   (e) => {
