@@ -1,0 +1,91 @@
+// The training engine's messages to the page, dispatched by one switch to the
+// controllers, and what a crash or restart of its worker does to the page.
+
+import { say, showEngineError } from './notices.js';
+import { setPresetDefaults } from './state.js';
+import { showGrid, onGeometry } from './grid-sync.js';
+
+const $ = (id) => document.getElementById(id);
+
+/**
+ * The worker's `ready`: the core's own preset defaults are known.
+ * @param {object} app the page (main.js)
+ * @param {{ defaults: Record<string, object>, scales?: Record<string, number[]> }} msg
+ */
+function onReady(app, msg) {
+  const { session } = app;
+  if (!session.engine.defaultsLoaded) {
+    // Re-read the link now that the core's own defaults are known. (Not
+    // after a restart: that would wipe what the user is typing.)
+    session.engine.defaultsLoaded = true;
+    for (const [preset, config] of Object.entries(msg.defaults)) setPresetDefaults(preset, config, msg.scales?.[preset]);
+    app.hash.loadHash(location.hash, { warn: false });
+    app.hash.writeHash();
+  } else {
+    app.validation.requestValidation();
+  }
+  say(session.engine.restarts > 0 ? 'Training engine restarted. Press Train to train again.' : 'Ready. Press Train to start.', true);
+  app.buttons.update();
+}
+
+/**
+ * The Engine's events (engine.js) for the page.
+ * @param {object} app the page (main.js)
+ * @returns {import('./engine.js').EngineEvents}
+ */
+export function engineEvents(app) {
+  $('dismiss-engine-error').addEventListener('click', () => { $('engine-error').hidden = true; });
+  $('retry-engine').addEventListener('click', () => app.engine.retry());
+
+  function onMessage(msg) {
+    switch (msg.type) {
+      case 'ready':
+        onReady(app, msg);
+        break;
+      case 'geometry':
+        onGeometry(app, msg);
+        break;
+      case 'progress':
+        app.training.onProgress(msg);
+        break;
+      case 'finished':
+        app.training.onFinished(msg);
+        break;
+      case 'config-error':
+        app.training.onConfigError(msg);
+        break;
+      case 'reset-done':
+        break;
+      case 'error':
+        showEngineError(`The training engine reported an error: ${msg.message}`);
+        break;
+      default:
+        break;
+    }
+  }
+
+  function onCrash({ message, loaded, willRestart }) {
+    // Whatever was training is gone with the worker; everything the page
+    // holds (settings, kept curves, the last result, the shown curves) stays.
+    app.training.onEngineLost();
+    if (loaded) app.session.engine.restarts += 1;
+    // A sweep runs in its own workers and carries on.
+    if (loaded) {
+      showEngineError(`The training engine crashed (${message}) and was restarted. Your settings, kept curves and last results are safe; the run in progress was lost, so press Train to start it again.`);
+    } else if (willRestart) {
+      showEngineError(`The training engine failed to load (${message}); retrying…`);
+    } else {
+      showEngineError(`The training engine could not be loaded (${message}). The page must be served over http from the web/ folder, with web/pkg built by scripts/build-wasm.sh.`, true);
+    }
+    say(willRestart ? 'Restarting the training engine…' : 'The training engine is not available.', true);
+    app.buttons.update();
+  }
+
+  function onRestart() {
+    app.session.geometry.clear();
+    showGrid(app);
+    app.buttons.update();
+  }
+
+  return { onMessage, onCrash, onRestart };
+}

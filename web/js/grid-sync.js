@@ -1,0 +1,27 @@
+// The table and arm pictures follow the state's grid: the arm's poses for a
+// grid come from the core once (session.geometry) and are redrawn from there.
+
+import { gridSize } from './layout.js';
+
+/** Show the state's grid (asking the worker for its arm poses the first time). */
+export function showGrid({ session, views, engine }) {
+  const { state } = session;
+  const { rows, cols } = gridSize(state.grid);
+  const g = session.geometry.get(state.grid);
+  views.table.setGrid(rows, cols, state.objects, g?.poses ?? null);
+  views.arm.setGeometry(g?.table ?? null, g?.poses ?? null, state.objects);
+  // An episode of another grid means nothing on this one.
+  if (session.shownGrid !== state.grid) views.animator.clear();
+  session.shownGrid = state.grid;
+  if (!g) engine.post({ type: 'geometry', rows, cols });
+}
+
+/** The worker's `{ type: 'geometry', rows, cols, table, poses }`: keep it, and draw it if it is the shown grid. */
+export function onGeometry({ session, views }, msg) {
+  const grid = `${msg.rows}x${msg.cols}`;
+  session.geometry.set(grid, msg);
+  if (session.state.grid === grid) {
+    views.table.setGrid(msg.rows, msg.cols, session.state.objects, msg.poses);
+    views.arm.setGeometry(msg.table, msg.poses, session.state.objects);
+  }
+}

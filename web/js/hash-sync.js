@@ -1,0 +1,60 @@
+// The URL hash ↔ the settings: the page writes the hash whenever a setting
+// changes, reloads the settings from a pasted or edited link, and copies the
+// link (TF Playground's shareable state).
+
+import { say, showUrlWarnings } from './notices.js';
+import { parseHash, serialiseHash } from './state.js';
+import { applyPageSettings } from './page-settings.js';
+import { showGrid } from './grid-sync.js';
+
+const $ = (id) => document.getElementById(id);
+
+/** @param {object} app the page (main.js) */
+export function createHashSync(app) {
+  const { session } = app;
+
+  /** Put the settings in the hash (without a history entry). */
+  function writeHash() {
+    const hash = serialiseHash(session.state);
+    if (hash === session.writtenHash) return;
+    session.writtenHash = hash;
+    history.replaceState(null, '', `#${hash}`);
+  }
+
+  /**
+   * Load a hash into the state (on a pasted link, and once the core's
+   * defaults are known, since a link only names what differs from them).
+   */
+  function loadHash(hash, { warn = true } = {}) {
+    const { state: parsed, warnings } = parseHash(hash);
+    const { state } = session;
+    for (const key of Object.keys(state)) delete state[key];
+    Object.assign(state, parsed);
+    if (warn) showUrlWarnings(warnings);
+    app.settings.showControls();
+    applyPageSettings(app);
+    showGrid(app);
+    app.validation.requestValidation();
+  }
+
+  window.addEventListener('hashchange', () => {
+    if (location.hash.replace(/^#/, '') === session.writtenHash) return;
+    loadHash(location.hash);
+    writeHash();
+    app.training.settingsChanged();
+  });
+
+  $('copy-link').addEventListener('click', async () => {
+    writeHash();
+    try {
+      await navigator.clipboard.writeText(location.href);
+      say('Link copied: it opens the lab with these settings.', true);
+    } catch {
+      say(`Copy this link: ${location.href}`, true);
+    }
+  });
+
+  $('dismiss-url-warnings').addEventListener('click', () => { $('url-warnings').hidden = true; });
+
+  return { writeHash, loadHash };
+}

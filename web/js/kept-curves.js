@@ -1,0 +1,40 @@
+// Keep: curves kept in the charts for comparison (Keep, Clear kept, and the
+// legend's remove buttons).
+
+import { keptColor } from './charts.js';
+import { say } from './notices.js';
+import { runLabel } from './labels.js';
+
+const $ = (id) => document.getElementById(id);
+
+/** @param {object} app the page (main.js) */
+export function createKeptCurves(app) {
+  const { session, views } = app;
+
+  $('keep').addEventListener('click', () => {
+    const { run } = session;
+    if (!run.curves) return say('Nothing to keep yet: train first.', true);
+    const label = runLabel(run.config, run.status === 'finished');
+    const clone = Object.fromEntries(Object.entries(run.curves).map(([k, v]) => [k, Float64Array.from(v)]));
+    session.kept.push({ label, color: keptColor(session.keptTotal++), curves: clone });
+    views.charts.setKept(session.kept);
+    say(`Kept the curve ${label}.`, true);
+    app.buttons.update();
+  });
+
+  $('clear-kept').addEventListener('click', () => {
+    session.kept.length = 0;
+    views.charts.setKept(session.kept);
+    say('Cleared the kept curves.', true);
+    app.buttons.update();
+  });
+
+  /** The legend's remove button for kept curve `index`. */
+  function remove(index) {
+    session.kept.splice(index, 1);
+    views.charts.setKept(session.kept);
+    say(`Removed a kept curve; ${session.kept.length} left.`, true);
+  }
+
+  return { remove };
+}

@@ -1,0 +1,23 @@
+// window.qsdLab: a read-only look at the session for the browser tests (and
+// the curious, from the console). Every getter reads the session at call time.
+
+/** @param {object} app the page (main.js) */
+export function installLabHook(app) {
+  const { session, views } = app;
+  window.qsdLab = {
+    state: session.state,
+    crashWorker: () => app.engine.post({ type: 'crash' }),
+    get run() { return { ...session.run }; },
+    get lastResultJson() { return session.result?.json ?? null; },
+    get keptCount() { return session.kept.length; },
+    get engineReady() { return app.engine.ready; },
+    /** The shortest tour's distance per step drawn on the distance chart, or null. */
+    get reference() { return views.charts.reference?.perStep ?? null; },
+    get optimum() { return session.optimum; },
+    get lastTrainConfig() { return session.trainConfig; },
+    get sweepWorkers() { return session.sweep.workers; },
+    /** Sweep workers alive now (0 after Cancel or the end of a sweep). */
+    get sweepRunningWorkers() { return session.sweep.pool?.workers.length ?? 0; },
+    get armPoseCount() { return session.geometry.get(session.state.grid)?.poses?.length ?? 0; },
+  };
+}

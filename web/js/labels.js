@@ -1,0 +1,36 @@
+// The words the page puts on a run: its label in the legend and captions, its
+// progress line, and the greedy policy's gap to the shortest tour. Pure
+// functions of a config, a progress report or a result.
+
+import { PRESETS } from './state.js';
+
+/** The layout in a label: nothing for the paper's 3×3, else "4x4" or "3x3, objects 2,7". */
+export function layoutLabel(config) {
+  const objects = (config.objects ?? []).join(',') || 'none';
+  const paper = Object.values(PRESETS).find((p) => p.grid === config.grid);
+  const paperObjects = { '3x3': '4', '4x4': '5,6,9,10' }[config.grid];
+  if (config.grid === '3x3' && objects === '4') return '';
+  if (paper && objects === paperObjects) return `, ${config.grid}`;
+  return `, ${config.grid} objects ${objects}`;
+}
+
+/** A run's label, e.g. "qsd, s = 0.10, joint" (what Keep puts in the legend). */
+export function runLabel(config, finished) {
+  return `${config.algorithm}, s = ${config.scale.toFixed(2)}, ${config.distance}${layoutLabel(config)}${finished ? '' : ' (partial)'}`;
+}
+
+/** "Training: episode 12 of 100 (runs 1–250 of 1000)" from the core's progress. */
+export function progressText(p, verb) {
+  const blocked = p.block_end - p.block_start < p.runs ? ` (runs ${p.block_start + 1}–${p.block_end} of ${p.runs})` : '';
+  return `${verb}: episode ${p.episode} of ${p.episodes}${blocked}`;
+}
+
+/** How far the greedy policy is from the shortest tour, as a sentence ('' when the result has no optimum). */
+export function gapText(g) {
+  if (!g || !Number.isFinite(g.optimal_tour_length)) return '';
+  const best = g.optimal_tour_length.toFixed(2);
+  if (g.gap === null || g.gap === undefined || !Number.isFinite(g.gap)) return `The greedy policy does not clean the table, so it cannot be compared with the shortest tour (${best}).`;
+  const pct = Math.round(g.gap * 100);
+  if (pct <= 0) return `The greedy policy moves as little as the shortest tour (${best}).`;
+  return `The greedy policy moves ${pct}% further than the shortest tour (${best}).`;
+}

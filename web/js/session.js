@@ -1,0 +1,81 @@
+// The page's one session object: the settings (state.js's state, mirrored in
+// the URL hash) and everything else the page holds while it is open: the run
+// it shows, the last finished result and sweep, the kept curves, what the core
+// said about the settings. Controllers read and write these fields; no module
+// keeps state of its own.
+
+/**
+ * @typedef {object} Run  the training run the page is showing
+ * @property {number} id          the page's id for it, echoed by the worker (older runs' messages are dropped)
+ * @property {string} key         JSON of its config ('' before one)
+ * @property {object|null} config the config it trains
+ * @property {'idle'|'running'|'paused'|'finished'|'lost'} status  ('lost': the worker crashed under it)
+ * @property {Record<string, Float64Array>|null} curves  the curves so far
+ * @property {object|null} progress  the core's `{episode, episodes, runs, runs_done, block_start, block_end}`
+ * @property {boolean} stepping   the next progress answers Step episode
+ */
+
+/**
+ * @typedef {object} Result  a finished training
+ * @property {string} json       result_json() verbatim (what Export JSON downloads)
+ * @property {object} config     the config it was trained with
+ * @property {object} parsed     JSON.parse(json)
+ * @property {number} runId      the Run id it finished (differs from run.id once another run starts)
+ */
+
+/**
+ * @typedef {object} ActiveSweep  a sweep in progress
+ * @property {number[]} scales
+ * @property {object} config     the base config (its scale is replaced per job)
+ * @property {number} workers
+ * @property {import('./sweep-pool.js').SweepPool|null} pool
+ */
+
+/**
+ * Make the session for a page opened with `state` (parsed from its link).
+ * @param {Record<string, any>} state the settings; kept as the same object for the page's whole life
+ */
+export function createSession(state) {
+  return {
+    /** Every control's value (state.js); loading a link replaces its fields in place. */
+    state,
+    /** @type {Run} */
+    run: { id: 0, key: '', config: null, status: 'idle', curves: null, progress: null, stepping: false },
+    /** @type {object|null} the config last sent to training (Train or Step episode) */
+    trainConfig: null,
+    /** @type {Result|null} the last finished training (kept through worker restarts, cleared by Reset) */
+    result: null,
+    sweep: {
+      /** @type {ActiveSweep|null} the sweep in progress */
+      active: null,
+      /** @type {{ json: string, parsed: object }|null} the last finished sweep */
+      last: null,
+      /** workers the last sweep used */
+      workers: 0,
+      /** @type {import('./sweep-pool.js').SweepPool|null} the last sweep's pool (empty once it stops) */
+      pool: null,
+    },
+    /** @type {{ label: string, color: string, curves: Record<string, Float64Array> }[]} curves kept for comparison */
+    kept: [],
+    /** curves ever kept (picks the next one's colour, so colours do not repeat after a removal) */
+    keptTotal: 0,
+    /** @type {object|null} the shown layout's shortest tour (the core's optimum) plus `key`, what it depends on */
+    optimum: null,
+    /** @type {Map<string, object>} arm geometry per grid ("RxC"), from the worker */
+    geometry: new Map(),
+    /** the grid the pictures show (an episode of another grid is cleared) */
+    shownGrid: null,
+    /** @type {string|null} the core's objection to the settings, or null */
+    coreError: null,
+    /** the answer the page waits for; older answers are dropped */
+    seq: { validate: 0, optimum: 0 },
+    engine: {
+      /** the core's preset defaults have been read (once: not again after a restart) */
+      defaultsLoaded: false,
+      /** restarts after a crash of a loaded engine */
+      restarts: 0,
+    },
+    /** @type {string|null} the hash the page last wrote (its own hashchange is ignored) */
+    writtenHash: null,
+  };
+}

@@ -1,0 +1,98 @@
+// Run sweep: trains every scale factor on a pool of workers (sweep-pool.js),
+// has the engine assemble the sweep JSON, shows the paper's tables; Cancel
+// stops the pool; Use optimum puts the sweep's best s in the settings.
+
+import { toConfig } from './state.js';
+import { say, showRunError } from './notices.js';
+import { SweepPool, sweepWorkerCount } from './sweep-pool.js';
+
+const $ = (id) => document.getElementById(id);
+
+/** @param {object} app the page (main.js); app.workerUrl is the worker module the pool starts */
+export function createSweepController(app) {
+  const { session, views } = app;
+  const { sweep } = session;
+
+  function runSweep() {
+    const { controls } = views;
+    if (controls.invalid.has('scales')) return app.validation.refuse({ message: `Fix Scales first: ${controls.invalid.get('scales')}`, field: 'scales' });
+    if (!app.validation.canStart()) return;
+    // A sweep pauses the training, as before: the pool wants the cores.
+    if (session.run.status === 'running') {
+      app.engine.post({ type: 'pause' });
+      session.run.status = 'paused';
+    }
+    const scales = [...session.state.scales];
+    const config = toConfig(session.state);
+    const workers = sweepWorkerCount(scales.length);
+    sweep.workers = workers;
+    const active = { scales, config, workers, pool: null };
+    sweep.active = active;
+    active.pool = new SweepPool(app.workerUrl, config, scales, workers, {
+      onProgress(fraction, done) {
+        if (sweep.active !== active) return;
+        $('sweep-progress').value = fraction;
+        say(`Sweep: ${done} of ${scales.length} scale factors done (${workers} worker${workers === 1 ? '' : 's'}), ${Math.round(fraction * 100)}% done`);
+      },
+      onDone(reports) {
+        if (sweep.active !== active) return;
+        // One worker (the page's engine) builds the sweep JSON from the per-scale results.
+        app.engine.request({ type: 'assemble', config, reports }).then(
+          (answer) => { if (sweep.active === active) onSweepDone(answer.json); },
+          (e) => { if (sweep.active === active) sweepFailed(e.message); },
+        );
+      },
+      onError(message) {
+        if (sweep.active === active) sweepFailed(message);
+      },
+    });
+    sweep.pool = active.pool;
+    $('sweep-progress').value = 0;
+    say(`Sweep: starting ${scales.length} scale factors on ${workers} worker${workers === 1 ? '' : 's'}…`, true);
+    app.buttons.update();
+  }
+
+  /** Stop every sweep worker and forget the sweep. */
+  function cancelSweep() {
+    sweep.active?.pool?.stop();
+    sweep.active = null;
+    $('sweep-progress').value = 0;
+  }
+
+  function sweepFailed(message) {
+    cancelSweep();
+    showRunError(`The sweep failed: ${message}`);
+    say(`The sweep failed: ${message}`, true);
+    app.buttons.update();
+  }
+
+  function onSweepDone(json) {
+    sweep.active = null;
+    sweep.last = { json, parsed: JSON.parse(json) };
+    $('sweep-progress').value = 1;
+    views.sweep.show(sweep.last.parsed);
+    const opt = sweep.last.parsed.optimum_scale;
+    say(Number.isFinite(opt) ? `Sweep finished: optimum s = ${opt.toFixed(2)}` : 'Sweep finished.', true);
+    app.buttons.update();
+  }
+
+  $('run-sweep').addEventListener('click', runSweep);
+
+  $('cancel-sweep').addEventListener('click', () => {
+    if (!sweep.active) return say('No sweep is running.', true);
+    cancelSweep();
+    say('Sweep cancelled.', true);
+    app.buttons.update();
+  });
+
+  $('use-optimum').addEventListener('click', () => {
+    const opt = sweep.last?.parsed.optimum_scale;
+    if (!Number.isFinite(opt)) return say('Run a sweep first.', true);
+    session.state.scale = opt;
+    app.settings.showControls();
+    app.settings.onFieldChange('scale');
+    say(`Scale factor s set to the optimum, ${opt}.`, true);
+  });
+
+  return { cancelSweep };
+}

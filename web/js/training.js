@@ -1,0 +1,136 @@
+// The training run the page shows: Train, Pause, Step episode and Reset, and
+// what the worker reports back (progress, the finished result, a refused
+// config, a crash under a run). The worker trains; this only keeps the
+// session's run in step and draws it.
+
+import { toConfig } from './state.js';
+import { say, showRunError } from './notices.js';
+import { gapText, progressText, runLabel } from './labels.js';
+
+const $ = (id) => document.getElementById(id);
+
+/** @param {object} app the page (main.js) */
+export function createTraining(app) {
+  const { session, views } = app;
+  const { run } = session;
+
+  /** Forget the shown run and start a new one for `config` (null: none). */
+  function newRun(config) {
+    run.id += 1;
+    run.key = config ? JSON.stringify(config) : '';
+    run.config = config;
+    run.curves = null;
+    run.progress = null;
+    run.status = 'idle';
+  }
+
+  function startTraining() {
+    const config = toConfig(session.state);
+    const key = JSON.stringify(config);
+    // Train after Pause (same settings) resumes; anything else starts afresh.
+    if (!(run.key === key && run.status === 'paused')) newRun(config);
+    run.status = 'running';
+    run.stepping = false;
+    session.trainConfig = config;
+    app.engine.post({ type: 'train', config, pace: session.state.pace, run: run.id });
+    say('Training…', true);
+    app.buttons.update();
+  }
+
+  /** A config change while training restarts it with the new settings (drag s, watch the curves). */
+  function settingsChanged() {
+    const key = JSON.stringify(toConfig(session.state));
+    if (key === run.key) return;
+    if (run.status === 'running' && !app.validation.configProblem()) startTraining();
+    else if (run.status === 'paused') say('Settings changed: Train starts a new run with them.', true);
+  }
+
+  $('train').addEventListener('click', () => {
+    if (run.status === 'running') return say('Already training.', true);
+    if (app.validation.canStart()) startTraining();
+  });
+
+  $('pause').addEventListener('click', () => {
+    if (run.status !== 'running') return say('Nothing is training.', true);
+    app.engine.post({ type: 'pause' });
+    run.status = 'paused';
+    app.buttons.update();
+  });
+
+  $('step').addEventListener('click', () => {
+    if (!app.validation.canStart()) return;
+    const config = toConfig(session.state);
+    const key = JSON.stringify(config);
+    if (!(run.key === key && (run.status === 'paused' || run.status === 'running'))) newRun(config);
+    run.status = 'paused';
+    run.stepping = true;
+    session.trainConfig = config;
+    app.engine.post({ type: 'step-episode', config, run: run.id });
+    app.buttons.update();
+  });
+
+  $('reset').addEventListener('click', () => {
+    app.engine.post({ type: 'reset' });
+    if (session.sweep.active) app.sweeps.cancelSweep();
+    $('gap-text').hidden = true;
+    newRun(null);
+    session.result = null;
+    views.charts.setCurrent(null, '');
+    views.animator.clear();
+    $('current-label').textContent = 'current run';
+    say('Reset. Press Train to start.', true);
+    app.buttons.update();
+  });
+
+  /** The worker's `progress`: new curves, a live episode, and Paused when the worker stopped. */
+  function onProgress(msg) {
+    if (msg.run !== run.id) return; // from a run the page has moved on from
+    run.curves = msg.curves;
+    run.progress = msg.progress;
+    if (!msg.running && run.status === 'running' && !msg.finished) run.status = 'paused';
+    views.charts.setCurrent(msg.curves, `${runLabel(run.config, msg.finished)} (current)`);
+    $('current-label').textContent = `current run: ${runLabel(run.config, msg.finished)}`;
+    const p = msg.progress;
+    if (!msg.finished) say(progressText(p, run.status === 'running' ? 'Training' : 'Paused'), run.status !== 'running');
+    if (msg.live && msg.live.length) {
+      const meta = { kind: run.stepping ? 'step' : 'live', label: `Live ε-greedy episode ${p.episode} of run ${p.block_start + 1}` };
+      if (run.stepping) views.animator.play(msg.live, meta);
+      else views.animator.offer(msg.live, meta);
+    }
+    run.stepping = false;
+    app.buttons.update();
+  }
+
+  /** The worker's `finished`: keep the result and say what the greedy policy does. */
+  function onFinished(msg) {
+    if (msg.run !== run.id) return;
+    run.status = 'finished';
+    const parsed = JSON.parse(msg.json);
+    session.result = { json: msg.json, config: run.config, parsed };
+    const g = parsed.greedy;
+    const greedy = g
+      ? ` Greedy policy: ${g.terminated ? 'cleans the table' : 'does not clean the table'} in ${g.sequence.length} moves, distance ${Number(g.sequence_distance).toFixed(2)}.`
+      : '';
+    const gap = gapText(g);
+    $('gap-text').textContent = gap;
+    $('gap-text').hidden = !gap;
+    say(`Finished: ${run.config.runs} runs × ${run.config.episodes} episodes.${greedy}${gap ? ` ${gap}` : ''}`, true);
+    app.buttons.update();
+  }
+
+  /** The worker's `config-error`: the core refused the config of Train or Step episode. */
+  function onConfigError(msg) {
+    if (msg.source === 'sweep') session.sweep.active = null;
+    else if (run.status === 'running' || run.status === 'paused') run.status = 'idle';
+    showRunError(`The core refused these settings: ${msg.message}`);
+    say(`Could not start: ${msg.message}`, true);
+    app.buttons.update();
+  }
+
+  /** The worker crashed: whatever was training is gone with it (the shown curves stay). */
+  function onEngineLost() {
+    if (run.status === 'running' || run.status === 'paused') run.status = 'lost';
+  }
+
+  return { settingsChanged, onProgress, onFinished, onConfigError, onEngineLost };
+}

@@ -1,0 +1,108 @@
+// Whether the settings can be trained: the core's check of the whole config
+// (it knows the cross-field rules), the shortest tour of a valid layout, and
+// the one place that says why Train, Step episode or Run sweep cannot start.
+
+import { FIELDS, toConfig } from './state.js';
+import { say, showRunError } from './notices.js';
+
+const $ = (id) => document.getElementById(id);
+
+/** The fields the shortest tour depends on (not s, α, …). */
+function optimumKey(config) {
+  return JSON.stringify([config.grid, config.objects, config.distance, config.start]);
+}
+
+/**
+ * @param {object} app the page (main.js): session, views, engine and the other controllers
+ */
+export function createValidation(app) {
+  const { session, views } = app;
+
+  /** Ask the core to check the whole config; show its objection next to the control it concerns. */
+  function requestValidation() {
+    if (!app.engine.ready) return;
+    const seq = ++session.seq.validate;
+    app.engine.request({ type: 'validate', config: toConfig(session.state) }).then(
+      (answer) => {
+        if (seq !== session.seq.validate) return;
+        const coreError = answer.error;
+        session.coreError = coreError;
+        // A layout problem (too large a Q-table, no free cell, …) shows next to
+        // the layout editor; anything else under the settings.
+        const layout = Boolean(coreError) && /^(grid|objects|start)\b/.test(coreError);
+        const text = coreError ? `The core refuses these settings: ${coreError}` : '';
+        $('layout-error').textContent = layout ? text : '';
+        $('layout-error').hidden = !layout;
+        $('core-error').textContent = layout ? '' : text;
+        $('core-error').hidden = !coreError || layout;
+        if (coreError) showOptimum(null);
+        else requestOptimum();
+        app.buttons.update();
+      },
+      () => {},
+    );
+  }
+
+  /** Ask the core for the shortest tour of a valid layout (cheap: Held–Karp over at most the Q-table limit). */
+  function requestOptimum() {
+    const config = toConfig(session.state);
+    const key = optimumKey(config);
+    if (session.optimum?.key === key) return showOptimum(session.optimum);
+    const seq = ++session.seq.optimum;
+    app.engine.request({ type: 'optimum', config }).then(
+      (answer) => {
+        if (seq !== session.seq.optimum) return;
+        showOptimum(answer.optimum ? { key, ...answer.optimum } : null);
+      },
+      () => {},
+    );
+  }
+
+  /** Draw (or clear) the shortest tour's reference line. */
+  function showOptimum(opt) {
+    session.optimum = opt;
+    const perStep = opt && opt.optimal_steps > 0 ? opt.optimal_tour_length / opt.optimal_steps : null;
+    views.charts.setReference(perStep, opt ? opt.optimal_tour_length : null);
+    $('reference-label').textContent = perStep === null ? 'shortest tour: not known' : `shortest tour (${perStep.toFixed(3)} per step, ${opt.optimal_tour_length.toFixed(2)} in all)`;
+    app.buttons.update();
+  }
+
+  /** Why Train cannot start now, as { message, field | focusId }, or null. */
+  function configProblem() {
+    const bad = views.controls.firstInvalid();
+    if (bad) return { message: `Fix ${FIELDS[bad.name].label} first: ${bad.message}`, field: bad.name };
+    const { coreError } = session;
+    // A refused layout sends the keyboard to the layout editor, where the message is.
+    if (coreError) return { message: `The core refuses these settings: ${coreError}`, focusId: /^(grid|objects)\b/.test(coreError) ? 'f-rows' : null };
+    return null;
+  }
+
+  /** Say why something cannot start, and focus the control to fix. */
+  function refuse(problem) {
+    showRunError(problem.message);
+    say(problem.message, true);
+    if (problem.field) views.controls.focus(problem.field);
+    else if (problem.focusId) $(problem.focusId).focus();
+  }
+
+  /** Checks shared by Train, Step episode and Run sweep; false (having said why) when they cannot start. */
+  function canStart() {
+    if (!app.engine.ready) {
+      refuse({ message: 'The training engine is still loading; try again in a moment.' });
+      return false;
+    }
+    if (session.sweep.active) {
+      refuse({ message: 'A sweep is running: wait for it or press Cancel.' });
+      return false;
+    }
+    const problem = configProblem();
+    if (problem) {
+      refuse(problem);
+      return false;
+    }
+    showRunError(null);
+    return true;
+  }
+
+  return { requestValidation, configProblem, refuse, canStart };
+}
