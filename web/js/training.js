@@ -120,8 +120,7 @@ export function createTraining(app) {
 
   /** The worker's `config-error`: the core refused the config of Train or Step episode. */
   function onConfigError(msg) {
-    if (msg.source === 'sweep') session.sweep.active = null;
-    else if (run.status === 'running' || run.status === 'paused') run.status = 'idle';
+    if (run.status === 'running' || run.status === 'paused') run.status = 'idle';
     showRunError(`The core refused these settings: ${msg.message}`);
     say(`Could not start: ${msg.message}`, true);
     app.buttons.update();

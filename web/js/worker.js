@@ -17,8 +17,6 @@
 //   { type: 'step-episode', config, run }    exactly one episode round (advance(1)), then paused
 //   { type: 'pace', pace }                   'max' or episode rounds per second ('20', '5', '1')
 //   { type: 'reset' }                        → { type: 'reset-done' }
-//   { type: 'sweep', config, scales }        → { type: 'sweep-progress', progress } … { type: 'sweep-done', json }
-//   { type: 'cancel-sweep' }                 → { type: 'sweep-cancelled' }
 //   { type: 'optimum', id, config }          → { type: 'optimum', id, optimum }  (or error: string)
 //   { type: 'assemble', id, config, reports: result_json texts } → { type: 'assembled', id, json }  (assemble_sweep, on the parsed texts)
 //   { type: 'scale-job', config, job }       train one whole config in a pool worker (parallel sweep):
@@ -30,7 +28,8 @@
 //   { type: 'load-error', message }          the wasm failed to load
 //   { type: 'progress', run, progress, curves, live, running, finished, steps_per_second }
 //   { type: 'finished', run, json, progress }     result_json() of the finished training
-//   { type: 'config-error', message, source } the core refused a config ('train', 'step-episode' or 'sweep')
+//   { type: 'config-error', message, source, job? } the core refused a config ('train', 'step-episode',
+//                                            or 'sweep' with `job` for a scale-job)
 //   { type: 'crashed', message }             the core panicked; the worker closes itself
 
 import init, * as qsd from '../pkg/qsd.js';
@@ -56,9 +55,6 @@ const train = {
 
 /** A sweep pool worker's one scale factor: a plain Lab trained to the end. */
 const job = { lab: null, id: 0, budget: SWEEP_STEP_BUDGET, lastReport: 0 };
-
-/** Current sweep, if any (it takes precedence over training). */
-const sweep = { job: null, budget: SWEEP_STEP_BUDGET, lastReport: 0 };
 
 // Yield with a MessageChannel: unlike nested setTimeout(0) it is not clamped
 // to 4 ms, and the page's messages still get their turn between slices.
@@ -167,7 +163,7 @@ function stopPaceTimer() {
 
 /** Schedule the next slice according to the pace. */
 function continueTraining() {
-  if (!train.running || sweep.job) return;
+  if (!train.running) return;
   if (train.pace === 'max') queueSlice();
   else if (!paceTimer) {
     paceTimer = setTimeout(() => {
@@ -177,10 +173,9 @@ function continueTraining() {
   }
 }
 
-/** One slice of work: the sweep if there is one, otherwise the training. */
+/** One slice of work: a pool worker's scale job if it has one, otherwise the training. */
 function runSlice() {
   if (job.lab) return runJobSlice();
-  if (sweep.job) return runSweepSlice();
   const { lab } = train;
   if (!lab || !train.running) return;
   let done;
@@ -227,28 +222,6 @@ function runJobSlice() {
   if (performance.now() - job.lastReport >= REPORT_MS) {
     self.postMessage({ type: 'job-progress', job: job.id, fraction: labFraction(plain(job.lab.progress())) });
     job.lastReport = performance.now();
-  }
-  queueSlice();
-}
-
-function runSweepSlice() {
-  const job = sweep.job;
-  const t0 = performance.now();
-  const done = job.advance(sweep.budget);
-  const dt = performance.now() - t0;
-  const factor = Math.min(4, Math.max(0.25, SLICE_MS / Math.max(dt, 0.25)));
-  sweep.budget = Math.max(1, Math.min(2e9, Math.round(sweep.budget * factor)));
-  if (done || performance.now() - sweep.lastReport >= REPORT_MS) {
-    self.postMessage({ type: 'sweep-progress', progress: plain(job.progress()) });
-    sweep.lastReport = performance.now();
-  }
-  if (done) {
-    const json = job.result_json();
-    job.free();
-    sweep.job = null;
-    self.postMessage({ type: 'sweep-done', json });
-    continueTraining();
-    return;
   }
   queueSlice();
 }
@@ -340,31 +313,6 @@ function handle(msg) {
     case 'reset':
       freeLab();
       self.postMessage({ type: 'reset-done' });
-      break;
-    case 'sweep':
-      if (sweep.job) sweep.job.free();
-      sweep.job = null;
-      try {
-        sweep.job = new qsd.Sweep(msg.config, Float64Array.from(msg.scales));
-      } catch (e) {
-        if (isFatal(e)) throw e;
-        self.postMessage({ type: 'config-error', message: errorMessage(e), source: 'sweep' });
-        break;
-      }
-      // A sweep pauses the training; the page shows it as paused.
-      if (train.running) {
-        train.running = false;
-        stopPaceTimer();
-        postProgress();
-      }
-      sweep.lastReport = performance.now();
-      self.postMessage({ type: 'sweep-progress', progress: plain(sweep.job.progress()) });
-      queueSlice();
-      break;
-    case 'cancel-sweep':
-      if (sweep.job) sweep.job.free();
-      sweep.job = null;
-      self.postMessage({ type: 'sweep-cancelled' });
       break;
     case 'optimum': {
       let optimum = null;
