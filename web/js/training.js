@@ -106,7 +106,7 @@ export function createTraining(app) {
     if (msg.run !== run.id) return;
     run.status = 'finished';
     const parsed = JSON.parse(msg.json);
-    session.result = { json: msg.json, config: run.config, parsed };
+    session.result = { json: msg.json, config: run.config, parsed, runId: run.id };
     const g = parsed.greedy;
     const greedy = g
       ? ` Greedy policy: ${g.terminated ? 'cleans the table' : 'does not clean the table'} in ${g.sequence.length} moves, distance ${Number(g.sequence_distance).toFixed(2)}.`
