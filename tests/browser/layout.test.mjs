@@ -88,7 +88,7 @@ test('a custom table trains and exports exactly what `qsd train` prints for it',
   const { readFile } = await import('node:fs/promises');
   const { execFileSync } = await import('node:child_process');
   const text = await readFile(await download.path(), 'utf8');
-  const cli = execFileSync(bin, ['train', '--preset', 'paper-3x3', '--grid', '2x4', '--objects', '1', '--runs', '30', '--episodes', '40', '--scale', '0.1', '--format', 'json'], { encoding: 'utf8', maxBuffer: 64 << 20 });
+  const cli = execFileSync(bin, ['train', '--grid', '2x4', '--objects', '1', '--runs', '30', '--episodes', '40', '--scale', '0.1', '--format', 'json'], { encoding: 'utf8', maxBuffer: 64 << 20 });
   assert.ok(text.trimEnd() === cli.trimEnd(), 'the custom-table JSON equals the CLI output');
   assert.deepEqual(errors, []);
   await page.close();

@@ -21,8 +21,13 @@ test('the page loads with no console error and names every control', async () =>
   }
   assert.equal(await page.getByLabel('Scale factor s', { exact: true }).getAttribute('type'), 'range');
   const preset = page.getByLabel('Preset', { exact: true });
-  assert.deepEqual(await preset.locator('option').allTextContents(), ['Paper 3×3', 'Paper 4×4']);
-  assert.deepEqual(await preset.locator('option').evaluateAll((os) => os.map((o) => o.value)), ['paper-3x3', 'paper-4x4']);
+  // The core's presets, plus a disabled "None" shown only for a link that names none.
+  const choosable = preset.locator('option:not([disabled])');
+  assert.deepEqual(await choosable.allTextContents(), ['Paper 3×3', 'Paper 4×4']);
+  assert.deepEqual(await choosable.evaluateAll((os) => os.map((o) => o.value)), ['paper-3x3', 'paper-4x4']);
+  // Hints state the core's ranges, with the page's own limit where it is tighter.
+  assert.match(await page.locator('#h-alpha').textContent(), /\(0, 1\]/);
+  assert.match(await page.locator('#h-runs').textContent(), /1 to 100000 here \(the qsd command line: up to 1000000\)/);
   for (const name of ['Train', 'Pause', 'Step episode', 'Reset', 'Run sweep', 'Export JSON', 'Export CSV', 'Export figures', 'Keep', 'Show greedy policy']) {
     assert.equal(await page.getByRole('button', { name, exact: true }).count(), 1, `one button "${name}"`);
   }
@@ -64,9 +69,9 @@ test('without the wasm build the page says so plainly, and stays usable', async 
     assert.equal(await page.getByRole('button', { name: 'Retry loading' }).isVisible(), true);
     await page.getByRole('button', { name: 'Train', exact: true }).click();
     assert.match(await page.locator('#status').textContent(), /still loading|not available/);
-    // The controls still work and still write the link.
+    // The link is kept as it was (only the core can read it), and nothing throws.
     await page.getByLabel('Scale factor s (exact)').fill('0.2');
-    await page.waitForFunction(() => location.hash.includes('scale=0.2'));
+    assert.equal(new URL(page.url()).hash, '#runs=10');
     assert.deepEqual(pageErrors, [], 'no uncaught exceptions in the page');
   } finally {
     await page.close();

@@ -53,9 +53,9 @@ test('a bad value in the link shows a warning naming it and uses the default', a
   const warning = page.getByRole('alert').filter({ hasText: 'could not be used' });
   await warning.waitFor();
   const text = await warning.textContent();
-  assert.match(text, /URL value alpha=abc is not a number; using 0\.3/);
-  assert.match(text, /URL value runs=0 is out of range/);
-  assert.match(text, /URL value grid=7x7/);
+  assert.match(text, /URL value alpha=abc: must be in \(0, 1\], got "abc"; using 0\.3/);
+  assert.match(text, /URL value runs=0: must be in \[1, 1000000\]/);
+  assert.match(text, /URL value grid=7x7 has rows or columns the page does not show \(2 to 6 each; the qsd command line allows 1 to 8\)/);
   assert.equal(await page.getByLabel('Learning rate α').inputValue(), '0.3');
   assert.equal(await page.getByLabel('Runs', { exact: true }).inputValue(), '1000');
   assert.equal(await page.getByLabel('Discount γ').inputValue(), '0.95', 'good values in the same link are kept');

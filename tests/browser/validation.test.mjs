@@ -44,7 +44,8 @@ test('the core’s validate_config message is shown and blocks Train', async () 
   assert.match(await coreError.textContent(), /epsilon/i);
   await page.getByRole('button', { name: 'Train', exact: true }).click();
   assert.match(await statusText(page), /refuses these settings/);
-  await page.getByText('More settings').click();
+  // Train's refusal sends the keyboard to the field the core named (it opens "More settings").
+  assert.equal(await page.evaluate(() => document.activeElement.id), 'f-epsilon-min');
   await page.getByLabel('Minimum ε').fill('0');
   await coreError.waitFor({ state: 'hidden' });
   await page.getByRole('button', { name: 'Train', exact: true }).click();

@@ -2,25 +2,29 @@
 // controllers, and what a crash or restart of its worker does to the page.
 
 import { say, showEngineError } from './notices.js';
-import { setPresetDefaults } from './state.js';
+import { installSchema } from './state.js';
 import { showGrid, onGeometry } from './grid-sync.js';
 
 const $ = (id) => document.getElementById(id);
 
 /**
- * The worker's `ready`: the core's own preset defaults are known.
+ * The worker's `ready`: the core's schema is known.
  * @param {object} app the page (main.js)
- * @param {{ defaults: Record<string, object>, scales?: Record<string, number[]> }} msg
+ * @param {{ schema: object }} msg
  */
 function onReady(app, msg) {
   const { session } = app;
-  if (!session.engine.defaultsLoaded) {
-    // Re-read the link now that the core's own defaults are known. (Not
-    // after a restart: that would wipe what the user is typing.)
-    session.engine.defaultsLoaded = true;
-    for (const [preset, config] of Object.entries(msg.defaults)) setPresetDefaults(preset, config, msg.scales?.[preset]);
-    app.hash.loadHash(location.hash, { warn: false });
-    app.hash.writeHash();
+  if (!session.engine.schemaLoaded) {
+    // Read the link now that the core's schema is known. (Not after a
+    // restart: that would wipe what the user is typing.)
+    session.engine.schemaLoaded = true;
+    installSchema(msg.schema);
+    app.views.controls.describe();
+    app.hash.loadHash(location.hash).then(() => {
+      session.engine.linkRead = true;
+      app.hash.writeHash();
+      app.buttons.update();
+    });
   } else {
     app.validation.requestValidation();
   }

@@ -6,6 +6,7 @@ import { gridSize } from './layout.js';
 /** Show the state's grid (asking the worker for its arm poses the first time). */
 export function showGrid({ session, views, engine }) {
   const { state } = session;
+  if (!state.grid) return; // the link is read once the core's schema has arrived
   const { rows, cols } = gridSize(state.grid);
   const g = session.geometry.get(state.grid);
   views.table.setGrid(rows, cols, state.objects, g?.poses ?? null);

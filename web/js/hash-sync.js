@@ -22,11 +22,11 @@ export function createHashSync(app) {
   }
 
   /**
-   * Load a hash into the state (on a pasted link, and once the core's
-   * defaults are known, since a link only names what differs from them).
+   * Load a hash into the state (once the core's schema is known, and on a
+   * pasted or edited link): its config keys through the core's rule.
    */
-  function loadHash(hash, { warn = true } = {}) {
-    const { state: parsed, warnings } = parseHash(hash);
+  async function loadHash(hash, { warn = true } = {}) {
+    const { state: parsed, warnings } = await parseHash(hash, app.core.resolve);
     const { state } = session;
     for (const key of Object.keys(state)) delete state[key];
     Object.assign(state, parsed);
@@ -37,9 +37,9 @@ export function createHashSync(app) {
     app.validation.requestValidation();
   }
 
-  window.addEventListener('hashchange', () => {
-    if (location.hash.replace(/^#/, '') === session.writtenHash) return;
-    loadHash(location.hash);
+  window.addEventListener('hashchange', async () => {
+    if (!session.engine.schemaLoaded || location.hash.replace(/^#/, '') === session.writtenHash) return;
+    await loadHash(location.hash);
     writeHash();
     app.training.settingsChanged();
   });

@@ -1,6 +1,8 @@
 // window.qsdLab: a read-only look at the session for the browser tests (and
 // the curious, from the console). Every getter reads the session at call time.
 
+import { toConfig } from './state.js';
+
 /** @param {object} app the page (main.js) */
 export function installLabHook(app) {
   const { session, views } = app;
@@ -10,7 +12,10 @@ export function installLabHook(app) {
     get run() { return { ...session.run }; },
     get lastResultJson() { return session.result?.json ?? null; },
     get keptCount() { return session.kept.length; },
-    get engineReady() { return app.engine.ready; },
+    /** The engine is loaded and the link has been read into the settings. */
+    get engineReady() { return app.engine.ready && session.engine.linkRead; },
+    /** The core's config of the current settings (what Train would send). */
+    get config() { return toConfig(session.state); },
     /** The shortest tour's distance per step drawn on the distance chart, or null. */
     get reference() { return views.charts.reference?.perStep ?? null; },
     get optimum() { return session.optimum; },

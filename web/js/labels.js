@@ -2,15 +2,15 @@
 // progress line, and the greedy policy's gap to the shortest tour. Pure
 // functions of a config, a progress report or a result.
 
-import { PRESETS } from './state.js';
+import { PRESETS, defaultsFor } from './state.js';
 
 /** The layout in a label: nothing for the paper's 3×3, else "4x4" or "3x3, objects 2,7". */
 export function layoutLabel(config) {
   const objects = (config.objects ?? []).join(',') || 'none';
-  const paper = Object.values(PRESETS).find((p) => p.grid === config.grid);
-  const paperObjects = { '3x3': '4', '4x4': '5,6,9,10' }[config.grid];
-  if (config.grid === '3x3' && objects === '4') return '';
-  if (paper && objects === paperObjects) return `, ${config.grid}`;
+  const paper = Object.values(PRESETS).map((p) => p.config).find((p) => p.grid === config.grid);
+  const first = defaultsFor();
+  if (config.grid === first.grid && objects === first.objects.join(',')) return '';
+  if (paper && objects === paper.objects.join(',')) return `, ${config.grid}`;
   return `, ${config.grid} objects ${objects}`;
 }
 

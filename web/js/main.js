@@ -12,15 +12,13 @@ import { ChartPanel } from './charts.js';
 import { Controls } from './controls.js';
 import { Engine } from './engine.js';
 import { GridEditor } from './grid-editor.js';
-import { showUrlWarnings } from './notices.js';
-import { parseHash } from './state.js';
 import { SweepView } from './sweep-view.js';
 import { TableView } from './table-view.js';
 import { createSession } from './session.js';
 import { createButtons } from './buttons.js';
+import { createCoreFields } from './core-fields.js';
 import { engineEvents } from './engine-events.js';
 import { createExports } from './exports.js';
-import { showGrid } from './grid-sync.js';
 import { createHashSync } from './hash-sync.js';
 import { createKeptCurves } from './kept-curves.js';
 import { installLabHook } from './lab-hook.js';
@@ -34,8 +32,9 @@ import { createValidation } from './validation.js';
 const $ = (id) => document.getElementById(id);
 const WORKER_URL = new URL('./worker.js', import.meta.url);
 
-const initial = parseHash(location.hash);
-const session = createSession(initial.state);
+// The settings are read from the link once the core's schema has arrived
+// (engine-events.js); until then only the page's own settings exist.
+const session = createSession({ pace: 'max', speed: 4, classroom: false, distance_view: 'step' });
 const app = { session, workerUrl: WORKER_URL };
 
 // ---------------------------------------------------------------- views --
@@ -59,7 +58,7 @@ app.views = {
     arm.setFrame(frame);
     $('anim-caption').textContent = frame.label || 'No episode yet.';
   }),
-  controls: new Controls(session.state, (name) => app.settings.onFieldChange(name), () => app.buttons.update()),
+  controls: new Controls(session.state, (name) => app.settings.onFieldChange(name), () => app.buttons.update(), (name, text) => app.core.check(name, text)),
   gridEditor: new GridEditor({ rows: $('f-rows'), cols: $('f-cols'), cells: $('cell-editor') }, session.state, (name) => app.settings.onFieldChange(name)),
 };
 app.views.animator.setSpeed(session.state.speed);
@@ -75,6 +74,7 @@ $('table-canvas').addEventListener('click', (e) => {
 // ---------------------------------------------------------- controllers --
 
 Object.assign(app, {
+  core: createCoreFields(app),
   hash: createHashSync(app),
   settings: createSettings(app),
   validation: createValidation(app),
@@ -89,9 +89,6 @@ app.engine = new Engine(WORKER_URL, engineEvents(app));
 
 // ------------------------------------------------------------ start up --
 
-app.settings.showControls();
 applyPageSettings(app);
-showGrid(app);
-showUrlWarnings(initial.warnings);
 app.buttons.update();
 installLabHook(app);

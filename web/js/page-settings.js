@@ -1,16 +1,10 @@
 // The page-only settings shown at once: classroom mode, the animation speed,
 // and the distance chart's view with its caption in the distance model's unit.
 
+import { DISTANCE_MODELS } from './state.js';
+
 const $ = (id) => document.getElementById(id);
 
-/** What one unit of `dmetric` is under each distance model (the core's `DistanceModel`). */
-export const DISTANCE_UNITS = {
-  euclidean: 'cells moved',
-  'paper-literal': 'units of the paper’s Algorithm 2',
-  metres: 'metres moved',
-  joint: 'radians of joint motion',
-  time: 'seconds of arm motion',
-};
 
 /**
  * Show the session's page settings in the page.
@@ -22,7 +16,8 @@ export function applyPageSettings({ session, views }) {
   views.animator.setSpeed(state.speed);
   views.charts.setDistanceView(state.distance_view);
   const perEpisode = state.distance_view === 'episode';
-  const unit = DISTANCE_UNITS[state.distance] ?? DISTANCE_UNITS.euclidean;
+  // The core's words for its distance model's unit (`distance_models` in its schema).
+  const unit = DISTANCE_MODELS[state.distance]?.unit_words ?? 'distance units';
   $('distance-title').textContent = perEpisode ? 'Average distance per episode' : 'Average distance';
   $('distance-what').textContent = perEpisode ? `${unit} in a whole episode; the dashed line is the shortest tour.` : `${unit} per step (the paper’s measure). A larger s should push it down.`;
 }

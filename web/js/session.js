@@ -65,13 +65,15 @@ export function createSession(state) {
     geometry: new Map(),
     /** the grid the pictures show (an episode of another grid is cleared) */
     shownGrid: null,
-    /** @type {string|null} the core's objection to the settings, or null */
+    /** @type {{field: string, allowed: string|null, got: string|null, message: string}|null} the core's objection to the settings, typed, or null */
     coreError: null,
     /** the answer the page waits for; older answers are dropped */
     seq: { validate: 0, optimum: 0 },
     engine: {
-      /** the core's preset defaults have been read (once: not again after a restart) */
-      defaultsLoaded: false,
+      /** the core's schema has been installed and the link read (once: not again after a restart) */
+      schemaLoaded: false,
+      /** the link has been read into the settings through the core's rule */
+      linkRead: false,
       /** restarts after a crash of a loaded engine */
       restarts: 0,
     },

@@ -21,7 +21,7 @@ export function createSettings(app) {
   function onFieldChange(name) {
     const { state } = session;
     if (name === 'preset') {
-      applyPreset(state, state.preset);
+      applyPreset(state, state.preset ?? undefined);
       showControls();
       showGrid(app);
     }
@@ -29,7 +29,7 @@ export function createSettings(app) {
     app.hash.writeHash();
     if (name === 'pace') app.engine.post({ type: 'pace', pace: state.pace });
     if (['speed', 'classroom', 'distance_view', 'distance'].includes(name)) applyPageSettings(app);
-    if (FIELDS[name].config) {
+    if (FIELDS[name]?.config) {
       showRunError(null);
       app.validation.requestValidation();
       app.training.settingsChanged();

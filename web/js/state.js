@@ -243,6 +243,12 @@ export async function parseHash(hash, resolve) {
     else if (name) warnings.push(`URL value ${p.field}=${given.get(p.field)}: ${why}; using ${formatField(name, state[name])}`);
     else warnings.push(`URL: ${p.message}`);
   }
+  const [rows, cols] = state.grid.split('x').map(Number);
+  if ([rows, cols].some((n) => n < GRID_MIN || n > GRID_MAX)) {
+    const fallback = defaultsFor(state.preset ?? undefined);
+    warnings.push(`URL value grid=${state.grid} has rows or columns the page does not show (${GRID_MIN} to ${GRID_MAX} each; the qsd command line allows ${FIELDS.grid.allowed.replace(/^ROWSxCOLS, each /, '').replace(/ \(.*$/, '')}); using ${fallback.grid}`);
+    Object.assign(state, { grid: fallback.grid, objects: fallback.objects });
+  }
   for (const [name, value] of Object.entries(PAGE_LIMITS)) {
     const problem = pageLimitProblem(name, state[name]);
     if (!problem) continue;

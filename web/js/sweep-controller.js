@@ -3,6 +3,7 @@
 // stops the pool; Use optimum puts the sweep's best s in the settings.
 
 import { toConfig } from './state.js';
+import { focusFor } from './core-fields.js';
 import { say, showRunError } from './notices.js';
 import { SweepPool, sweepWorkerCount } from './sweep-pool.js';
 
@@ -13,16 +14,20 @@ export function createSweepController(app) {
   const { session, views } = app;
   const { sweep } = session;
 
-  function runSweep() {
+  async function runSweep() {
     const { controls } = views;
     if (controls.invalid.has('scales')) return app.validation.refuse({ message: `Fix Scales first: ${controls.invalid.get('scales')}`, field: 'scales' });
     if (!app.validation.canStart()) return;
+    // The core checks the plan (its limits, its field names) before any work starts.
+    const plan = await app.core.planSweep(session.state.scales).catch((e) => ({ error: { field: null, message: e.message } }));
+    if (plan.error) return app.validation.refuse({ message: `The core refuses this sweep: ${plan.error.message}`, ...focusFor(plan.error.field) });
+    if (sweep.active) return; // a second press while the plan was checked
     // A sweep pauses the training, as before: the pool wants the cores.
     if (session.run.status === 'running') {
       app.engine.post({ type: 'pause' });
       session.run.status = 'paused';
     }
-    const scales = [...session.state.scales];
+    const { scales } = plan;
     const config = toConfig(session.state);
     const workers = sweepWorkerCount(scales.length);
     sweep.workers = workers;

@@ -6,6 +6,7 @@
 import { toConfig } from './state.js';
 import { say, showRunError } from './notices.js';
 import { gapText, progressText, runLabel } from './labels.js';
+import { focusFor } from './core-fields.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -123,6 +124,8 @@ export function createTraining(app) {
     if (run.status === 'running' || run.status === 'paused') run.status = 'idle';
     showRunError(`The core refused these settings: ${msg.message}`);
     say(`Could not start: ${msg.message}`, true);
+    const { field } = focusFor(msg.error?.field);
+    if (field) app.views.controls.focus(field);
     app.buttons.update();
   }
 

@@ -3,6 +3,7 @@
 // the one place that says why Train, Step episode or Run sweep cannot start.
 
 import { FIELDS, toConfig } from './state.js';
+import { LAYOUT_FIELDS, focusFor } from './core-fields.js';
 import { say, showRunError } from './notices.js';
 
 const $ = (id) => document.getElementById(id);
@@ -29,8 +30,8 @@ export function createValidation(app) {
         session.coreError = coreError;
         // A layout problem (too large a Q-table, no free cell, …) shows next to
         // the layout editor; anything else under the settings.
-        const layout = Boolean(coreError) && /^(grid|objects|start)\b/.test(coreError);
-        const text = coreError ? `The core refuses these settings: ${coreError}` : '';
+        const layout = LAYOUT_FIELDS.includes(coreError?.field);
+        const text = coreError ? `The core refuses these settings: ${coreError.message}` : '';
         $('layout-error').textContent = layout ? text : '';
         $('layout-error').hidden = !layout;
         $('core-error').textContent = layout ? '' : text;
@@ -73,7 +74,7 @@ export function createValidation(app) {
     if (bad) return { message: `Fix ${FIELDS[bad.name].label} first: ${bad.message}`, field: bad.name };
     const { coreError } = session;
     // A refused layout sends the keyboard to the layout editor, where the message is.
-    if (coreError) return { message: `The core refuses these settings: ${coreError}`, focusId: /^(grid|objects)\b/.test(coreError) ? 'f-rows' : null };
+    if (coreError) return { message: `The core refuses these settings: ${coreError.message}`, ...focusFor(coreError.field) };
     return null;
   }
 
