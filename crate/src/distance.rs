@@ -10,6 +10,7 @@
 use crate::error::ConfigError;
 use crate::kinematics::{self, ArmPose, TableGeometry};
 use crate::layout::Layout;
+use crate::math;
 use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
 
@@ -159,15 +160,15 @@ impl DistanceModel {
         let cells_apart = || {
             let (r0, c0) = ((from / c) as f64, (from % c) as f64);
             let (r1, c1) = ((to / c) as f64, (to % c) as f64);
-            (r1 - r0).hypot(c1 - c0)
+            math::hypot(r1 - r0, c1 - c0)
         };
         match self {
             DistanceModel::PaperLiteral => {
-                let root = (layout.cells() as f64).sqrt();
+                let root = math::sqrt(layout.cells() as f64);
                 let (gp, gc) = ((from + 1) as f64, (to + 1) as f64);
                 let (xp, yp) = (gp / root, gp % root);
                 let (xc, yc) = (gc / root, gc % root);
-                (xc - xp).hypot(yc - yp)
+                math::hypot(xc - xp, yc - yp)
             }
             // Square cells on a regular grid: metres are cell units times the cell's side.
             // Computed this way (not from the centres' coordinates) so a unit move is exactly

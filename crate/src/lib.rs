@@ -24,6 +24,7 @@ pub mod experiment;
 pub mod kinematics;
 pub mod layout;
 pub mod learner;
+mod math;
 pub mod metrics;
 pub mod optimum;
 // Threads: none on wasm32, where the page trains a slice at a time in a Web Worker instead.

@@ -16,6 +16,7 @@
 //! - **optimum_scale**: the `s` with the smallest sum of the three normalised values (the "dip");
 //!   ties go to the smaller `s`.
 
+use crate::math;
 use crate::metrics::Curves;
 use serde::{Deserialize, Serialize};
 
@@ -25,7 +26,7 @@ pub const CONSISTENT_BAND: f64 = 0.02;
 /// The band for a maximum `p` estimated from `runs` runs: at least [`CONSISTENT_BAND`], and wide
 /// enough (three standard errors) that sampling noise alone rarely breaks it.
 pub fn consistency_band(p: f64, runs: u64) -> f64 {
-    let se = (p * (1.0 - p) / runs.max(1) as f64).sqrt();
+    let se = math::sqrt(p * (1.0 - p) / runs.max(1) as f64);
     CONSISTENT_BAND.max(3.0 * se)
 }
 
