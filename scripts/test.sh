@@ -30,6 +30,11 @@ qsd="$ROOT/target/release/qsd"
 "$qsd" train --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --algorithm aware --format json >"$ref/train-3x3-aware.json"
 "$qsd" train --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --algorithm expected-sarsa --format json >"$ref/train-3x3-expected-sarsa.json"
 "$qsd" sweep --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --scales 0,0.1,0.2 --format json >"$ref/sweep-3x3.json"
+for d in metres joint time; do # costs through crate::math (libm): the same bits on both targets
+  "$qsd" train --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --distance "$d" --format json >"$ref/train-3x3-$d.json"
+  "$qsd" optimum --preset paper-3x3 --distance "$d" --format json >"$ref/optimum-3x3-$d.json"
+  "$qsd" optimum --preset paper-4x4 --distance "$d" --format json >"$ref/optimum-4x4-$d.json"
+done
 
 say "wasm tests under Node (wasm-bindgen-test)"
 cargo test -p qsd --target wasm32-unknown-unknown --no-default-features --test web

@@ -134,3 +134,57 @@ fn rival_algorithms_match_native_bit_for_bit() {
         assert_eq!(train(c, 5_000.0), native.trim_end(), "{algorithm}");
     }
 }
+
+/// The distance models beyond cell units: the table in metres and the UR10's joint-space and
+/// move-time costs (inverse kinematics, i.e. `asin`, `atan2`, `hypot`, …, through `libm`).
+const DISTANCES: [&str; 3] = ["metres", "joint", "time"];
+
+fn with_distance(preset: &str, distance: &str) -> JsValue {
+    let c = config(preset);
+    Reflect::set(&c, &"distance".into(), &distance.into()).unwrap();
+    c
+}
+
+/// `JSON.stringify(object[key])`: a JavaScript number prints as the shortest decimal that reads
+/// back as the same f64, so equal strings mean equal bits.
+fn field(object: &JsValue, key: &str) -> String {
+    let value = Reflect::get(object, &key.into()).unwrap();
+    assert!(!value.is_undefined(), "no field {key}");
+    js_sys::JSON::stringify(&value).unwrap().into()
+}
+
+#[wasm_bindgen_test]
+fn every_distance_model_trains_bit_for_bit_with_native() {
+    for distance in DISTANCES {
+        let wasm = train(with_distance("paper-3x3", distance), 5_000.0);
+        let native = native_reference(&format!("train-3x3-{distance}.json"));
+        // The fields that once differed in the last digits, named for a readable failure…
+        let greedy =
+            |json: &str| Reflect::get(&js_sys::JSON::parse(json).unwrap(), &"greedy".into());
+        let (w, n) = (greedy(&wasm).unwrap(), greedy(&native).unwrap());
+        for key in ["optimal_tour_length", "gap"] {
+            assert_eq!(field(&w, key), field(&n, key), "{distance}: greedy.{key}");
+        }
+        assert_ne!(
+            field(&w, "gap"),
+            "null",
+            "{distance}: run 0's greedy tour should finish"
+        );
+        // …and then every byte.
+        assert_eq!(wasm, native.trim_end(), "{distance}");
+    }
+}
+
+#[wasm_bindgen_test]
+fn every_distance_model_has_the_native_optimum() {
+    for (preset, grid) in [("paper-3x3", "3x3"), ("paper-4x4", "4x4")] {
+        for distance in DISTANCES {
+            let wasm = qsd::web::optimum(with_distance(preset, distance)).unwrap();
+            let file = format!("optimum-{grid}-{distance}.json");
+            let native = js_sys::JSON::parse(&native_reference(&file)).unwrap();
+            for key in ["optimal_tour_length", "tour", "optimal_steps"] {
+                assert_eq!(field(&wasm, key), field(&native, key), "{file}: {key}");
+            }
+        }
+    }
+}
