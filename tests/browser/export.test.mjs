@@ -32,19 +32,36 @@ async function downloaded(page, buttonName) {
 
 const trimNewline = (s) => s.replace(/\r?\n$/, '');
 
-test('Export JSON equals `qsd train --format json` for the same settings', async () => {
+/** The index of the first character where `a` and `b` differ, or -1 when they are equal. */
+function firstDifference(a, b) {
+  if (a === b) return -1;
+  let i = 0;
+  while (i < a.length && a[i] === b[i]) i += 1;
+  return i;
+}
+
+/** Trains on the page with `settings` in the URL hash; asserts Export JSON is byte for byte
+ * what `qsd train` prints for the same flags. Returns the open page and the CLI's output. */
+async function exportEqualsCli(settings) {
   const bin = qsdBin();
-  const args = ['train', ...Object.entries(SETTINGS).flatMap(([k, v]) => [`--${k}`, v]), '--format', 'json'];
+  const args = ['train', ...Object.entries(settings).flatMap(([k, v]) => [`--${k}`, v]), '--format', 'json'];
   const cli = execFileSync(bin, args, { encoding: 'utf8', maxBuffer: 64 << 20 });
 
-  const hash = new URLSearchParams(SETTINGS).toString();
+  const hash = new URLSearchParams(settings).toString();
   const { page, errors } = await openLab(env, hash);
   await page.getByRole('button', { name: 'Train', exact: true }).click();
   await waitForStatus(page, 'Finished');
   const { name, text } = await downloaded(page, 'Export JSON');
   assert.equal(name, 'qsd-train.json');
-  assert.ok(trimNewline(text) === trimNewline(cli), `the download differs from the CLI output:\n page: ${text.slice(0, 300)}…\n cli:  ${cli.slice(0, 300)}…`);
+  assert.equal(JSON.parse(text).config.distance, settings.distance ?? 'euclidean', 'the page took the distance model from the URL');
+  const at = firstDifference(trimNewline(text), trimNewline(cli));
+  assert.ok(at < 0, `the download differs from the CLI output at character ${at}:\n page: …${text.slice(Math.max(0, at - 80), at + 80)}…\n cli:  …${cli.slice(Math.max(0, at - 80), at + 80)}…`);
   assert.deepEqual(errors, []);
+  return { page, cli };
+}
+
+test('Export JSON equals `qsd train --format json` for the same settings', async () => {
+  const { page, cli } = await exportEqualsCli(SETTINGS);
 
   // CSV: the documented header, one row per episode, the JSON's numbers.
   const csv = await downloaded(page, 'Export CSV');
@@ -59,6 +76,17 @@ test('Export JSON equals `qsd train --format json` for the same settings', async
   assert.equal(row[5], json.curves.mean_step_distance[99]);
   await page.close();
 });
+
+// The metres table and the UR10's joint-space and move-time costs (inverse kinematics through
+// libm on both sides): the optimum and the gap in `greedy` once differed in the last digits.
+for (const distance of ['metres', 'joint', 'time']) {
+  test(`Export JSON equals \`qsd train --format json\` with --distance ${distance}`, async () => {
+    const { page, cli } = await exportEqualsCli({ ...SETTINGS, distance });
+    const { greedy } = JSON.parse(cli);
+    assert.ok(greedy.optimal_tour_length > 0 && greedy.gap !== null, `${distance}: the CLI's greedy has an optimum and a gap`);
+    await page.close();
+  });
+}
 
 test('Export figures downloads one PNG per chart', async () => {
   const { page } = await openLab(env, 'runs=20');
