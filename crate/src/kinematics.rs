@@ -15,6 +15,7 @@
 //!   vertical. On the real robot `d5` runs radially when the tool points down; folding
 //!   it into the vertical link keeps the side view a clean three-link chain.
 
+use crate::math;
 use glam::{DVec2, DVec3};
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 use std::fmt;
@@ -84,7 +85,7 @@ impl TableGeometry {
                 let (ne, rho) = (0.31, 0.9 * UR10.reach());
                 let (p, q) = (rows as f64 - 0.5, (cols as f64 - 1.0) / 2.0);
                 let (a, b) = (p * p + q * q, ne * p);
-                let c = (-b + (b * b - a * (ne * ne - rho * rho)).sqrt()) / a;
+                let c = (-b + math::sqrt(b * b - a * (ne * ne - rho * rho))) / a;
                 (c.min(0.20), ne)
             }
         };
@@ -198,18 +199,18 @@ pub fn solve(target: DVec3) -> Result<ArmPose, KinematicsError> {
         return Err(KinematicsError::NonFinite);
     }
     // Top view: the offset arm plane must pass through the target.
-    let rho = target.x.hypot(target.y);
+    let rho = math::hypot(target.x, target.y);
     if rho < d.d4 {
         return Err(KinematicsError::TooClose {
             distance: rho,
             min: d.d4,
         });
     }
-    let r = (rho * rho - d.d4 * d.d4).sqrt();
-    let base_yaw = wrap(target.y.atan2(target.x) - (d.d4 / rho).asin());
+    let r = math::sqrt(rho * rho - d.d4 * d.d4);
+    let base_yaw = wrap(math::atan2(target.y, target.x) - math::asin(d.d4 / rho));
     // Side view: two-link IK from the shoulder (0, d1) to the wrist directly above.
     let (dr, dz) = (r, target.z + d.d5 + d.d6 - d.d1);
-    let dist = dr.hypot(dz);
+    let dist = math::hypot(dr, dz);
     if dist > d.reach() {
         return Err(KinematicsError::Unreachable {
             distance: dist,
@@ -224,8 +225,9 @@ pub fn solve(target: DVec3) -> Result<ArmPose, KinematicsError> {
         });
     }
     let cos_elbow = (dist * dist - d.a2 * d.a2 - d.a3 * d.a3) / (2.0 * d.a2 * d.a3);
-    let elbow = -cos_elbow.clamp(-1.0, 1.0).acos(); // negative bends the elbow up
-    let shoulder = dz.atan2(dr) - (d.a3 * elbow.sin()).atan2(d.a2 + d.a3 * elbow.cos());
+    let elbow = -math::acos(cos_elbow.clamp(-1.0, 1.0)); // negative bends the elbow up
+    let (sin_e, cos_e) = math::sin_cos(elbow);
+    let shoulder = math::atan2(dz, dr) - math::atan2(d.a3 * sin_e, d.a2 + d.a3 * cos_e);
     Ok(ArmPose {
         base_yaw,
         shoulder,
@@ -239,7 +241,7 @@ pub fn solve(target: DVec3) -> Result<ArmPose, KinematicsError> {
 /// Side view `(r, z)` of base, shoulder, elbow, wrist-1 centre and tool point.
 pub fn side_view(pose: &ArmPose) -> [DVec2; 5] {
     let d = UR10;
-    let dir = |angle: f64| DVec2::new(angle.cos(), angle.sin());
+    let dir = |angle: f64| DVec2::new(math::cos(angle), math::sin(angle));
     let shoulder = DVec2::new(0.0, d.d1);
     let elbow = shoulder + d.a2 * dir(pose.shoulder);
     let wrist = elbow + d.a3 * dir(pose.shoulder + pose.elbow);
@@ -249,7 +251,7 @@ pub fn side_view(pose: &ArmPose) -> [DVec2; 5] {
 
 /// Forward kinematics: the chain of `pose` in base-frame metres.
 pub fn forward(pose: &ArmPose) -> ArmPoints {
-    let (s, c) = pose.base_yaw.sin_cos();
+    let (s, c) = math::sin_cos(pose.base_yaw);
     let (heading, left) = (DVec3::new(c, s, 0.0), DVec3::new(-s, c, 0.0));
     let lift = |p: DVec2| p.x * heading + UR10.d4 * left + p.y * DVec3::Z;
     let [_, shoulder, elbow, wrist, tool] = side_view(pose);
@@ -306,110 +308,4 @@ pub fn table_poses(geom: &TableGeometry) -> Result<Vec<ArmPose>, KinematicsError
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn grids() -> [TableGeometry; 3] {
-        [(3, 3), (4, 4), (6, 6)].map(|(r, c)| TableGeometry::for_grid(r, c))
-    }
-
-    #[test]
-    fn forward_of_solve_lands_on_every_cell_centre() {
-        for geom in grids() {
-            for c in geom.cell_centres() {
-                let target = c.extend(0.0);
-                let tool = forward(&solve(target).unwrap()).tool;
-                assert!(tool.distance(target) < 1e-9, "{target} -> {tool}");
-            }
-        }
-    }
-
-    #[test]
-    fn tool_points_straight_down() {
-        for pose in grids().iter().flat_map(|g| table_poses(g).unwrap()) {
-            let p = forward(&pose);
-            assert!(p.wrist.truncate().distance(p.tool.truncate()) < 1e-9);
-            assert!((p.wrist.z - p.tool.z - (UR10.d5 + UR10.d6)).abs() < 1e-9);
-        }
-    }
-
-    #[test]
-    fn elbow_is_above_the_shoulder_wrist_line() {
-        for pose in grids().iter().flat_map(|g| table_poses(g).unwrap()) {
-            let [_, shoulder, elbow, wrist, _] = side_view(&pose);
-            // Left of the shoulder→wrist direction, which points outwards, is up.
-            assert!(
-                (wrist - shoulder).perp_dot(elbow - shoulder) > 0.0,
-                "{pose:?}"
-            );
-        }
-    }
-
-    #[test]
-    fn bad_targets_give_errors_not_panics() {
-        let far = solve(DVec3::new(2.0, 0.0, 0.0));
-        assert!(
-            matches!(far, Err(KinematicsError::Unreachable { distance, reach })
-            if distance > reach && reach == UR10.reach())
-        );
-        assert_eq!(
-            solve(DVec3::new(f64::NAN, 0.0, 0.0)),
-            Err(KinematicsError::NonFinite)
-        );
-        assert_eq!(
-            solve(DVec3::new(0.5, f64::INFINITY, 0.0)),
-            Err(KinematicsError::NonFinite)
-        );
-        assert!(matches!(
-            solve(DVec3::ZERO),
-            Err(KinematicsError::TooClose { .. })
-        ));
-        assert!(far.unwrap_err().to_string().contains("out of reach"));
-    }
-
-    #[test]
-    fn default_3x3_and_4x4_tables_are_fully_reachable() {
-        for (r, c) in [(3, 3), (4, 4)] {
-            let poses = table_poses(&TableGeometry::for_grid(r, c)).unwrap();
-            assert_eq!(poses.len(), r * c);
-            assert!(poses.iter().flat_map(ArmPose::to_array).all(f64::is_finite));
-        }
-    }
-
-    #[test]
-    fn large_grid_far_corner_stays_within_90_percent_of_reach() {
-        let geom = TableGeometry::for_grid(6, 6);
-        let corner = geom.cell_centre(35).length();
-        assert!(geom.cell_size < 0.20 && (corner - 0.9 * UR10.reach()).abs() < 1e-9);
-    }
-
-    #[test]
-    fn joint_distance_is_a_metric_on_sample_poses() {
-        let poses = table_poses(&TableGeometry::for_grid(3, 3)).unwrap();
-        let (a, b, c) = (&poses[0], &poses[4], &poses[8]);
-        assert_eq!(joint_distance(a, a), 0.0);
-        assert!(joint_distance(a, c) > 0.0);
-        assert!((joint_distance(a, b) - joint_distance(b, a)).abs() < 1e-12);
-        assert!(joint_distance(a, c) <= joint_distance(a, b) + joint_distance(b, c) + 1e-12);
-        let near_pi = ArmPose {
-            base_yaw: 3.0,
-            ..*a
-        };
-        let near_minus_pi = ArmPose {
-            base_yaw: -3.0,
-            ..*a
-        };
-        assert!((joint_distance(&near_pi, &near_minus_pi) - (TAU - 6.0)).abs() < 1e-12);
-    }
-
-    #[test]
-    fn sixty_degree_base_rotation_takes_half_a_second() {
-        let a = solve(DVec3::new(0.6, 0.0, 0.0)).unwrap();
-        let b = ArmPose {
-            base_yaw: a.base_yaw + PI / 3.0,
-            ..a
-        };
-        assert!((move_time(&a, &b) - 0.5).abs() < 1e-12);
-        assert!((joint_distance(&a, &b) - PI / 3.0).abs() < 1e-12);
-    }
-}
+mod tests;
