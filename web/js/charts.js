@@ -44,6 +44,8 @@ export class ChartPanel {
     /** @type {CurveSet[]} */
     this.kept = [];
     this.frame = 0;
+    /** Redraws done so far (the tests check that progress bursts coalesce into one per frame). */
+    this.draws = 0;
     /** @type {{ perStep: number, label: string }|null} the optimum, drawn as a dashed line */
     this.reference = null;
     new ResizeObserver(() => this.redraw()).observe(Object.values(canvases)[0].parentElement);
@@ -104,12 +106,14 @@ export class ChartPanel {
       data: set.curves[chart.curve] ?? [],
       width: set === this.current ? 2.2 : 1.6,
       dash: set === this.current || i % 2 === 0 ? [] : [6, 3],
+      // Kept curves are copies that never change: their decimation is cached.
+      frozen: set !== this.current,
     }));
   }
 
-  spec(chart, width, height, forExport = false) {
+  spec(chart, width, height, forExport = false, pixelRatio = 1) {
     return {
-      width, height, xLabel: 'Episode', yLabel: forExport ? chart.exportLabel : chart.yLabel, series: this.series(chart),
+      width, height, pixelRatio, xLabel: 'Episode', yLabel: forExport ? chart.exportLabel : chart.yLabel, series: this.series(chart),
       yScale: chart.yScale, yRange: chart.yRange, empty: 'Press Train to draw the learning curve',
       title: forExport ? chart.title : undefined,
       reference: chart.reference && Number.isFinite(this.reference?.[chart.reference])
@@ -123,10 +127,11 @@ export class ChartPanel {
     if (this.frame) return;
     this.frame = requestAnimationFrame(() => {
       this.frame = 0;
+      this.draws += 1;
       for (const chart of CHARTS) {
         const canvas = this.canvases[chart.id];
         const { ctx, width, height } = fitCanvas(canvas, ASPECT);
-        drawLineChart(new CanvasPainter(ctx), this.spec(chart, width, height));
+        drawLineChart(new CanvasPainter(ctx), this.spec(chart, width, height, false, window.devicePixelRatio || 1));
         canvas.setAttribute('aria-label', `${chart.title}. ${this.describe(chart)}`);
       }
     });
@@ -182,7 +187,7 @@ export class ChartPanel {
       const legendH = 18 * (this.kept.length + (this.current ? 1 : 0));
       if (format === 'svg') {
         const p = new SvgPainter(width, height + legendH);
-        drawLineChart(p, this.spec(chart, width, height, true));
+        drawLineChart(p, this.spec(chart, width, height, true, 2));
         this.drawLegend(p, height);
         files.push({ name: `qsd-${chart.id}.svg`, blob: new Blob([p.toString()], { type: 'image/svg+xml' }) });
       } else {
@@ -194,7 +199,7 @@ export class ChartPanel {
         ctx.scale(2, 2);
         const p = new CanvasPainter(ctx);
         p.rect(0, 0, width, height + legendH, { fill: COLORS.paper });
-        drawLineChart(p, this.spec(chart, width, height, true));
+        drawLineChart(p, this.spec(chart, width, height, true, 2));
         this.drawLegend(p, height);
         const blob = await new Promise((resolve) => canvas.toBlob(resolve, 'image/png'));
         files.push({ name: `qsd-${chart.id}.png`, blob });

@@ -3,6 +3,7 @@
 // vector figure for a report or paper).
 
 import { COLORS } from './canvas-util.js';
+import { Decimated, decimate } from './decimate.js';
 
 /**
  * @typedef {object} Series
@@ -12,6 +13,7 @@ import { COLORS } from './canvas-util.js';
  * @property {number[]} [dash]
  * @property {number} [width]
  * @property {boolean} [dots]  mark each point
+ * @property {boolean} [frozen] the data never changes, so its decimation is cached
  */
 
 /**
@@ -27,6 +29,7 @@ import { COLORS } from './canvas-util.js';
  * @property {string} [empty]             text shown when there is no data
  * @property {string} [title]             drawn above the plot (exported figures)
  * @property {[number, number]} [xRange]  x range used while there is no data
+ * @property {number} [pixelRatio]        device pixels per unit: lines keep ≤ 4 points per device pixel column
  */
 
 /** Painter on a 2D canvas context. */
@@ -43,6 +46,20 @@ export class CanvasPainter {
     ctx.lineJoin = 'round';
     ctx.beginPath();
     points.forEach(([x, y], i) => (i === 0 ? ctx.moveTo(x, y) : ctx.lineTo(x, y)));
+    ctx.stroke();
+    ctx.restore();
+  }
+  /** A line through points `from` to `to` (exclusive) of a flat [x0, y0, x1, y1, …] array. */
+  polyline(xy, from, to, { color, width = 1, dash = [] }) {
+    const { ctx } = this;
+    ctx.save();
+    ctx.strokeStyle = color;
+    ctx.lineWidth = width;
+    ctx.setLineDash(dash);
+    ctx.lineJoin = 'round';
+    ctx.beginPath();
+    ctx.moveTo(xy[2 * from], xy[2 * from + 1]);
+    for (let i = from + 1; i < to; i++) ctx.lineTo(xy[2 * i], xy[2 * i + 1]);
     ctx.stroke();
     ctx.restore();
   }
@@ -99,6 +116,11 @@ export class SvgPainter {
     const dashAttr = dash.length ? ` stroke-dasharray="${dash.join(' ')}"` : '';
     this.parts.push(`<path d="${d}" fill="none" stroke="${color}" stroke-width="${width}" stroke-linejoin="round"${dashAttr}/>`);
   }
+  polyline(xy, from, to, style) {
+    const points = [];
+    for (let i = from; i < to; i++) points.push([xy[2 * i], xy[2 * i + 1]]);
+    this.line(points, style);
+  }
   rect(x, y, w, h, { fill, stroke }) {
     this.parts.push(`<rect x="${num(x)}" y="${num(y)}" width="${num(w)}" height="${num(h)}" fill="${fill ?? 'none'}"${stroke ? ` stroke="${stroke}"` : ''}/>`);
   }
@@ -135,16 +157,51 @@ function formatTick(v) {
   return String(Math.round(v * 1000) / 1000);
 }
 
-/** Turn a series' data into [x, y] pairs (y scaled), keeping NaN as gaps. */
-function pairs(series, yScale) {
+// Buffers reused from frame to frame (drawing is synchronous, one chart at a time).
+const scratch = [];
+let screen = new Float64Array(2 * 4096);
+/** Decimations of frozen series: data array → { xMin, xMax, columns, line }. */
+const frozenCache = new WeakMap();
+
+/**
+ * A series' points as a Decimated line in data units (y not yet scaled).
+ * y-value series are decimated to ≤ 4 points per pixel column; [x, y] pairs
+ * (a few sweep points) are kept as they are.
+ */
+function seriesLine(series, index, xMin, xMax, columns) {
   const { data } = series;
-  const out = [];
+  const out = (scratch[index] ??= new Decimated());
   if (data.length && Array.isArray(data[0])) {
-    for (const [x, y] of data) out.push([x, y * yScale]);
-  } else {
-    for (let i = 0; i < data.length; i++) out.push([i + 1, data[i] * yScale]);
+    out.clear();
+    for (const [x, y] of data) {
+      if (!Number.isFinite(x) || !Number.isFinite(y)) { out.break(); continue; }
+      out.finite += 1;
+      out.lo = Math.min(out.lo, y);
+      out.hi = Math.max(out.hi, y);
+      out.push(x, y);
+    }
+    return out;
   }
-  return out;
+  if (!series.frozen) return decimate(data, xMin, xMax, columns, out);
+  const hit = frozenCache.get(data);
+  if (hit && hit.xMin === xMin && hit.xMax === xMax && hit.columns === columns) return hit.line;
+  const line = decimate(data, xMin, xMax, columns, out).copy();
+  frozenCache.set(data, { xMin, xMax, columns, line });
+  return line;
+}
+
+/** x extent of the finite points of [x, y] pair series ([Infinity, -Infinity] if none). */
+function pairExtent(seriesList) {
+  let [lo, hi] = [Infinity, -Infinity];
+  for (const { data } of seriesList) {
+    if (!data.length || !Array.isArray(data[0])) continue;
+    for (const [x, y] of data) {
+      if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
+      lo = Math.min(lo, x);
+      hi = Math.max(hi, x);
+    }
+  }
+  return [lo, hi];
 }
 
 /**
@@ -159,18 +216,27 @@ export function drawLineChart(p, spec) {
   const plotH = height - margin.top - margin.bottom;
   p.rect(0, 0, width, height, { fill: COLORS.paper });
 
-  const all = spec.series.map((s) => pairs(s, yScale));
-  // Bounds by loop, not Math.min(...spread): series can hold 10 000 points each.
-  let [xMin, xMax, yLo, yHi, count] = [Infinity, -Infinity, Infinity, -Infinity, 0];
-  for (const points of all) {
-    for (const [x, y] of points) {
-      if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
-      count += 1;
-      xMin = Math.min(xMin, x);
-      xMax = Math.max(xMax, x);
-      yLo = Math.min(yLo, y);
-      yHi = Math.max(yHi, y);
-    }
+  // The x axis comes first: the decimation bins samples into its pixel columns.
+  const episodes = spec.series.length > 0 && !Array.isArray(spec.series[0].data[0]);
+  let [xMin, xMax] = [1, 2];
+  if (episodes) {
+    // Episode axes start at 1 and run to the longest series, even before data arrives.
+    for (const s of spec.series) xMax = Math.max(xMax, s.data.length);
+  } else {
+    [xMin, xMax] = pairExtent(spec.series);
+    if (!(xMax >= xMin)) [xMin, xMax] = spec.xRange ?? [1, 10];
+  }
+  if (xMax === xMin) xMax = xMin + 1;
+  const columns = Math.max(1, Math.ceil(plotW * (spec.pixelRatio ?? 1)));
+  const lines = spec.series.map((s, i) => seriesLine(s, i, xMin, xMax, columns));
+
+  // y bounds from each line's cached extremes: no pass over every sample.
+  let [yLo, yHi, count] = [Infinity, -Infinity, 0];
+  for (const line of lines) {
+    if (!line.finite) continue;
+    count += line.finite;
+    yLo = Math.min(yLo, line.lo * yScale, line.hi * yScale);
+    yHi = Math.max(yHi, line.lo * yScale, line.hi * yScale);
   }
   // A reference line (e.g. the shortest tour) is always in view.
   const ref = spec.reference && Number.isFinite(spec.reference.y) ? spec.reference : null;
@@ -178,13 +244,6 @@ export function drawLineChart(p, spec) {
     yLo = Math.min(yLo, ref.y * yScale);
     yHi = Math.max(yHi, ref.y * yScale);
   }
-  if (!count) [xMin, xMax] = spec.xRange ?? [1, 10];
-  if (spec.series.length && !Array.isArray(spec.series[0].data[0])) {
-    // Episode axes start at 1 and run to the longest series, even before data arrives.
-    xMin = 1;
-    xMax = Math.max(2, ...spec.series.map((s) => s.data.length));
-  }
-  if (xMax === xMin) xMax = xMin + 1;
   let [yMin, yMax] = spec.yRange ?? (count ? [yLo, yHi] : [0, 1]);
   if (!spec.yRange) {
     const pad = (yMax - yMin) * 0.08 || Math.abs(yMax) * 0.1 || 1;
@@ -229,17 +288,26 @@ export function drawLineChart(p, spec) {
 
   // Lines, broken wherever a value is NaN (no run has reached that episode yet).
   spec.series.forEach((s, i) => {
-    let run = [];
-    const flush = () => {
-      if (run.length > 1) p.line(run, { color: s.color, width: s.width ?? 1.8, dash: s.dash ?? [] });
-      else if (run.length === 1) p.circle(run[0][0], run[0][1], 1.5, { fill: s.color });
-      run = [];
-    };
-    for (const [x, y] of all[i]) {
-      if (Number.isFinite(y)) run.push([xs(x), ys(Math.min(yMax, Math.max(yMin, y)))]);
-      else flush();
+    const line = lines[i];
+    if (screen.length < 2 * line.length) screen = new Float64Array(2 * line.length);
+    const { xy } = line;
+    for (let k = 0; k < line.length; k++) {
+      const x = xy[2 * k];
+      screen[2 * k] = Number.isNaN(x) ? NaN : xs(x);
+      screen[2 * k + 1] = ys(Math.min(yMax, Math.max(yMin, xy[2 * k + 1] * yScale)));
     }
-    flush();
-    if (s.dots) for (const [x, y] of all[i]) if (Number.isFinite(y)) p.circle(xs(x), ys(y), 3, { fill: s.color, stroke: COLORS.paper });
+    const style = { color: s.color, width: s.width ?? 1.8, dash: s.dash ?? [] };
+    let start = 0;
+    for (let k = 0; k <= line.length; k++) {
+      if (k < line.length && !Number.isNaN(screen[2 * k])) continue;
+      if (k - start > 1) p.polyline(screen, start, k, style);
+      else if (k - start === 1) p.circle(screen[2 * start], screen[2 * start + 1], 1.5, { fill: s.color });
+      start = k + 1;
+    }
+    if (s.dots) {
+      for (let k = 0; k < line.length; k++) {
+        if (!Number.isNaN(screen[2 * k])) p.circle(screen[2 * k], screen[2 * k + 1], 3, { fill: s.color, stroke: COLORS.paper });
+      }
+    }
   });
 }
