@@ -3,7 +3,7 @@
 // with kept curves from earlier runs drawn underneath for comparison.
 
 import { COLORS, SERIES_COLORS, fitCanvas } from './canvas-util.js';
-import { CanvasPainter, SvgPainter, drawLineChart } from './plot.js';
+import { CanvasPainter, SvgPainter, drawChartFrame, drawChartLines, drawLineChart, layoutChart } from './plot.js';
 
 /** The distance chart's two views: per step (the paper's Fig. 7) or per episode. */
 const DISTANCE_VIEWS = {
@@ -46,6 +46,12 @@ export class ChartPanel {
     this.frame = 0;
     /** Redraws done so far (the tests check that progress bursts coalesce into one per frame). */
     this.draws = 0;
+    /** Per chart: its frame and kept curves as a bitmap, and what they were drawn for. */
+    this.layers = {};
+    /** Bumped whenever the kept curves change (part of a layer's key). */
+    this.keptVersion = 0;
+    /** Layers drawn so far (the tests check a growing current curve leaves them alone). */
+    this.layerDraws = 0;
     /** @type {{ perStep: number, label: string }|null} the optimum, drawn as a dashed line */
     this.reference = null;
     new ResizeObserver(() => this.redraw()).observe(Object.values(canvases)[0].parentElement);
@@ -93,6 +99,7 @@ export class ChartPanel {
   /** Replace the kept curves (the page owns the list; this only draws it). */
   setKept(kept) {
     this.kept = kept;
+    this.keptVersion += 1;
     this.renderLegend();
     this.redraw();
   }
@@ -113,7 +120,7 @@ export class ChartPanel {
 
   spec(chart, width, height, forExport = false, pixelRatio = 1) {
     return {
-      width, height, pixelRatio, xLabel: 'Episode', yLabel: forExport ? chart.exportLabel : chart.yLabel, series: this.series(chart),
+      width, height, pixelRatio, snapY: true, xLabel: 'Episode', yLabel: forExport ? chart.exportLabel : chart.yLabel, series: this.series(chart),
       yScale: chart.yScale, yRange: chart.yRange, empty: 'Press Train to draw the learning curve',
       title: forExport ? chart.title : undefined,
       reference: chart.reference && Number.isFinite(this.reference?.[chart.reference])
@@ -127,14 +134,52 @@ export class ChartPanel {
     if (this.frame) return;
     this.frame = requestAnimationFrame(() => {
       this.frame = 0;
-      this.draws += 1;
-      for (const chart of CHARTS) {
-        const canvas = this.canvases[chart.id];
-        const { ctx, width, height } = fitCanvas(canvas, ASPECT);
-        drawLineChart(new CanvasPainter(ctx), this.spec(chart, width, height, false, window.devicePixelRatio || 1));
-        canvas.setAttribute('aria-label', `${chart.title}. ${this.describe(chart)}`);
-      }
+      this.draw();
     });
+  }
+
+  /**
+   * Draw the charts now. Each is its cached layer (frame and kept curves),
+   * then the current curve on top: a frame costs one decimated line per chart
+   * however many curves are kept and however long they are.
+   */
+  draw() {
+    this.draws += 1;
+    const dpr = window.devicePixelRatio || 1;
+    for (const chart of CHARTS) {
+      const canvas = this.canvases[chart.id];
+      const { ctx, width, height } = fitCanvas(canvas, ASPECT);
+      const layout = layoutChart(this.spec(chart, width, height, false, dpr));
+      ctx.save();
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.drawImage(this.keptLayer(chart, layout, canvas, dpr), 0, 0);
+      ctx.restore();
+      drawChartLines(new CanvasPainter(ctx), layout, this.kept.length);
+      canvas.setAttribute('aria-label', `${chart.title}. ${this.describe(chart)}`);
+    }
+  }
+
+  /**
+   * A chart's frame and kept curves, drawn off screen once and reused while
+   * nothing they depend on changes (kept curves never change; the axes move
+   * only when the current curve leaves their snapped range).
+   */
+  keptLayer(chart, layout, canvas, dpr) {
+    const { spec } = layout;
+    const key = [canvas.width, canvas.height, dpr, layout.xMin, layout.xMax, layout.yMin, layout.yMax,
+      layout.count > 0, this.keptVersion, chart.curve, spec.yLabel, layout.ref?.y, layout.ref?.label].join(' ');
+    const layer = (this.layers[chart.id] ??= { canvas: document.createElement('canvas'), key: null });
+    if (layer.key === key) return layer.canvas;
+    layer.key = key;
+    this.layerDraws += 1;
+    layer.canvas.width = canvas.width;
+    layer.canvas.height = canvas.height;
+    const ctx = layer.canvas.getContext('2d');
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    const p = new CanvasPainter(ctx);
+    drawChartFrame(p, layout);
+    drawChartLines(p, layout, 0, this.kept.length);
+    return layer.canvas;
   }
 
   /** A sentence for screen readers: the last value of each line. */

@@ -30,6 +30,8 @@ import { Decimated, decimate } from './decimate.js';
  * @property {string} [title]             drawn above the plot (exported figures)
  * @property {[number, number]} [xRange]  x range used while there is no data
  * @property {number} [pixelRatio]        device pixels per unit: lines keep ≤ 4 points per device pixel column
+ * @property {boolean} [snapY]            round a fitted y range out a little, so a curve that moves a
+ *                                        little leaves the axes (and what is cached under them) alone
  */
 
 /** Painter on a 2D canvas context. */
@@ -205,16 +207,31 @@ function pairExtent(seriesList) {
 }
 
 /**
- * Draw a line chart.
- * @param {CanvasPainter|SvgPainter} p
- * @param {ChartSpec} spec
+ * @typedef {object} ChartLayout  where everything goes, worked out once per drawing
+ * @property {ChartSpec} spec
+ * @property {{ left: number, right: number, top: number, bottom: number }} margin
+ * @property {number} plotW
+ * @property {number} plotH
+ * @property {number} xMin
+ * @property {number} xMax
+ * @property {number} yMin
+ * @property {number} yMax
+ * @property {number} count  finite points over all series
+ * @property {{ y: number, label: string, color?: string }|null} ref
+ * @property {import('./decimate.js').Decimated[]} lines  each series' points in data units
+ *   (reused buffers: valid until the next layout)
  */
-export function drawLineChart(p, spec) {
+
+/**
+ * Fit the axes to the data and decimate every series to the pixel columns.
+ * @param {ChartSpec} spec
+ * @returns {ChartLayout}
+ */
+export function layoutChart(spec) {
   const { width, height, yScale = 1 } = spec;
   const margin = { left: 52, right: 14, top: spec.title ? 30 : 12, bottom: 38 };
   const plotW = width - margin.left - margin.right;
   const plotH = height - margin.top - margin.bottom;
-  p.rect(0, 0, width, height, { fill: COLORS.paper });
 
   // The x axis comes first: the decimation bins samples into its pixel columns.
   const episodes = spec.series.length > 0 && !Array.isArray(spec.series[0].data[0]);
@@ -230,7 +247,7 @@ export function drawLineChart(p, spec) {
   const columns = Math.max(1, Math.ceil(plotW * (spec.pixelRatio ?? 1)));
   const lines = spec.series.map((s, i) => seriesLine(s, i, xMin, xMax, columns));
 
-  // y bounds from each line's cached extremes: no pass over every sample.
+  // y bounds from each line's extremes (cached for frozen series): no pass over every sample.
   let [yLo, yHi, count] = [Infinity, -Infinity, 0];
   for (const line of lines) {
     if (!line.finite) continue;
@@ -249,10 +266,37 @@ export function drawLineChart(p, spec) {
     const pad = (yMax - yMin) * 0.08 || Math.abs(yMax) * 0.1 || 1;
     yMin -= pad;
     yMax += pad;
+    if (spec.snapY && count) [yMin, yMax] = snapOut(yMin, yMax);
   }
-  const xs = (x) => margin.left + ((x - xMin) / (xMax - xMin)) * plotW;
-  const ys = (y) => margin.top + (1 - (y - yMin) / (yMax - yMin)) * plotH;
+  return { spec, margin, plotW, plotH, xMin, xMax, yMin, yMax, count, ref, lines };
+}
 
+/** Round [lo, hi] out to multiples of a fifth of its tick step (2–4 % of the span). */
+function snapOut(lo, hi) {
+  const ticks = niceTicks(lo, hi, 5);
+  const grain = ticks.length > 1 ? (ticks[1] - ticks[0]) / 5 : 0;
+  if (!(grain > 0)) return [lo, hi];
+  return [Math.floor(lo / grain + 1e-9) * grain, Math.ceil(hi / grain - 1e-9) * grain];
+}
+
+/** Data → drawing coordinates of a layout. */
+function scales({ margin, plotW, plotH, xMin, xMax, yMin, yMax }) {
+  return {
+    xs: (x) => margin.left + ((x - xMin) / (xMax - xMin)) * plotW,
+    ys: (y) => margin.top + (1 - (y - yMin) / (yMax - yMin)) * plotH,
+  };
+}
+
+/**
+ * Draw everything but the lines: paper, title, grid, axes, marker, reference line, empty text.
+ * @param {CanvasPainter|SvgPainter} p
+ * @param {ChartLayout} layout
+ */
+export function drawChartFrame(p, layout) {
+  const { spec, margin, plotW, plotH, xMin, xMax, yMin, yMax, count, ref } = layout;
+  const { width, height, yScale = 1 } = spec;
+  const { xs, ys } = scales(layout);
+  p.rect(0, 0, width, height, { fill: COLORS.paper });
   if (spec.title) p.text(spec.title, margin.left, 18, { size: 14, weight: 'bold' });
 
   // Grid and axes.
@@ -285,9 +329,22 @@ export function drawLineChart(p, spec) {
   if (!count && spec.empty) {
     p.text(spec.empty, margin.left + plotW / 2, margin.top + plotH / 2, { align: 'center', baseline: 'middle', color: COLORS.muted });
   }
+}
 
-  // Lines, broken wherever a value is NaN (no run has reached that episode yet).
-  spec.series.forEach((s, i) => {
+/**
+ * Draw series `from` to `to` (exclusive) of a layout, in order, so later ones lie on top.
+ * Lines break wherever a value is NaN (no run has reached that episode yet).
+ * @param {CanvasPainter|SvgPainter} p
+ * @param {ChartLayout} layout
+ * @param {number} [from]
+ * @param {number} [to]
+ */
+export function drawChartLines(p, layout, from = 0, to = layout.lines.length) {
+  const { spec, lines, yMin, yMax } = layout;
+  const { yScale = 1 } = spec;
+  const { xs, ys } = scales(layout);
+  for (let i = from; i < to; i++) {
+    const s = spec.series[i];
     const line = lines[i];
     if (screen.length < 2 * line.length) screen = new Float64Array(2 * line.length);
     const { xy } = line;
@@ -309,5 +366,16 @@ export function drawLineChart(p, spec) {
         if (!Number.isNaN(screen[2 * k])) p.circle(screen[2 * k], screen[2 * k + 1], 3, { fill: s.color, stroke: COLORS.paper });
       }
     }
-  });
+  }
+}
+
+/**
+ * Draw a line chart.
+ * @param {CanvasPainter|SvgPainter} p
+ * @param {ChartSpec} spec
+ */
+export function drawLineChart(p, spec) {
+  const layout = layoutChart(spec);
+  drawChartFrame(p, layout);
+  drawChartLines(p, layout);
 }
