@@ -670,6 +670,7 @@ updateButtons();
 window.qsdLab = {
   state,
   crashWorker: () => engine.post({ type: 'crash' }),
+  charts, // the chart panel: tests draw synthetic curves through it and read its redraw count
   get run() { return { ...run }; },
   get lastResultJson() { return lastResult?.json ?? null; },
   get keptCount() { return kept.length; },
