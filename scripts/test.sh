@@ -37,5 +37,6 @@ cargo test -p qsd --target wasm32-unknown-unknown --no-default-features --test w
 say "browser tests (headless Chromium)"
 build_wasm
 QSD_BIN="$qsd" node --test tests/browser/
+node --test tests/unit/
 
 say "all tests passed"
