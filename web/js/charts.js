@@ -168,7 +168,12 @@ export class ChartPanel {
     const { spec } = layout;
     const key = [canvas.width, canvas.height, dpr, layout.xMin, layout.xMax, layout.yMin, layout.yMax,
       layout.count > 0, this.keptVersion, chart.curve, spec.yLabel, layout.ref?.y, layout.ref?.label].join(' ');
-    const layer = (this.layers[chart.id] ??= { canvas: document.createElement('canvas'), key: null });
+    if (!this.layers[chart.id]) {
+      const off = document.createElement('canvas');
+      off.dataset.layer = chart.id; // never in the page; named for the tests that count what is drawn
+      this.layers[chart.id] = { canvas: off, key: null };
+    }
+    const layer = this.layers[chart.id];
     if (layer.key === key) return layer.canvas;
     layer.key = key;
     this.layerDraws += 1;
