@@ -4,7 +4,7 @@
 // then runs=100000&episodes=10000&scale=0.1 and Train). It also screenshots
 // the charts at 1280×800 and 390×844.
 //
-//   node tests/browser/measure-chart-tasks.mjs [--root web/] [--shots /tmp/charts-shots/after] [--seconds 10]
+//   node tests/browser/measure-chart-tasks.mjs [--root web/] [--shots /tmp/charts-shots/after] [--seconds 10] [--kept 8]
 //
 // --root serves another copy of web/ (e.g. an older commit's, for a before/after).
 // The longest task comes from Chromium's PerformanceObserver 'longtask'
@@ -23,6 +23,7 @@ const { values: opts } = parseArgs({
     root: { type: 'string', default: WEB_ROOT },
     shots: { type: 'string' },
     seconds: { type: 'string', default: '10' },
+    kept: { type: 'string', default: '8' },
   },
 });
 const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
@@ -45,7 +46,7 @@ try {
 
   // Eight kept curves, one per scale factor, so they differ on the charts.
   const t0 = Date.now();
-  for (const scale of KEPT_SCALES) {
+  for (const scale of KEPT_SCALES.slice(0, Number(opts.kept))) {
     await page.evaluate((s) => { location.hash = `runs=200&episodes=10000&scale=${s}`; }, scale);
     await page.waitForFunction((s) => window.qsdLab.state.scale === s, scale);
     await page.getByRole('button', { name: 'Train', exact: true }).click();
@@ -65,6 +66,14 @@ try {
       for (const e of list.getEntries()) window.__tasks.push(e.duration);
     }).observe({ type: 'longtask' });
     // How long the Pause click waits for the main thread (input → handler).
+    // The charts' own drawing per frame (JavaScript only; rasterising happens later, in the task).
+    const charts = window.qsdLab.charts;
+    window.__draws = [];
+    window.__layers = charts?.layerDraws;
+    if (charts?.draw) {
+      const draw = charts.draw.bind(charts);
+      charts.draw = () => { const t = performance.now(); draw(); window.__draws.push(performance.now() - t); };
+    }
     document.getElementById('pause').addEventListener('click', (e) => {
       window.__pauseDelay = performance.now() - e.timeStamp;
     }, { capture: true });
@@ -75,15 +84,19 @@ try {
   await page.getByRole('button', { name: 'Pause', exact: true }).click();
   await untilStatus('Paused');
   const pauseMs = Date.now() - pauseStart;
-  const { tasks, pauseDelay, draws } = await page.evaluate(() => ({
-    tasks: window.__tasks, pauseDelay: window.__pauseDelay, draws: window.qsdLab.charts?.draws,
+  const { tasks, pauseDelay, draws, layers } = await page.evaluate(() => ({
+    tasks: window.__tasks, pauseDelay: window.__pauseDelay, draws: window.__draws.sort((a, b) => a - b),
+    layers: window.qsdLab.charts ? window.qsdLab.charts.layerDraws - window.__layers : undefined,
   }));
   const longest = tasks.length ? `${Math.round(Math.max(...tasks))} ms` : 'none over 50 ms';
   const total = Math.round(tasks.reduce((a, b) => a + b, 0));
   console.log(`# root: ${opts.root}`);
-  console.log(`# training ${opts.seconds} s with 8 kept curves: longest main-thread task ${longest}; ${tasks.length} tasks over 50 ms (${total} ms in all)`);
+  console.log(`# training ${opts.seconds} s with ${opts.kept} kept curves: longest main-thread task ${longest}; ${tasks.length} tasks over 50 ms (${total} ms in all)`);
   console.log(`# Pause: click waited ${Math.round(pauseDelay)} ms for the main thread; ${pauseMs} ms from click to "Paused" in the status`);
-  if (draws !== undefined) console.log(`# chart redraws: ${draws}`);
+  if (draws.length) {
+    const at = (q) => draws[Math.min(draws.length - 1, Math.floor(q * draws.length))].toFixed(1);
+    console.log(`# chart redraws: ${draws.length} (${layers} kept layers redrawn); JavaScript per redraw: median ${at(0.5)} ms, 90th percentile ${at(0.9)} ms, max ${at(1)} ms`);
+  }
   console.log(`# status: ${await status()}`);
   if (opts.shots) await shoot(page, `${opts.shots}-training`);
 } finally {
