@@ -3,7 +3,7 @@
 // with kept curves from earlier runs drawn underneath for comparison.
 
 import { COLORS, SERIES_COLORS, fitCanvas } from './canvas-util.js';
-import { CanvasPainter, SvgPainter, drawLineChart } from './plot.js';
+import { CanvasPainter, SvgPainter, drawChartFrame, drawChartLines, drawLineChart, layoutChart } from './plot.js';
 
 /** The distance chart's two views: per step (the paper's Fig. 7) or per episode. */
 const DISTANCE_VIEWS = {
@@ -44,6 +44,14 @@ export class ChartPanel {
     /** @type {CurveSet[]} */
     this.kept = [];
     this.frame = 0;
+    /** Redraws done so far (the tests check that progress bursts coalesce into one per frame). */
+    this.draws = 0;
+    /** Per chart: its frame and kept curves as a bitmap, and what they were drawn for. */
+    this.layers = {};
+    /** Bumped whenever the kept curves change (part of a layer's key). */
+    this.keptVersion = 0;
+    /** Layers drawn so far (the tests check a growing current curve leaves them alone). */
+    this.layerDraws = 0;
     /** @type {{ perStep: number, label: string }|null} the optimum, drawn as a dashed line */
     this.reference = null;
     new ResizeObserver(() => this.redraw()).observe(Object.values(canvases)[0].parentElement);
@@ -91,6 +99,7 @@ export class ChartPanel {
   /** Replace the kept curves (the page owns the list; this only draws it). */
   setKept(kept) {
     this.kept = kept;
+    this.keptVersion += 1;
     this.renderLegend();
     this.redraw();
   }
@@ -104,12 +113,14 @@ export class ChartPanel {
       data: set.curves[chart.curve] ?? [],
       width: set === this.current ? 2.2 : 1.6,
       dash: set === this.current || i % 2 === 0 ? [] : [6, 3],
+      // Kept curves are copies that never change: their decimation is cached.
+      frozen: set !== this.current,
     }));
   }
 
-  spec(chart, width, height, forExport = false) {
+  spec(chart, width, height, forExport = false, pixelRatio = 1) {
     return {
-      width, height, xLabel: 'Episode', yLabel: forExport ? chart.exportLabel : chart.yLabel, series: this.series(chart),
+      width, height, pixelRatio, snapY: true, xLabel: 'Episode', yLabel: forExport ? chart.exportLabel : chart.yLabel, series: this.series(chart),
       yScale: chart.yScale, yRange: chart.yRange, empty: 'Press Train to draw the learning curve',
       title: forExport ? chart.title : undefined,
       reference: chart.reference && Number.isFinite(this.reference?.[chart.reference])
@@ -123,13 +134,57 @@ export class ChartPanel {
     if (this.frame) return;
     this.frame = requestAnimationFrame(() => {
       this.frame = 0;
-      for (const chart of CHARTS) {
-        const canvas = this.canvases[chart.id];
-        const { ctx, width, height } = fitCanvas(canvas, ASPECT);
-        drawLineChart(new CanvasPainter(ctx), this.spec(chart, width, height));
-        canvas.setAttribute('aria-label', `${chart.title}. ${this.describe(chart)}`);
-      }
+      this.draw();
     });
+  }
+
+  /**
+   * Draw the charts now. Each is its cached layer (frame and kept curves),
+   * then the current curve on top: a frame costs one decimated line per chart
+   * however many curves are kept and however long they are.
+   */
+  draw() {
+    this.draws += 1;
+    const dpr = window.devicePixelRatio || 1;
+    for (const chart of CHARTS) {
+      const canvas = this.canvases[chart.id];
+      const { ctx, width, height } = fitCanvas(canvas, ASPECT);
+      const layout = layoutChart(this.spec(chart, width, height, false, dpr));
+      ctx.save();
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.drawImage(this.keptLayer(chart, layout, canvas, dpr), 0, 0);
+      ctx.restore();
+      drawChartLines(new CanvasPainter(ctx), layout, this.kept.length);
+      canvas.setAttribute('aria-label', `${chart.title}. ${this.describe(chart)}`);
+    }
+  }
+
+  /**
+   * A chart's frame and kept curves, drawn off screen once and reused while
+   * nothing they depend on changes (kept curves never change; the axes move
+   * only when the current curve leaves their snapped range).
+   */
+  keptLayer(chart, layout, canvas, dpr) {
+    const { spec } = layout;
+    const key = [canvas.width, canvas.height, dpr, layout.xMin, layout.xMax, layout.yMin, layout.yMax,
+      layout.count > 0, this.keptVersion, chart.curve, spec.yLabel, layout.ref?.y, layout.ref?.label].join(' ');
+    if (!this.layers[chart.id]) {
+      const off = document.createElement('canvas');
+      off.dataset.layer = chart.id; // never in the page; named for the tests that count what is drawn
+      this.layers[chart.id] = { canvas: off, key: null };
+    }
+    const layer = this.layers[chart.id];
+    if (layer.key === key) return layer.canvas;
+    layer.key = key;
+    this.layerDraws += 1;
+    layer.canvas.width = canvas.width;
+    layer.canvas.height = canvas.height;
+    const ctx = layer.canvas.getContext('2d');
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    const p = new CanvasPainter(ctx);
+    drawChartFrame(p, layout);
+    drawChartLines(p, layout, 0, this.kept.length);
+    return layer.canvas;
   }
 
   /** A sentence for screen readers: the last value of each line. */
@@ -182,7 +237,7 @@ export class ChartPanel {
       const legendH = 18 * (this.kept.length + (this.current ? 1 : 0));
       if (format === 'svg') {
         const p = new SvgPainter(width, height + legendH);
-        drawLineChart(p, this.spec(chart, width, height, true));
+        drawLineChart(p, this.spec(chart, width, height, true, 2));
         this.drawLegend(p, height);
         files.push({ name: `qsd-${chart.id}.svg`, blob: new Blob([p.toString()], { type: 'image/svg+xml' }) });
       } else {
@@ -194,7 +249,7 @@ export class ChartPanel {
         ctx.scale(2, 2);
         const p = new CanvasPainter(ctx);
         p.rect(0, 0, width, height + legendH, { fill: COLORS.paper });
-        drawLineChart(p, this.spec(chart, width, height, true));
+        drawLineChart(p, this.spec(chart, width, height, true, 2));
         this.drawLegend(p, height);
         const blob = await new Promise((resolve) => canvas.toBlob(resolve, 'image/png'));
         files.push({ name: `qsd-${chart.id}.png`, blob });

@@ -16,6 +16,8 @@ export function installLabHook(app) {
     get engineReady() { return app.engine.ready && session.engine.linkRead; },
     /** The core's config of the current settings (what Train would send). */
     get config() { return toConfig(session.state); },
+    /** The chart panel (the chart tests inject curves and read its draw counters). */
+    charts: views.charts,
     /** The shortest tour's distance per step drawn on the distance chart, or null. */
     get reference() { return views.charts.reference?.perStep ?? null; },
     get optimum() { return session.optimum; },

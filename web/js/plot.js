@@ -3,6 +3,7 @@
 // vector figure for a report or paper).
 
 import { COLORS } from './canvas-util.js';
+import { Decimated, decimate } from './decimate.js';
 
 /**
  * @typedef {object} Series
@@ -12,6 +13,7 @@ import { COLORS } from './canvas-util.js';
  * @property {number[]} [dash]
  * @property {number} [width]
  * @property {boolean} [dots]  mark each point
+ * @property {boolean} [frozen] the data never changes, so its decimation is cached
  */
 
 /**
@@ -27,6 +29,9 @@ import { COLORS } from './canvas-util.js';
  * @property {string} [empty]             text shown when there is no data
  * @property {string} [title]             drawn above the plot (exported figures)
  * @property {[number, number]} [xRange]  x range used while there is no data
+ * @property {number} [pixelRatio]        device pixels per unit: lines keep ≤ 4 points per device pixel column
+ * @property {boolean} [snapY]            round a fitted y range out a little, so a curve that moves a
+ *                                        little leaves the axes (and what is cached under them) alone
  */
 
 /** Painter on a 2D canvas context. */
@@ -43,6 +48,20 @@ export class CanvasPainter {
     ctx.lineJoin = 'round';
     ctx.beginPath();
     points.forEach(([x, y], i) => (i === 0 ? ctx.moveTo(x, y) : ctx.lineTo(x, y)));
+    ctx.stroke();
+    ctx.restore();
+  }
+  /** A line through points `from` to `to` (exclusive) of a flat [x0, y0, x1, y1, …] array. */
+  polyline(xy, from, to, { color, width = 1, dash = [] }) {
+    const { ctx } = this;
+    ctx.save();
+    ctx.strokeStyle = color;
+    ctx.lineWidth = width;
+    ctx.setLineDash(dash);
+    ctx.lineJoin = 'round';
+    ctx.beginPath();
+    ctx.moveTo(xy[2 * from], xy[2 * from + 1]);
+    for (let i = from + 1; i < to; i++) ctx.lineTo(xy[2 * i], xy[2 * i + 1]);
     ctx.stroke();
     ctx.restore();
   }
@@ -99,6 +118,11 @@ export class SvgPainter {
     const dashAttr = dash.length ? ` stroke-dasharray="${dash.join(' ')}"` : '';
     this.parts.push(`<path d="${d}" fill="none" stroke="${color}" stroke-width="${width}" stroke-linejoin="round"${dashAttr}/>`);
   }
+  polyline(xy, from, to, style) {
+    const points = [];
+    for (let i = from; i < to; i++) points.push([xy[2 * i], xy[2 * i + 1]]);
+    this.line(points, style);
+  }
   rect(x, y, w, h, { fill, stroke }) {
     this.parts.push(`<rect x="${num(x)}" y="${num(y)}" width="${num(w)}" height="${num(h)}" fill="${fill ?? 'none'}"${stroke ? ` stroke="${stroke}"` : ''}/>`);
   }
@@ -135,42 +159,101 @@ function formatTick(v) {
   return String(Math.round(v * 1000) / 1000);
 }
 
-/** Turn a series' data into [x, y] pairs (y scaled), keeping NaN as gaps. */
-function pairs(series, yScale) {
+// Buffers reused from frame to frame (drawing is synchronous, one chart at a time).
+const scratch = [];
+let screen = new Float64Array(2 * 4096);
+/** Decimations of frozen series: data array → { xMin, xMax, columns, line }. */
+const frozenCache = new WeakMap();
+
+/**
+ * A series' points as a Decimated line in data units (y not yet scaled).
+ * y-value series are decimated to ≤ 4 points per pixel column; [x, y] pairs
+ * (a few sweep points) are kept as they are.
+ */
+function seriesLine(series, index, xMin, xMax, columns) {
   const { data } = series;
-  const out = [];
+  const out = (scratch[index] ??= new Decimated());
   if (data.length && Array.isArray(data[0])) {
-    for (const [x, y] of data) out.push([x, y * yScale]);
-  } else {
-    for (let i = 0; i < data.length; i++) out.push([i + 1, data[i] * yScale]);
+    out.clear();
+    for (const [x, y] of data) {
+      if (!Number.isFinite(x) || !Number.isFinite(y)) { out.break(); continue; }
+      out.finite += 1;
+      out.lo = Math.min(out.lo, y);
+      out.hi = Math.max(out.hi, y);
+      out.push(x, y);
+    }
+    return out;
   }
-  return out;
+  if (!series.frozen) return decimate(data, xMin, xMax, columns, out);
+  const hit = frozenCache.get(data);
+  if (hit && hit.xMin === xMin && hit.xMax === xMax && hit.columns === columns) return hit.line;
+  const line = decimate(data, xMin, xMax, columns, out).copy();
+  frozenCache.set(data, { xMin, xMax, columns, line });
+  return line;
+}
+
+/** x extent of the finite points of [x, y] pair series ([Infinity, -Infinity] if none). */
+function pairExtent(seriesList) {
+  let [lo, hi] = [Infinity, -Infinity];
+  for (const { data } of seriesList) {
+    if (!data.length || !Array.isArray(data[0])) continue;
+    for (const [x, y] of data) {
+      if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
+      lo = Math.min(lo, x);
+      hi = Math.max(hi, x);
+    }
+  }
+  return [lo, hi];
 }
 
 /**
- * Draw a line chart.
- * @param {CanvasPainter|SvgPainter} p
- * @param {ChartSpec} spec
+ * @typedef {object} ChartLayout  where everything goes, worked out once per drawing
+ * @property {ChartSpec} spec
+ * @property {{ left: number, right: number, top: number, bottom: number }} margin
+ * @property {number} plotW
+ * @property {number} plotH
+ * @property {number} xMin
+ * @property {number} xMax
+ * @property {number} yMin
+ * @property {number} yMax
+ * @property {number} count  finite points over all series
+ * @property {{ y: number, label: string, color?: string }|null} ref
+ * @property {import('./decimate.js').Decimated[]} lines  each series' points in data units
+ *   (reused buffers: valid until the next layout)
  */
-export function drawLineChart(p, spec) {
+
+/**
+ * Fit the axes to the data and decimate every series to the pixel columns.
+ * @param {ChartSpec} spec
+ * @returns {ChartLayout}
+ */
+export function layoutChart(spec) {
   const { width, height, yScale = 1 } = spec;
   const margin = { left: 52, right: 14, top: spec.title ? 30 : 12, bottom: 38 };
   const plotW = width - margin.left - margin.right;
   const plotH = height - margin.top - margin.bottom;
-  p.rect(0, 0, width, height, { fill: COLORS.paper });
 
-  const all = spec.series.map((s) => pairs(s, yScale));
-  // Bounds by loop, not Math.min(...spread): series can hold 10 000 points each.
-  let [xMin, xMax, yLo, yHi, count] = [Infinity, -Infinity, Infinity, -Infinity, 0];
-  for (const points of all) {
-    for (const [x, y] of points) {
-      if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
-      count += 1;
-      xMin = Math.min(xMin, x);
-      xMax = Math.max(xMax, x);
-      yLo = Math.min(yLo, y);
-      yHi = Math.max(yHi, y);
-    }
+  // The x axis comes first: the decimation bins samples into its pixel columns.
+  const episodes = spec.series.length > 0 && !Array.isArray(spec.series[0].data[0]);
+  let [xMin, xMax] = [1, 2];
+  if (episodes) {
+    // Episode axes start at 1 and run to the longest series, even before data arrives.
+    for (const s of spec.series) xMax = Math.max(xMax, s.data.length);
+  } else {
+    [xMin, xMax] = pairExtent(spec.series);
+    if (!(xMax >= xMin)) [xMin, xMax] = spec.xRange ?? [1, 10];
+  }
+  if (xMax === xMin) xMax = xMin + 1;
+  const columns = Math.max(1, Math.ceil(plotW * (spec.pixelRatio ?? 1)));
+  const lines = spec.series.map((s, i) => seriesLine(s, i, xMin, xMax, columns));
+
+  // y bounds from each line's extremes (cached for frozen series): no pass over every sample.
+  let [yLo, yHi, count] = [Infinity, -Infinity, 0];
+  for (const line of lines) {
+    if (!line.finite) continue;
+    count += line.finite;
+    yLo = Math.min(yLo, line.lo * yScale, line.hi * yScale);
+    yHi = Math.max(yHi, line.lo * yScale, line.hi * yScale);
   }
   // A reference line (e.g. the shortest tour) is always in view.
   const ref = spec.reference && Number.isFinite(spec.reference.y) ? spec.reference : null;
@@ -178,22 +261,42 @@ export function drawLineChart(p, spec) {
     yLo = Math.min(yLo, ref.y * yScale);
     yHi = Math.max(yHi, ref.y * yScale);
   }
-  if (!count) [xMin, xMax] = spec.xRange ?? [1, 10];
-  if (spec.series.length && !Array.isArray(spec.series[0].data[0])) {
-    // Episode axes start at 1 and run to the longest series, even before data arrives.
-    xMin = 1;
-    xMax = Math.max(2, ...spec.series.map((s) => s.data.length));
-  }
-  if (xMax === xMin) xMax = xMin + 1;
   let [yMin, yMax] = spec.yRange ?? (count ? [yLo, yHi] : [0, 1]);
   if (!spec.yRange) {
     const pad = (yMax - yMin) * 0.08 || Math.abs(yMax) * 0.1 || 1;
     yMin -= pad;
     yMax += pad;
+    if (spec.snapY && count) [yMin, yMax] = snapOut(yMin, yMax);
   }
-  const xs = (x) => margin.left + ((x - xMin) / (xMax - xMin)) * plotW;
-  const ys = (y) => margin.top + (1 - (y - yMin) / (yMax - yMin)) * plotH;
+  return { spec, margin, plotW, plotH, xMin, xMax, yMin, yMax, count, ref, lines };
+}
 
+/** Round [lo, hi] out to multiples of a fifth of its tick step (2–4 % of the span). */
+function snapOut(lo, hi) {
+  const ticks = niceTicks(lo, hi, 5);
+  const grain = ticks.length > 1 ? (ticks[1] - ticks[0]) / 5 : 0;
+  if (!(grain > 0)) return [lo, hi];
+  return [Math.floor(lo / grain + 1e-9) * grain, Math.ceil(hi / grain - 1e-9) * grain];
+}
+
+/** Data → drawing coordinates of a layout. */
+function scales({ margin, plotW, plotH, xMin, xMax, yMin, yMax }) {
+  return {
+    xs: (x) => margin.left + ((x - xMin) / (xMax - xMin)) * plotW,
+    ys: (y) => margin.top + (1 - (y - yMin) / (yMax - yMin)) * plotH,
+  };
+}
+
+/**
+ * Draw everything but the lines: paper, title, grid, axes, marker, reference line, empty text.
+ * @param {CanvasPainter|SvgPainter} p
+ * @param {ChartLayout} layout
+ */
+export function drawChartFrame(p, layout) {
+  const { spec, margin, plotW, plotH, xMin, xMax, yMin, yMax, count, ref } = layout;
+  const { width, height, yScale = 1 } = spec;
+  const { xs, ys } = scales(layout);
+  p.rect(0, 0, width, height, { fill: COLORS.paper });
   if (spec.title) p.text(spec.title, margin.left, 18, { size: 14, weight: 'bold' });
 
   // Grid and axes.
@@ -226,20 +329,53 @@ export function drawLineChart(p, spec) {
   if (!count && spec.empty) {
     p.text(spec.empty, margin.left + plotW / 2, margin.top + plotH / 2, { align: 'center', baseline: 'middle', color: COLORS.muted });
   }
+}
 
-  // Lines, broken wherever a value is NaN (no run has reached that episode yet).
-  spec.series.forEach((s, i) => {
-    let run = [];
-    const flush = () => {
-      if (run.length > 1) p.line(run, { color: s.color, width: s.width ?? 1.8, dash: s.dash ?? [] });
-      else if (run.length === 1) p.circle(run[0][0], run[0][1], 1.5, { fill: s.color });
-      run = [];
-    };
-    for (const [x, y] of all[i]) {
-      if (Number.isFinite(y)) run.push([xs(x), ys(Math.min(yMax, Math.max(yMin, y)))]);
-      else flush();
+/**
+ * Draw series `from` to `to` (exclusive) of a layout, in order, so later ones lie on top.
+ * Lines break wherever a value is NaN (no run has reached that episode yet).
+ * @param {CanvasPainter|SvgPainter} p
+ * @param {ChartLayout} layout
+ * @param {number} [from]
+ * @param {number} [to]
+ */
+export function drawChartLines(p, layout, from = 0, to = layout.lines.length) {
+  const { spec, lines, yMin, yMax } = layout;
+  const { yScale = 1 } = spec;
+  const { xs, ys } = scales(layout);
+  for (let i = from; i < to; i++) {
+    const s = spec.series[i];
+    const line = lines[i];
+    if (screen.length < 2 * line.length) screen = new Float64Array(2 * line.length);
+    const { xy } = line;
+    for (let k = 0; k < line.length; k++) {
+      const x = xy[2 * k];
+      screen[2 * k] = Number.isNaN(x) ? NaN : xs(x);
+      screen[2 * k + 1] = ys(Math.min(yMax, Math.max(yMin, xy[2 * k + 1] * yScale)));
     }
-    flush();
-    if (s.dots) for (const [x, y] of all[i]) if (Number.isFinite(y)) p.circle(xs(x), ys(y), 3, { fill: s.color, stroke: COLORS.paper });
-  });
+    const style = { color: s.color, width: s.width ?? 1.8, dash: s.dash ?? [] };
+    let start = 0;
+    for (let k = 0; k <= line.length; k++) {
+      if (k < line.length && !Number.isNaN(screen[2 * k])) continue;
+      if (k - start > 1) p.polyline(screen, start, k, style);
+      else if (k - start === 1) p.circle(screen[2 * start], screen[2 * start + 1], 1.5, { fill: s.color });
+      start = k + 1;
+    }
+    if (s.dots) {
+      for (let k = 0; k < line.length; k++) {
+        if (!Number.isNaN(screen[2 * k])) p.circle(screen[2 * k], screen[2 * k + 1], 3, { fill: s.color, stroke: COLORS.paper });
+      }
+    }
+  }
+}
+
+/**
+ * Draw a line chart.
+ * @param {CanvasPainter|SvgPainter} p
+ * @param {ChartSpec} spec
+ */
+export function drawLineChart(p, spec) {
+  const layout = layoutChart(spec);
+  drawChartFrame(p, layout);
+  drawChartLines(p, layout);
 }
