@@ -15,12 +15,14 @@
 //! ```
 
 pub mod agent;
+pub mod budget;
 pub mod compare;
 pub mod config;
 pub mod distance;
 pub mod env;
 pub mod error;
 pub mod experiment;
+pub mod fmt;
 pub mod kinematics;
 pub mod layout;
 pub mod learner;

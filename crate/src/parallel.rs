@@ -22,9 +22,10 @@ use std::sync::Mutex;
 /// typo (`--threads 20000`) is refused rather than spawning thousands of threads.
 pub const MAX_THREADS: usize = 256;
 
-/// Memory the workers' Q-tables may take together. Each worker holds one run's table at a time,
-/// so a huge layout trained on many threads is given fewer workers rather than exhausting memory.
-pub const MEMORY_BUDGET: u64 = 2 << 30;
+/// Memory a training may take in all: each worker holds one run's table and its own per-episode
+/// sums, so a huge layout or a long sweep trained on many threads is given fewer workers (see
+/// [`crate::budget`]) rather than exhausting memory.
+pub use crate::budget::MEMORY_BUDGET;
 
 /// The default thread count: every core the OS offers (1 if it cannot tell), at most
 /// [`MAX_THREADS`].
@@ -51,7 +52,8 @@ pub fn chunk_runs(runs: u64, threads: usize) -> u64 {
 
 /// Trains every run of `exp` on up to `threads` threads; equals [`Experiment::train`] exactly.
 /// `threads` is clamped into 1 to [`MAX_THREADS`] (validate user input with [`check_threads`]),
-/// and no more threads start than there are units of work or room in [`MEMORY_BUDGET`].
+/// and no more threads start than there are units of work or room in [`MEMORY_BUDGET`] (one
+/// experiment within the config limits always fits one worker: see [`crate::budget`]).
 pub fn train(exp: &Experiment, threads: usize) -> TrainReport {
     train_with_progress(exp, threads, |_, _| {})
 }
@@ -63,13 +65,20 @@ pub fn train_with_progress(
     threads: usize,
     progress: impl Fn(u64, u64) + Sync,
 ) -> TrainReport {
-    let parts = run_all(std::slice::from_ref(exp), threads, &progress);
+    let exps = std::slice::from_ref(exp);
+    let parts = run_all(
+        exps,
+        workers(exps, threads, "episodes").unwrap_or(1),
+        &progress,
+    );
     exp.report(&parts[0])
 }
 
 /// Trains `base` at every scale factor of `scales` on up to `threads` threads, calling
 /// `progress(runs done, runs in the whole sweep)` as [`train_with_progress`] does. Equals the
-/// report of a single-threaded [`crate::sweep::Sweep`] exactly; refuses bad scales as it does.
+/// report of a single-threaded [`crate::sweep::Sweep`] exactly; refuses bad scales as it does,
+/// and a sweep whose sums and reports do not fit [`MEMORY_BUDGET`] even on one thread (before
+/// any work, naming `scales`).
 pub fn sweep(
     base: &Checked,
     scales: &[f64],
@@ -77,7 +86,8 @@ pub fn sweep(
     progress: impl Fn(u64, u64) + Sync,
 ) -> Result<SweepReport, ConfigError> {
     let experiments = crate::sweep::experiments(base, scales)?;
-    let parts = run_all(&experiments, threads, &progress);
+    let n = workers(&experiments, threads, "scales")?;
+    let parts = run_all(&experiments, n, &progress);
     let reports = experiments
         .iter()
         .zip(&parts)
@@ -86,31 +96,18 @@ pub fn sweep(
     Ok(assemble(base.config().clone(), reports))
 }
 
-/// Threads worth starting for `units` units of `exps`: no more than asked, than there is work,
-/// or than [`MEMORY_BUDGET`] has room for (one Q-table per worker).
-fn workers(exps: &[Experiment], threads: usize, units: usize) -> usize {
-    let per_run = exps
-        .iter()
-        .map(|e| crate::agent::Agent::max_bytes(e.model(), e.checked().layout().states()))
-        .max()
-        .unwrap_or(1)
-        .max(1);
-    let by_memory = usize::try_from(MEMORY_BUDGET / per_run).unwrap_or(usize::MAX);
-    threads
-        .clamp(1, MAX_THREADS)
-        .min(units)
-        .min(by_memory)
-        .max(1)
+/// Threads worth starting for `exps`: no more than asked (clamped into 1 to [`MAX_THREADS`]),
+/// than there are units of work, or than [`MEMORY_BUDGET`] has room for; refused, naming
+/// `field`, when not even one worker fits.
+fn workers(exps: &[Experiment], threads: usize, field: &'static str) -> Result<usize, ConfigError> {
+    let threads = threads.clamp(1, MAX_THREADS);
+    let units = units(exps, threads).len();
+    crate::budget::workers(exps, threads.min(units), field)
 }
 
-/// Trains every run of every experiment; one merged [`Partial`] per experiment, in order.
-fn run_all(
-    exps: &[Experiment],
-    threads: usize,
-    progress: &(dyn Fn(u64, u64) + Sync),
-) -> Vec<Partial> {
-    let threads = threads.clamp(1, MAX_THREADS);
-    let mut units: Vec<(usize, Range<u64>)> = Vec::new();
+/// The work units of `exps` for `threads` threads: a few runs of one experiment each.
+fn units(exps: &[Experiment], threads: usize) -> Vec<(usize, Range<u64>)> {
+    let mut units = Vec::new();
     for (i, e) in exps.iter().enumerate() {
         let runs = u64::from(e.checked().config().runs);
         let chunk = chunk_runs(runs, threads);
@@ -121,6 +118,13 @@ fn run_all(
             start = end;
         }
     }
+    units
+}
+
+/// Trains every run of every experiment on `n` workers (from [`workers`]); one merged
+/// [`Partial`] per experiment, in order.
+fn run_all(exps: &[Experiment], n: usize, progress: &(dyn Fn(u64, u64) + Sync)) -> Vec<Partial> {
+    let units = units(exps, n);
     let total: u64 = units.iter().map(|(_, r)| r.end - r.start).sum();
     let next = AtomicUsize::new(0);
     // Runs done, behind a lock so progress calls are serialised and never go backwards.
@@ -141,7 +145,6 @@ fn run_all(
         }
         mine
     };
-    let n = workers(exps, threads, units.len());
     let per_worker: Vec<Vec<Option<Partial>>> = if n == 1 {
         vec![work()] // no thread to start: the caller's thread does it all
     } else {
@@ -185,19 +188,35 @@ mod tests {
     #[test]
     fn workers_are_capped_by_work_and_memory() {
         let small = Experiment::new(crate::presets::Preset::Paper3x3.config().check().unwrap());
-        assert_eq!(workers(std::slice::from_ref(&small), 0, 10), 1);
-        assert_eq!(workers(std::slice::from_ref(&small), 7, 3), 3);
-        assert_eq!(
-            workers(std::slice::from_ref(&small), 1000, 1000),
-            MAX_THREADS
-        );
+        let one = std::slice::from_ref(&small);
+        assert_eq!(workers(one, 0, "runs"), Ok(1));
+        assert_eq!(workers(one, 1000, "runs"), Ok(MAX_THREADS));
+        let mut c = crate::presets::Preset::Paper3x3.config();
+        c.runs = 3;
+        let three_runs = Experiment::new(c.check().unwrap());
+        assert_eq!(workers(std::slice::from_ref(&three_runs), 7, "runs"), Ok(3));
         // 18 free cells of 20: ~25 MB a table, so 2 GiB holds about 85 of them, not 256.
         let mut c = crate::presets::Preset::Paper3x3.config();
         c.grid = "4x5".to_string();
         c.objects = vec![0, 19];
         let big = Experiment::new(c.check().unwrap());
-        let n = workers(std::slice::from_ref(&big), 256, 1000);
+        let n = workers(std::slice::from_ref(&big), 256, "grid").unwrap();
         assert!((80..=90).contains(&n), "{n}");
+    }
+
+    #[test]
+    fn a_long_sweep_on_many_threads_gets_few_workers() {
+        // 64 scales x 100000 episodes: ~460 MB of sums per worker, so 256 threads would need
+        // over 100 GiB; the budget allows a few workers instead.
+        let mut c = crate::presets::Preset::Paper3x3.config();
+        c.episodes = 100_000;
+        c.runs = 256;
+        c.max_steps = 1;
+        let base = c.check().unwrap();
+        let scales: Vec<f64> = (0..64).map(|i| f64::from(i) * 0.01).collect();
+        let exps = crate::sweep::experiments(&base, &scales).unwrap();
+        let n = workers(&exps, 256, "scales").unwrap();
+        assert!((1..=3).contains(&n), "{n}");
     }
 
     #[test]
