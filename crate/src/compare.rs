@@ -48,19 +48,30 @@ pub struct CompareReport {
 /// The default list of `qsd compare`: every algorithm.
 pub const ALL_NAMES: &str = "q,qsd,sarsa,expected-sarsa,shaped,aware";
 
-/// Parses a comma-separated list of algorithm names, e.g. `q,qsd,sarsa`.
+/// Parses a comma-separated list of algorithm names, e.g. `q,qsd,sarsa`. Each algorithm at most
+/// once: a repeat would train the same runs with the same seeds again, so it is refused rather
+/// than merged (the user may have meant another name). The list is thus at most
+/// [`Algorithm::ALL`] long, and a list of thousands is refused at its first repeat.
 pub fn parse_algorithms(text: &str) -> Result<Vec<Algorithm>, ConfigError> {
-    let list = text
-        .split(',')
-        .map(|name| {
-            Algorithm::parse(name.trim()).ok_or_else(|| {
-                ConfigError::invalid(
-                    "algorithms",
-                    format!("unknown {:?}; allowed: {}", name.trim(), Algorithm::NAMES),
-                )
-            })
-        })
-        .collect::<Result<Vec<_>, _>>()?;
+    let mut list: Vec<Algorithm> = Vec::new();
+    for name in text.split(',').map(str::trim) {
+        let a = Algorithm::parse(name).ok_or_else(|| {
+            ConfigError::invalid(
+                "algorithms",
+                format!("unknown {name:?}; allowed: {}", Algorithm::NAMES),
+            )
+        })?;
+        if list.contains(&a) {
+            return Err(ConfigError::invalid(
+                "algorithms",
+                format!(
+                    "{name:?} given twice; each of {} at most once",
+                    Algorithm::NAMES
+                ),
+            ));
+        }
+        list.push(a);
+    }
     Ok(list)
 }
 
@@ -132,6 +143,12 @@ mod tests {
             parse_algorithms("q,nope").unwrap_err().field(),
             "algorithms"
         );
+        let e = parse_algorithms(&vec!["q"; 3000].join(",")).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "algorithms: \"q\" given twice; each of q, qsd, sarsa, expected-sarsa, shaped, aware at most once"
+        );
+        assert_eq!(parse_algorithms(ALL_NAMES).unwrap(), Algorithm::ALL);
         let base = Preset::Paper3x3.config().check().unwrap();
         assert_eq!(
             compare(&base, &[], Experiment::train).unwrap_err().field(),

@@ -2,9 +2,11 @@
 //! average distance (Fig. 7), one line per scale factor, and the normalised metrics (Fig. 8).
 //! Native only: plotters' text measuring needs a DOM on wasm, so the page draws its own charts.
 
+use crate::error::ConfigError;
 use crate::metrics::Curves;
 use crate::report::SweepReport;
 use plotters::prelude::*;
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
 type Error = Box<dyn std::error::Error>;
@@ -45,13 +47,24 @@ fn bounds(series: &[Series]) -> (f64, f64, f64, f64) {
 /// Where a chart's legend goes: where its curves leave room.
 type Legend = SeriesLabelPosition;
 
+/// The SVG text of one line chart.
 fn line_chart(
-    path: &Path,
+    (title, x_label, y_label): (&str, &str, &str),
+    legend: Legend,
+    series: &[Series],
+) -> Result<String, Error> {
+    let mut svg = String::new();
+    draw_line_chart(&mut svg, (title, x_label, y_label), legend, series)?;
+    Ok(svg)
+}
+
+fn draw_line_chart(
+    svg: &mut String,
     (title, x_label, y_label): (&str, &str, &str),
     legend: Legend,
     series: &[Series],
 ) -> Result<(), Error> {
-    let root = SVGBackend::new(path, (800, 500)).into_drawing_area();
+    let root = SVGBackend::with_string(svg, (800, 500)).into_drawing_area();
     root.fill(&WHITE)?;
     let (x0, x1, y0, y1) = bounds(series);
     let mut chart = ChartBuilder::on(&root)
@@ -106,7 +119,47 @@ fn per_episode(
         .collect()
 }
 
-/// Writes `reward.svg`, `success.svg`, `distance.svg` and `normalised.svg` into `dir`.
+/// Makes sure the figures can be written into `dir` before any training: creates it if missing
+/// and writes (then removes) a probe file. A file where the directory should be, a directory
+/// that cannot be created or one that is not writable is refused, naming `out`.
+pub fn prepare(dir: &Path) -> Result<(), ConfigError> {
+    let refuse = |why: String| ConfigError::invalid("out", format!("{}: {why}", dir.display()));
+    if dir.as_os_str().is_empty() {
+        return Err(ConfigError::invalid(
+            "out",
+            "give a directory, e.g. figures",
+        ));
+    }
+    if dir.exists() && !dir.is_dir() {
+        return Err(refuse("is a file, not a directory".to_string()));
+    }
+    std::fs::create_dir_all(dir)
+        .map_err(|e| refuse(format!("cannot create the directory ({e})")))?;
+    let probe = dir.join(format!(".qsd-probe-{}", std::process::id()));
+    let wrote = std::fs::File::create(&probe).and_then(|mut f| f.write_all(b"qsd"));
+    let _ = std::fs::remove_file(&probe);
+    wrote.map_err(|e| refuse(format!("cannot write into the directory ({e})")))
+}
+
+/// Writes `bytes` to `path` atomically: into a temporary file in the same directory, synced,
+/// then renamed over `path`, so a full disk or a crash leaves the old file or none, never a
+/// truncated one. The temporary file is removed on failure.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    let name = path
+        .file_name()
+        .map_or_else(Default::default, |n| n.to_string_lossy());
+    let tmp = path.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
+    let result = std::fs::File::create(&tmp)
+        .and_then(|mut f| f.write_all(bytes).and_then(|()| f.sync_all()))
+        .and_then(|()| std::fs::rename(&tmp, path));
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result
+}
+
+/// Writes `reward.svg`, `success.svg`, `distance.svg` and `normalised.svg` into `dir` (check it
+/// first with [`prepare`]), each atomically ([`write_atomic`]).
 pub fn write_all(report: &SweepReport, dir: &Path) -> Result<Vec<PathBuf>, Error> {
     std::fs::create_dir_all(dir)?;
     let grid = &report.config.grid;
@@ -142,7 +195,8 @@ pub fn write_all(report: &SweepReport, dir: &Path) -> Result<Vec<PathBuf>, Error
     for (file, title, y, pick, pct, legend) in figures {
         let path = dir.join(file);
         let labels = (title.as_str(), "episode", y.as_str());
-        line_chart(&path, labels, legend, &per_episode(report, pick, pct))?;
+        let svg = line_chart(labels, legend, &per_episode(report, pick, pct))?;
+        write_atomic(&path, svg.as_bytes())?;
         written.push(path);
     }
     let over_s = |f: fn(&crate::tables::Normalised) -> f64, label: &str| Series {
@@ -164,7 +218,62 @@ pub fn write_all(report: &SweepReport, dir: &Path) -> Result<Vec<PathBuf>, Error
         report.optimum_scale
     );
     let labels = (title.as_str(), "scale factor s", "normalised value");
-    line_chart(&path, labels, Legend::LowerLeft, &normalised)?;
+    let svg = line_chart(labels, Legend::LowerLeft, &normalised)?;
+    write_atomic(&path, svg.as_bytes())?;
     written.push(path);
     Ok(written)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scratch(name: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("qsd-figures-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        dir
+    }
+
+    #[test]
+    fn prepare_creates_a_directory_and_refuses_a_file() {
+        let dir = scratch("prepare");
+        let nested = dir.join("a/b");
+        assert_eq!(prepare(&nested), Ok(()));
+        assert!(nested.is_dir());
+        assert_eq!(
+            std::fs::read_dir(&nested).unwrap().count(),
+            0,
+            "probe removed"
+        );
+        let file = dir.join("file.svg");
+        std::fs::write(&file, "x").unwrap();
+        let e = prepare(&file).unwrap_err();
+        assert_eq!(e.field(), "out");
+        assert!(e.to_string().ends_with("is a file, not a directory"), "{e}");
+        let e = prepare(&file.join("under")).unwrap_err();
+        assert!(e.to_string().contains("cannot create the directory"), "{e}");
+        assert_eq!(prepare(Path::new("")).unwrap_err().field(), "out");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn atomic_writes_replace_whole_files_and_leave_no_temporary() {
+        let dir = scratch("atomic");
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("f.svg");
+        std::fs::write(&path, "old and longer than the new text").unwrap();
+        write_atomic(&path, b"new").unwrap();
+        assert_eq!(std::fs::read(&path).unwrap(), b"new");
+        // A target that cannot be replaced (a non-empty directory): an error, and no leftovers.
+        let blocked = dir.join("blocked.svg");
+        std::fs::create_dir_all(blocked.join("inside")).unwrap();
+        assert!(write_atomic(&blocked, b"svg").is_err());
+        let names: Vec<String> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        assert_eq!(names.len(), 2, "{names:?}");
+        assert!(blocked.join("inside").is_dir());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }
