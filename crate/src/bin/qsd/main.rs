@@ -1,4 +1,8 @@
 //! `qsd`: the command-line front door onto the Q-SD core (see `qsd --help`).
+//!
+//! Exit codes: 0 success (also when the reader of stdout goes away early, e.g. `| head`: the
+//! command stops quietly); 1 an I/O failure (a full disk), one line on stderr; 2 bad input, one
+//! line on stderr naming the field and what it allows, always before any training.
 
 mod args;
 mod output;
@@ -6,23 +10,53 @@ mod progress;
 
 use args::{Cli, Command, ConfigArgs, Format};
 use clap::Parser;
+use output::Report;
 use qsd::compare;
-use qsd::report::to_json;
 use qsd::sweep::parse_scales;
 use qsd::{parallel, ConfigError, Experiment};
+use std::io::Write;
 use std::process::ExitCode;
 use std::sync::Mutex;
 
-/// A failure the user can act on (exit 2) or an I/O failure (exit 1).
+/// A failure the user can act on (exit 2), an I/O failure (exit 1), or stdout's reader gone
+/// (exit 0, nothing said).
 enum Failure {
     Usage(String),
     Io(String),
+    Closed,
 }
 
 impl From<ConfigError> for Failure {
     fn from(e: ConfigError) -> Self {
         Failure::Usage(e.to_string())
     }
+}
+
+impl From<output::Failure> for Failure {
+    fn from(e: output::Failure) -> Self {
+        match e {
+            output::Failure::Closed => Failure::Closed,
+            output::Failure::Unsupported(msg) => Failure::Usage(msg.to_string()),
+            output::Failure::Io(e) => Failure::Io(format!("cannot write to stdout: {e}")),
+        }
+    }
+}
+
+/// Prints `report` in `format` through the one output switch ([`output::print`]).
+fn emit(report: Report, format: Format) -> Result<(), Failure> {
+    Ok(output::print(report, format)?)
+}
+
+/// One line on stderr; a failing stderr is ignored (there is nowhere left to say it).
+fn say(msg: &str) {
+    let _ = writeln!(std::io::stderr(), "qsd: {msg}");
+}
+
+/// Says how long a run of `experiments` experiments of `c` may take, if that is long.
+fn estimate(c: &qsd::Config, experiments: usize, threads: usize) {
+    let steps = qsd::budget::steps_bound(c.runs, c.episodes, c.max_steps, experiments);
+    let threads = threads.min(parallel::default_threads());
+    progress::announce(steps, qsd::budget::seconds(steps, threads));
 }
 
 fn main() -> ExitCode {
@@ -34,18 +68,18 @@ fn main() -> ExitCode {
             return ExitCode::SUCCESS;
         }
         Err(e) => {
-            eprintln!("qsd: {}", args::one_line(&e));
+            say(&args::one_line(&e));
             return ExitCode::from(2);
         }
     };
     match run(cli.command) {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(()) | Err(Failure::Closed) => ExitCode::SUCCESS,
         Err(Failure::Usage(msg)) => {
-            eprintln!("qsd: {msg}");
+            say(&msg);
             ExitCode::from(2)
         }
         Err(Failure::Io(msg)) => {
-            eprintln!("qsd: {msg}");
+            say(&msg);
             ExitCode::from(1)
         }
     }
@@ -58,14 +92,19 @@ fn scales_for(args: &ConfigArgs, text: &Option<String>) -> Result<Vec<f64>, Conf
     }
 }
 
+/// Validates and trains a sweep; `ready` runs after the flags are validated and before any
+/// training (`figures` checks its output directory there).
 fn sweep(
     args: &ConfigArgs,
     scales: &Option<String>,
     threads: Option<i64>,
+    ready: impl FnOnce() -> Result<(), ConfigError>,
 ) -> Result<qsd::SweepReport, Failure> {
     let checked = args.checked()?;
     let scales = scales_for(args, scales)?;
     let threads = args::threads(threads)?;
+    ready()?;
+    estimate(checked.config(), scales.len(), threads);
     let bar = Mutex::new(progress::Bar::new("sweep"));
     let report = parallel::sweep(&checked, &scales, threads, |done, total| {
         show(&bar, done, total)
@@ -97,18 +136,12 @@ fn run(command: Command) -> Result<(), Failure> {
         } => {
             let exp = Experiment::new(config.checked()?);
             let threads = args::threads(threads)?;
+            estimate(exp.checked().config(), 1, threads);
             let bar = Mutex::new(progress::Bar::new("train"));
             let report =
                 parallel::train_with_progress(&exp, threads, |done, total| show(&bar, done, total));
             finish(bar);
-            print!(
-                "{}",
-                match format {
-                    Format::Table => output::train_table(&report),
-                    Format::Json => to_json(&report) + "\n",
-                    Format::Csv => output::train_csv(&report),
-                }
-            );
+            emit(Report::Train(&report), format)?;
         }
         Command::Sweep {
             config,
@@ -116,15 +149,8 @@ fn run(command: Command) -> Result<(), Failure> {
             scales,
             format,
         } => {
-            let report = sweep(&config, &scales, threads)?;
-            print!(
-                "{}",
-                match format {
-                    Format::Table => output::sweep_table(&report),
-                    Format::Json => to_json(&report) + "\n",
-                    Format::Csv => output::sweep_csv(&report),
-                }
-            );
+            let report = sweep(&config, &scales, threads, || Ok(()))?;
+            emit(Report::Sweep(&report), format)?;
         }
         Command::Compare {
             config,
@@ -136,15 +162,9 @@ fn run(command: Command) -> Result<(), Failure> {
             let names = algorithms.as_deref().unwrap_or(compare::ALL_NAMES);
             let algorithms = compare::parse_algorithms(names)?;
             let threads = args::threads(threads)?;
+            estimate(checked.config(), algorithms.len(), threads);
             let report = compare::compare(&checked, &algorithms, |e| parallel::train(e, threads))?;
-            print!(
-                "{}",
-                match format {
-                    Format::Table => output::compare_table(&report),
-                    Format::Json => to_json(&report) + "\n",
-                    Format::Csv => output::compare_csv(&report),
-                }
-            );
+            emit(Report::Compare(&report), format)?;
         }
         Command::Optimum { config, format } => {
             let exp = Experiment::new(config.checked()?);
@@ -156,14 +176,7 @@ fn run(command: Command) -> Result<(), Failure> {
                 start: c.start,
                 optimum: exp.optimum(),
             };
-            match format {
-                Format::Json => println!("{}", to_json(&report)),
-                Format::Table => print!("{}", output::optimum_table(&report)),
-                Format::Csv => {
-                    let msg = "format: optimum prints table or json, not csv";
-                    return Err(Failure::Usage(msg.to_string()));
-                }
-            }
+            emit(Report::Optimum(&report), format)?;
         }
         Command::Figures {
             config,
@@ -171,16 +184,14 @@ fn run(command: Command) -> Result<(), Failure> {
             scales,
             out,
         } => {
-            let report = sweep(&config, &scales, threads)?;
+            let report = sweep(&config, &scales, threads, || qsd::figures::prepare(&out))?;
             let written = qsd::figures::write_all(&report, &out).map_err(|e| {
                 Failure::Io(format!(
                     "out: cannot write figures to {}: {e}",
                     out.display()
                 ))
             })?;
-            for path in written {
-                println!("{}", path.display());
-            }
+            emit(Report::Written(&written), Format::Table)?;
         }
     }
     Ok(())

@@ -1,17 +1,103 @@
-//! Rendering reports as text tables and CSV (JSON comes from `qsd::report::to_json`).
+//! The one output switch: every report a command prints goes through [`print`], which renders
+//! it in the chosen format (text tables, CSV, or JSON as `qsd::report::to_json` writes it) and
+//! streams it to stdout, so a large CSV or JSON is never held in memory as text.
+//!
+//! A reader that goes away early (`qsd sweep --format csv | head`, a broken pipe) is not an
+//! error: [`Failure::Closed`] lets the command exit quietly with success, as `cat` or `grep`
+//! piped into `head` do. Any other write failure (a full disk) is [`Failure::Io`].
 
+use crate::args::Format;
 use qsd::compare::CompareReport;
 use qsd::metrics::Curves;
 use qsd::report::{OptimumReport, SweepReport, TrainReport};
 use qsd::tables::TableRow;
-use std::fmt::Write;
+use std::fmt::Write as _;
+use std::io::{self, BufWriter, Write};
+use std::path::PathBuf;
+
+/// What a command prints.
+pub enum Report<'a> {
+    /// `qsd train`.
+    Train(&'a TrainReport),
+    /// `qsd sweep`.
+    Sweep(&'a SweepReport),
+    /// `qsd compare`.
+    Compare(&'a CompareReport),
+    /// `qsd optimum` (table or json only).
+    Optimum(&'a OptimumReport),
+    /// The files `qsd figures` wrote, one path a line (whatever the format).
+    Written(&'a [PathBuf]),
+}
+
+/// Why a report was not printed in full.
+#[derive(Debug)]
+pub enum Failure {
+    /// The reader closed the pipe: stop quietly.
+    Closed,
+    /// The format is not offered for this report (a usage error).
+    Unsupported(&'static str),
+    /// Writing failed otherwise (e.g. the disk is full).
+    Io(io::Error),
+}
+
+impl From<io::Error> for Failure {
+    fn from(e: io::Error) -> Self {
+        if e.kind() == io::ErrorKind::BrokenPipe {
+            Failure::Closed
+        } else {
+            Failure::Io(e)
+        }
+    }
+}
+
+/// Renders `report` as `format` and writes it to stdout, flushed.
+pub fn print(report: Report, format: Format) -> Result<(), Failure> {
+    let mut out = BufWriter::new(io::stdout().lock());
+    render(&mut out, report, format)?;
+    out.flush()?;
+    Ok(())
+}
+
+/// Renders `report` as `format` into `out`.
+pub fn render(out: &mut impl Write, report: Report, format: Format) -> Result<(), Failure> {
+    match (report, format) {
+        (Report::Written(paths), _) => {
+            for p in paths {
+                writeln!(out, "{}", p.display())?;
+            }
+        }
+        (Report::Optimum(_), Format::Csv) => {
+            return Err(Failure::Unsupported(
+                "format: optimum prints table or json, not csv",
+            ));
+        }
+        (Report::Train(r), Format::Table) => out.write_all(train_table(r).as_bytes())?,
+        (Report::Sweep(r), Format::Table) => out.write_all(sweep_table(r).as_bytes())?,
+        (Report::Compare(r), Format::Table) => out.write_all(compare_table(r).as_bytes())?,
+        (Report::Optimum(r), Format::Table) => out.write_all(optimum_table(r).as_bytes())?,
+        (Report::Train(r), Format::Csv) => train_csv(out, r)?,
+        (Report::Sweep(r), Format::Csv) => sweep_csv(out, r)?,
+        (Report::Compare(r), Format::Csv) => compare_csv(out, r)?,
+        (Report::Train(r), Format::Json) => json(out, r)?,
+        (Report::Sweep(r), Format::Json) => json(out, r)?,
+        (Report::Compare(r), Format::Json) => json(out, r)?,
+        (Report::Optimum(r), Format::Json) => json(out, r)?,
+    }
+    Ok(())
+}
+
+/// The bytes of `qsd::report::to_json` and a newline, streamed.
+fn json(out: &mut impl Write, report: &impl serde::Serialize) -> io::Result<()> {
+    serde_json::to_writer_pretty(&mut *out, report)?;
+    out.write_all(b"\n")
+}
 
 const CSV_HEADER: &str =
     "episode,success_rate,mean_reward,mean_steps,mean_episode_distance,mean_step_distance";
 
-fn csv_rows(out: &mut String, prefix: &str, c: &Curves) {
+fn csv_rows(out: &mut impl Write, prefix: &str, c: &Curves) -> io::Result<()> {
     for e in 0..c.success_rate.len() {
-        let _ = writeln!(
+        writeln!(
             out,
             "{prefix}{},{},{},{},{},{}",
             e + 1,
@@ -20,24 +106,24 @@ fn csv_rows(out: &mut String, prefix: &str, c: &Curves) {
             c.mean_steps[e],
             c.mean_episode_distance[e],
             c.mean_step_distance[e]
-        );
+        )?;
     }
+    Ok(())
 }
 
 /// `qsd train --format csv`: one row per episode.
-pub fn train_csv(r: &TrainReport) -> String {
-    let mut out = format!("{CSV_HEADER}\n");
-    csv_rows(&mut out, "", &r.curves);
-    out
+fn train_csv(out: &mut impl Write, r: &TrainReport) -> io::Result<()> {
+    writeln!(out, "{CSV_HEADER}")?;
+    csv_rows(out, "", &r.curves)
 }
 
 /// `qsd sweep --format csv`: one row per scale factor and episode.
-pub fn sweep_csv(r: &SweepReport) -> String {
-    let mut out = format!("scale,{CSV_HEADER}\n");
+fn sweep_csv(out: &mut impl Write, r: &SweepReport) -> io::Result<()> {
+    writeln!(out, "scale,{CSV_HEADER}")?;
     for res in &r.results {
-        csv_rows(&mut out, &format!("{},", res.scale), &res.curves);
+        csv_rows(out, &format!("{},", res.scale), &res.curves)?;
     }
-    out
+    Ok(())
 }
 
 fn row_line(scale: f64, t: &TableRow) -> String {
@@ -54,7 +140,7 @@ fn row_line(scale: f64, t: &TableRow) -> String {
 const ROW_HEADER: &str = "     s  max succ% episode  total dist   min dist  episode\n                 (III/IV)     (V/VI)                  (V/VI)";
 
 /// `qsd train --format table`.
-pub fn train_table(r: &TrainReport) -> String {
+fn train_table(r: &TrainReport) -> String {
     let c = &r.config;
     let mut out = String::new();
     let _ = writeln!(
@@ -102,7 +188,7 @@ pub fn train_table(r: &TrainReport) -> String {
 }
 
 /// `qsd sweep --format table`: Tables III-VI, Fig. 8's values and the optimum.
-pub fn sweep_table(r: &SweepReport) -> String {
+fn sweep_table(r: &SweepReport) -> String {
     let c = &r.config;
     let mut out = format!(
         "grid {} objects {:?}  alpha {} gamma {} epsilon {} max-steps {} episodes {} runs {} seed {}\n\n{ROW_HEADER}\n",
@@ -137,7 +223,7 @@ pub fn sweep_table(r: &SweepReport) -> String {
 }
 
 /// `qsd optimum --format table`.
-pub fn optimum_table(r: &OptimumReport) -> String {
+fn optimum_table(r: &OptimumReport) -> String {
     format!(
         "grid {} objects {:?} distance {:?} start {:?}\nshortest tour {:.3} in {} steps: {:?}\n",
         r.grid,
@@ -151,16 +237,16 @@ pub fn optimum_table(r: &OptimumReport) -> String {
 }
 
 /// `qsd compare --format csv`: one row per algorithm and episode.
-pub fn compare_csv(r: &CompareReport) -> String {
-    let mut out = format!("algorithm,{CSV_HEADER}\n");
+fn compare_csv(out: &mut impl Write, r: &CompareReport) -> io::Result<()> {
+    writeln!(out, "algorithm,{CSV_HEADER}")?;
     for res in &r.results {
-        csv_rows(&mut out, &format!("{},", res.algorithm.name()), &res.curves);
+        csv_rows(out, &format!("{},", res.algorithm.name()), &res.curves)?;
     }
-    out
+    Ok(())
 }
 
 /// `qsd compare --format table`: each algorithm's table row and greedy evaluation.
-pub fn compare_table(r: &CompareReport) -> String {
+fn compare_table(r: &CompareReport) -> String {
     let c = &r.config;
     let mut out = format!(
         "grid {} objects {:?}  alpha {} gamma {} epsilon {} max-steps {} episodes {} runs {} scale {} seed {}\n\n",
@@ -186,4 +272,62 @@ pub fn compare_table(r: &CompareReport) -> String {
         );
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A writer that accepts `room` bytes, then fails like a closed pipe or a full disk.
+    struct Sink {
+        room: usize,
+        kind: io::ErrorKind,
+    }
+
+    impl Write for Sink {
+        fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+            if self.room == 0 {
+                return Err(io::Error::from(self.kind));
+            }
+            let n = buf.len().min(self.room);
+            self.room -= n;
+            Ok(n)
+        }
+        fn flush(&mut self) -> io::Result<()> {
+            Ok(())
+        }
+    }
+
+    fn report() -> TrainReport {
+        let mut c = qsd::presets::Preset::Paper3x3.config();
+        c.runs = 2;
+        qsd::Experiment::new(c.check().unwrap()).train()
+    }
+
+    #[test]
+    fn a_closed_pipe_is_quiet_and_a_full_disk_is_an_error() {
+        let r = report();
+        for format in [Format::Table, Format::Json, Format::Csv] {
+            let mut pipe = Sink {
+                room: 10,
+                kind: io::ErrorKind::BrokenPipe,
+            };
+            let got = render(&mut pipe, Report::Train(&r), format);
+            assert!(matches!(got, Err(Failure::Closed)), "{format:?}: {got:?}");
+            let mut disk = Sink {
+                room: 10,
+                kind: io::ErrorKind::StorageFull,
+            };
+            let got = render(&mut disk, Report::Train(&r), format);
+            assert!(matches!(got, Err(Failure::Io(_))), "{format:?}: {got:?}");
+        }
+    }
+
+    #[test]
+    fn json_is_to_json_with_a_newline() {
+        let r = report();
+        let mut out = Vec::new();
+        render(&mut out, Report::Train(&r), Format::Json).unwrap();
+        assert_eq!(out, (qsd::report::to_json(&r) + "\n").into_bytes());
+    }
 }

@@ -1,4 +1,4 @@
-//! A progress bar on stderr, shown only when stderr is a terminal.
+//! A progress bar and a time estimate on stderr, shown only when stderr is a terminal.
 
 use std::io::{IsTerminal, Write};
 
@@ -41,7 +41,61 @@ impl Bar {
     /// Clears the bar's line.
     pub fn finish(self) {
         if self.shown {
-            eprint!("\r\x1b[2K");
+            let _ = write!(std::io::stderr(), "\r\x1b[2K");
         }
+    }
+}
+
+/// Runs estimated at more than this many seconds say so before they start.
+pub const ANNOUNCE_SECONDS: f64 = 10.0;
+
+/// Prints [`estimate_line`] on stderr when it is a terminal.
+pub fn announce(steps: u64, seconds: f64) {
+    if let Some(line) = estimate_line(steps, seconds) {
+        if std::io::stderr().is_terminal() {
+            let _ = writeln!(std::io::stderr(), "{line}");
+        }
+    }
+}
+
+/// `qsd: up to about 40 s (at most 1.2e9 steps)` for a run over [`ANNOUNCE_SECONDS`]; `None`
+/// for a shorter one.
+pub fn estimate_line(steps: u64, seconds: f64) -> Option<String> {
+    if seconds <= ANNOUNCE_SECONDS {
+        return None;
+    }
+    let time = if seconds < 120.0 {
+        format!("{seconds:.0} s")
+    } else if seconds < 7200.0 {
+        format!("{:.0} min", seconds / 60.0)
+    } else {
+        format!("{:.0} h", seconds / 3600.0)
+    };
+    Some(format!(
+        "qsd: up to about {time} (at most {:.1e} steps)",
+        steps as f64
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn only_long_runs_are_announced_in_readable_units() {
+        assert_eq!(estimate_line(1_000_000, 0.025), None);
+        assert_eq!(estimate_line(400_000_000, 10.0), None);
+        assert_eq!(
+            estimate_line(1_200_000_000, 40.2).as_deref(),
+            Some("qsd: up to about 40 s (at most 1.2e9 steps)")
+        );
+        assert_eq!(
+            estimate_line(30_000_000_000, 750.0).as_deref(),
+            Some("qsd: up to about 12 min (at most 3.0e10 steps)")
+        );
+        assert_eq!(
+            estimate_line(u64::MAX, 4.6e11).as_deref(),
+            Some("qsd: up to about 127777778 h (at most 1.8e19 steps)")
+        );
     }
 }
