@@ -74,11 +74,9 @@ pub fn workers_within(
         ));
     }
     let extra = bytes_needed(exps, 2) - one;
-    let fit = if extra == 0 {
-        threads
-    } else {
-        usize::try_from(1 + (budget - one) / extra).unwrap_or(usize::MAX)
-    };
+    let fit = (budget - one).checked_div(extra).map_or(threads, |more| {
+        usize::try_from(more + 1).unwrap_or(usize::MAX)
+    });
     Ok(threads.min(fit).max(1))
 }
 
