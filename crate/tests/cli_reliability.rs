@@ -136,7 +136,9 @@ fn a_full_stdout_is_one_line_and_exit_1() {
     let dir = scratch("full");
     let out = dir.join("figs");
     let out = out.to_str().unwrap();
-    let cases: [&[&str]; 5] = [
+    let cases: [&[&str]; 7] = [
+        &["--help"],
+        &["sweep", "--help"],
         &["train", "--runs", "3", "--format", "json"],
         &[
             "sweep", "--runs", "3", "--scales", "0,0.1", "--format", "csv",
