@@ -38,9 +38,9 @@ pub fn experiments(base: &Checked, scales: &[f64]) -> Result<Vec<Experiment>, Co
     scales
         .iter()
         .map(|&s| {
-            base.with_scale(s)
-                .map(Experiment::new)
-                .map_err(|_| ConfigError::range("scales", "[0, 1000] (each)", s))
+            base.with_scale(s).map(Experiment::new).map_err(|_| {
+                ConfigError::range("scales", "[0, 1000] (each)", crate::fmt::show_number(s))
+            })
         })
         .collect()
 }
@@ -180,5 +180,10 @@ mod tests {
         let e = Sweep::new(&base, &[0.1, -1.0]).unwrap_err();
         assert_eq!(e.to_string(), "scales: must be in [0, 1000] (each), got -1");
         assert_eq!(parse_scales("0,x").unwrap_err().field(), "scales");
+        let e = Sweep::new(&base, &[1e308]).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "scales: must be in [0, 1000] (each), got 1e308"
+        );
     }
 }

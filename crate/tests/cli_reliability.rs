@@ -251,3 +251,21 @@ fn a_thousand_scales_are_refused_naming_the_count() {
         "scales: give 1 to 64 scale factors, got 1000",
     );
 }
+
+#[test]
+fn a_huge_scale_factor_is_shown_briefly() {
+    let (status, err) = run_to(
+        &["sweep", "--runs", "2", "--scales", "0,1e308"],
+        Stdio::null(),
+    );
+    one_line(
+        status,
+        &err,
+        2,
+        "scales: must be in [0, 1000] (each), got 1e308",
+    );
+    assert_eq!(
+        err.trim_end(),
+        "qsd: scales: must be in [0, 1000] (each), got 1e308"
+    );
+}
