@@ -286,6 +286,7 @@ proptest! {
     fn any_command_line_exits_0_or_2_without_a_panic(args in argv()) {
         let dir = scratch();
         let (code, stderr) = run(&dir, &args);
+        let _ = std::fs::remove_dir_all(&dir);
         prop_assert!(
             code == Some(0) || code == Some(2),
             "qsd {:?} exited {:?}: {}", args, code, stderr
