@@ -91,7 +91,7 @@ impl Config {
             return Err(ConfigError::range(
                 f.flag,
                 f.allowed,
-                schema::show_number(self.epsilon_min),
+                crate::fmt::show_number(self.epsilon_min),
             ));
         }
         let (rows, cols) = Layout::parse_grid(&self.grid)?;

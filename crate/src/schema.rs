@@ -443,17 +443,6 @@ pub fn field_help(flag: &str) -> String {
     format!("{} [allowed: {}{unit}]", f.help, f.allowed)
 }
 
-/// A number as messages show it: as written when short, else in exponent form, so `1e308`
-/// does not print as a 309-digit number.
-pub fn show_number(v: f64) -> String {
-    let plain = v.to_string();
-    if plain.len() <= 24 {
-        plain
-    } else {
-        format!("{v:e}")
-    }
-}
-
 impl Field {
     fn out_of_range(&self, got: impl Into<String>) -> ConfigError {
         ConfigError::OutOfRange {
@@ -468,7 +457,7 @@ impl Field {
     pub fn check(&self, v: f64) -> Result<f64, ConfigError> {
         match self.range {
             Some(r) if r.contains(v) => Ok(v),
-            _ => Err(self.out_of_range(show_number(v))),
+            _ => Err(self.out_of_range(crate::fmt::show_number(v))),
         }
     }
 
@@ -525,25 +514,26 @@ impl Field {
         }
     }
 
-    /// Reads a sweep's scale factors: 1 to [`crate::sweep::MAX_SCALES`], each like `scale`.
+    /// Reads a sweep's scale factors: 1 to [`crate::sweep::MAX_SCALES`], each in `scale`'s
+    /// range (the messages are [`crate::sweep::experiments`]'s, which checks them again).
     pub fn parse_scales(&self, text: &str) -> Result<Vec<f64>, ConfigError> {
         let parts: Vec<&str> = text.split(',').collect();
-        if parts.len() > crate::sweep::MAX_SCALES || text.trim().is_empty() {
+        let max = crate::sweep::MAX_SCALES;
+        if parts.len() > max || text.trim().is_empty() {
             let n = if text.trim().is_empty() {
                 0
             } else {
                 parts.len()
             };
-            return Err(ConfigError::invalid(
-                self.flag,
-                format!("give {}, got {n}", self.allowed),
-            ));
+            let reason = format!("give 1 to {max} scale factors, got {n}");
+            return Err(ConfigError::invalid(self.flag, reason));
         }
+        let each = |got: String| ConfigError::range(self.flag, "[0, 1000] (each)", got);
         parts
             .iter()
             .map(|p| {
                 self.parse_real(p).map_err(|e| match e {
-                    ConfigError::OutOfRange { got, .. } => self.out_of_range(got),
+                    ConfigError::OutOfRange { got, .. } => each(got),
                     other => other,
                 })
             })

@@ -69,9 +69,6 @@ fn numbers_are_decimal_only() {
 
 #[test]
 fn huge_numbers_print_short() {
-    assert_eq!(show_number(1e308), "1e308");
-    assert_eq!(show_number(0.1), "0.1");
-    assert_eq!(show_number(-2.5), "-2.5");
     let e = field("reward-clean").parse_real("1e308").unwrap_err();
     assert_eq!(
         e.to_string(),
@@ -95,8 +92,10 @@ fn cells_and_scales() {
     assert_eq!(parse_scales("0,x").unwrap_err().field(), "scales");
     let many = vec!["0.1"; 65].join(",");
     let e = parse_scales(&many).unwrap_err();
+    assert_eq!(e.to_string(), "scales: give 1 to 64 scale factors, got 65");
+    let e = parse_scales("0,1e308").unwrap_err();
     assert_eq!(
         e.to_string(),
-        "scales: give 1 to 64 numbers, each in [0, 1000], got 65"
+        "scales: must be in [0, 1000] (each), got 1e308"
     );
 }

@@ -85,8 +85,10 @@ export class Controls {
     const seq = (this.reads.get(name) ?? 0) + 1;
     this.reads.set(name, seq);
     let r;
-    if (name === 'preset') r = { value: raw === '' ? null : raw };
-    else if (FIELDS[name].core) r = await this.checkCore(name, raw);
+    const spec = FIELDS[name];
+    // A choice is one of the core's own names (its schema lists them); text goes to the core.
+    if (spec.type === 'choice') r = spec.values.includes(raw) ? { value: raw } : { error: `is not one of ${spec.allowed}` };
+    else if (spec.core) r = await this.checkCore(name, raw);
     else r = parsePageField(name, raw);
     if (this.reads.get(name) !== seq) return; // the user has typed again since
     if (!('error' in r)) {

@@ -247,9 +247,12 @@ pub fn one_line(e: &clap::Error) -> String {
         (ErrorKind::ArgumentConflict, Some(field)) => {
             format!("{field}: given more than once; give it once")
         }
-        (ErrorKind::UnknownArgument, Some(field)) => {
-            format!("{field}: unknown flag (see qsd --help)")
-        }
+        (ErrorKind::UnknownArgument, Some(field)) => match context(ContextKind::InvalidArg) {
+            Some(arg) if !arg.starts_with('-') => format!(
+                "arguments: unexpected {arg:?}; every value follows its flag, e.g. --runs 10"
+            ),
+            _ => format!("{field}: unknown flag (see qsd --help)"),
+        },
         _ => {
             let text = e.to_string();
             let first = text
