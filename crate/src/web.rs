@@ -1,5 +1,5 @@
 //! The wasm bindings: the only place that touches JavaScript. Everything here converts JS values
-//! to core types and back; the work is done by [`Trainer`], [`Sweep`](crate::sweep::Sweep) and
+//! to core types and back; the work is done by [`Trainer`], [`crate::sweep::assemble`] and
 //! [`crate::kinematics`]. Configuration errors cross typed, as `{field, allowed, got, message}`.
 
 use crate::config::Config;
