@@ -2,8 +2,7 @@
 //! ([`Learner`]), the plain dense loop for the rivals ([`RivalLearner`]). Dispatched once per
 //! episode, never per step.
 
-use crate::learner::rivals::{self, RivalLearner};
-use crate::learner::{Episode, Learner, Model};
+use crate::learner::{Episode, Learner, Model, RivalLearner};
 
 /// A run's learner.
 #[derive(Debug, Clone)]
@@ -27,11 +26,9 @@ impl Agent {
     /// The most memory one run's table may take (for sizing blocks of runs side by side).
     pub fn max_bytes(m: &Model, states: usize) -> u64 {
         if m.algorithm().fast() {
-            // Sparse (see `learner`): at worst every state holds an 8-byte summary, a row of
-            // f32 values and an 8-byte tie mask.
-            states as u64 * (16 + 4 * m.actions() as u64)
+            Learner::max_bytes(m, states)
         } else {
-            rivals::table_bytes(m, states)
+            RivalLearner::max_bytes(m, states)
         }
     }
 

@@ -1,43 +1,32 @@
-//! The rival rules of [`Algorithm`]: SARSA, Expected SARSA, shaped-reward Q-SD and
-//! position-aware Q-SD, on a plain dense Q-table and a textbook loop. They are for comparison,
-//! not for speed: the paper's rules (Q, Q-SD) keep the optimised loop of the parent module.
-//! Same environment, rewards, distances, ε schedule and generator discipline, so a comparison
-//! differs only in the rule.
+//! The rival rules of [`Algorithm`](crate::rules::Algorithm) (SARSA, Expected SARSA, shaped-reward Q-SD and
+//! position-aware Q-SD) on a plain dense Q-table and a textbook loop. They are for comparison,
+//! not for speed: the paper's rules (Q, Q-SD) keep the optimised loop of [`super::fast`], which
+//! must agree with this one bit for bit. Same environment, rewards, distances, ε schedule and
+//! generator discipline, so a comparison differs only in the rule.
 
+use super::greedy::greedy_walk;
 use super::{Episode, Model};
-use crate::policy::{greedy, max_value};
+use crate::policy::greedy;
 use crate::rng::RunRng;
-use crate::rules::{learn, Algorithm};
+use crate::rules::{with_rule, Rule};
 
-/// How many arm positions a state distinguishes: every cell plus "not moved yet" for the
-/// position-aware rule, a single one otherwise.
+/// How many arm positions a state distinguishes: every cell plus "not moved yet" for a
+/// [`Rule::POSITIONED`] rule (position-aware Q-SD), a single one otherwise.
 pub fn positions(m: &Model) -> usize {
-    if m.algorithm == Algorithm::Aware {
+    if with_rule!(m.algorithm, R => R::POSITIONED) {
         m.actions() + 1
     } else {
         1
     }
 }
 
-/// Bytes of a rival learner's dense table: `states × positions × actions` values of 4 bytes.
-pub fn table_bytes(m: &Model, states: usize) -> u64 {
-    (states * positions(m) * m.actions()) as u64 * 4
-}
-
-/// One run of a rival rule: its dense Q-table (zero-initialised) and its own generator.
+/// One run of any rule on a dense Q-table (zero-initialised) with its own generator.
 #[derive(Debug, Clone)]
 pub struct RivalLearner {
     q: Vec<f32>,
     positions: usize,
     rng: RunRng,
     next_episode: usize,
-}
-
-/// `E_π Q(s', ·)` under ε-greedy π: every action with ε/n, the maximum with the rest
-/// (ties share it, and all have the maximum's value).
-fn expected_value(row: &[f32], epsilon: f32) -> f32 {
-    let mean = row.iter().sum::<f32>() / row.len() as f32;
-    epsilon * mean + (1.0 - epsilon) * max_value(row)
 }
 
 impl RivalLearner {
@@ -50,6 +39,12 @@ impl RivalLearner {
             rng: RunRng::for_run(m.seed, run),
             next_episode: 0,
         }
+    }
+
+    /// Bytes of the dense table over `states` states: `states × positions × actions` values of
+    /// 4 bytes.
+    pub fn max_bytes(m: &Model, states: usize) -> u64 {
+        (states * positions(m) * m.actions()) as u64 * 4
     }
 
     /// Offset of the row of `state` with the arm over `prev` (a cell, or the start index).
@@ -73,7 +68,13 @@ impl RivalLearner {
     }
 
     /// Learns from the next episode. Records the chosen cells into `trace` if given.
-    pub fn episode(&mut self, m: &Model, mut trace: Option<&mut Vec<u8>>) -> Episode {
+    pub fn episode(&mut self, m: &Model, trace: Option<&mut Vec<u8>>) -> Episode {
+        with_rule!(m.algorithm, R => self.episode_with::<R>(m, trace))
+    }
+
+    /// [`Self::episode`] under the rule `R`: Algorithm 1, with the bootstrap, target and penalty
+    /// of `R`.
+    fn episode_with<R: Rule>(&mut self, m: &Model, mut trace: Option<&mut Vec<u8>>) -> Episode {
         let e = self.next_episode;
         self.next_episode += 1;
         if let Some(t) = trace.as_deref_mut() {
@@ -91,25 +92,24 @@ impl RivalLearner {
             let mv = m.moves[prev * n + action];
             let terminated = next == goal;
             let next_row = self.row(m, next, action);
-            // SARSA picks its next action before the update, as the rule's definition requires.
-            let sarsa_next = (m.algorithm == Algorithm::Sarsa && !terminated)
-                .then(|| self.epsilon_greedy(m, next_row, e));
+            // An on-policy rule picks its next action before the update, as its definition
+            // requires.
+            let next_action =
+                (R::ON_POLICY && !terminated).then(|| self.epsilon_greedy(m, next_row, e));
             let bootstrap = if terminated {
                 0.0
             } else {
-                let values = &self.q[next_row..next_row + n];
-                match (m.algorithm, sarsa_next) {
-                    (Algorithm::Sarsa, Some(a)) => values[a],
-                    (Algorithm::ExpectedSarsa, _) => expected_value(values, m.epsilons[e]),
-                    _ => max_value(values),
-                }
+                R::bootstrap(&self.q[next_row..next_row + n], next_action, m.epsilons[e])
             };
-            let mut target = m.rewards_f32[code] + m.gamma * bootstrap;
-            if m.algorithm == Algorithm::Shaped {
-                target -= m.scale * mv.distance as f32;
-            }
             let cell = &mut self.q[row + action];
-            *cell = learn(*cell, target, m.alpha, mv.penalty);
+            *cell = R::update(
+                *cell,
+                m.alpha,
+                m.rewards_f32[code],
+                m.gamma,
+                bootstrap,
+                mv.cost,
+            );
             out.steps += 1;
             out.reward += m.rewards[code];
             out.distance += mv.distance;
@@ -122,7 +122,7 @@ impl RivalLearner {
             }
             state = next;
             prev = action;
-            action = match sarsa_next {
+            action = match next_action {
                 Some(a) => a,
                 None => self.epsilon_greedy(m, next_row, e),
             };
@@ -131,7 +131,7 @@ impl RivalLearner {
 
     /// Follows the learned policy greedily (ε = 0, no learning) for one episode.
     pub fn greedy_episode(&mut self, m: &Model) -> (Episode, Vec<u8>) {
-        super::greedy_walk(m, |state, prev| {
+        greedy_walk(m, |state, prev| {
             let row = self.row(m, state, prev);
             self.choose(m, row, false)
         })
@@ -147,6 +147,7 @@ impl RivalLearner {
 mod tests {
     use super::*;
     use crate::presets::Preset;
+    use crate::rules::Algorithm;
 
     /// A one-step episode from the zero table, α = 0.5, γ = 0.9, with the arm starting over
     /// cell 0 so the first move costs its distance: (model, learner, the action taken).
@@ -198,12 +199,6 @@ mod tests {
             let expect = want(reward_of(a), distance_from_0(a));
             assert!((got - expect).abs() < 1e-6, "{alg:?}: {got} vs {expect}");
         }
-    }
-
-    #[test]
-    fn expected_value_weights_the_maximum_by_one_minus_epsilon() {
-        let v = expected_value(&[1.0, 0.0, 0.0, 3.0], 0.2);
-        assert!((v - (0.2 * 1.0 + 0.8 * 3.0)).abs() < 1e-6);
     }
 
     #[test]

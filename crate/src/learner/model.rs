@@ -1,0 +1,108 @@
+//! What every run of an experiment shares ([`Model`]) and what one episode did ([`Episode`]).
+
+use crate::config::Checked;
+use crate::distance::DistanceTable;
+use crate::env::{Dynamics, Rewards};
+use crate::policy::schedule;
+use crate::rng::Chance;
+use crate::rules::Algorithm;
+
+/// The cost of one move, precomputed for every (previous cell, chosen cell) pair.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Move {
+    /// `s × dmetric`, what a rule's penalty or target takes from the move
+    /// ([`crate::rules::Rule::penalty`]): multiplied once here instead of every step.
+    pub(super) cost: f32,
+    /// `dmetric` as the `f32` the distance table holds, widened once here instead of every step.
+    pub(super) distance: f64,
+}
+
+/// Everything the runs of an experiment share, precomputed once from a [`Checked`] config.
+#[derive(Debug, Clone)]
+pub struct Model {
+    pub(super) dynamics: Dynamics,
+    pub(super) distances: DistanceTable,
+    /// `moves[from * actions + to]`, `from` up to and including the start index.
+    pub(super) moves: Vec<Move>,
+    pub(super) explore: Vec<Chance>,
+    /// Rewards by [`Dynamics::transition_code`], as summed (`f64`) and as learned from (`f32`).
+    pub(super) rewards: [f64; 4],
+    pub(super) rewards_f32: [f32; 4],
+    pub(super) alpha: f32,
+    pub(super) gamma: f32,
+    pub(super) max_steps: u32,
+    pub(super) seed: u64,
+    pub(super) algorithm: Algorithm,
+    /// ε per episode, for the rules whose bootstrap depends on it (Expected SARSA).
+    pub(super) epsilons: Vec<f32>,
+}
+
+impl Model {
+    /// Precomputes transitions, distances and the ε schedule of `checked`.
+    pub fn new(checked: &Checked) -> Self {
+        let c = checked.config();
+        let layout = checked.layout();
+        let rewards = Rewards {
+            by_outcome: [c.reward_clean, c.reward_object, c.reward_repeat],
+        };
+        let distances = DistanceTable::new(layout, c.distance, c.start);
+        let scale = c.scale as f32;
+        let moves = (0..=layout.cells())
+            .flat_map(|from| distances.row(from).iter())
+            .map(|&d| Move {
+                cost: scale * d,
+                distance: f64::from(d),
+            })
+            .collect();
+        Model {
+            dynamics: Dynamics::new(layout),
+            distances,
+            moves,
+            explore: schedule(c.epsilon, c.epsilon_decay, c.epsilon_min, c.episodes),
+            rewards: rewards.by_code(),
+            rewards_f32: rewards.by_code().map(|r| r as f32),
+            alpha: c.alpha as f32,
+            gamma: c.gamma as f32,
+            max_steps: c.max_steps,
+            seed: c.seed,
+            algorithm: c.algorithm,
+            epsilons: crate::policy::epsilons(
+                c.epsilon,
+                c.epsilon_decay,
+                c.epsilon_min,
+                c.episodes,
+            )
+            .into_iter()
+            .map(|e| e as f32)
+            .collect(),
+        }
+    }
+
+    /// The update rule.
+    pub fn algorithm(&self) -> Algorithm {
+        self.algorithm
+    }
+
+    /// Number of actions (cells).
+    pub fn actions(&self) -> usize {
+        self.dynamics.actions()
+    }
+
+    /// Episodes per run.
+    pub fn episodes(&self) -> usize {
+        self.explore.len()
+    }
+}
+
+/// What one episode did: the per-episode quantities that the metrics average.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Episode {
+    /// Reached `S_T` (every free cell clean) before the step limit.
+    pub terminated: bool,
+    /// Steps taken.
+    pub steps: u32,
+    /// Summed reward (Eq. 2).
+    pub reward: f64,
+    /// Summed `dmetric`: the distance the arm moved.
+    pub distance: f64,
+}

@@ -1,0 +1,52 @@
+//! Expected SARSA with the Q-SD penalty (a rival of Eq. 3).
+
+use super::{Algorithm, Rule};
+use crate::policy::max_value;
+
+/// Expected SARSA with the Q-SD penalty:
+/// `Q(s, a) ← Q(s, a) + α[r + γ Σ_a' π(a' | s') Q(s', a') − Q(s, a)] − s × dmetric`, under the
+/// ε-greedy policy π of the episode.
+#[derive(Debug, Clone, Copy)]
+pub struct ExpectedSarsa;
+
+impl Rule for ExpectedSarsa {
+    const ALGORITHM: Algorithm = Algorithm::ExpectedSarsa;
+    const ON_POLICY: bool = false;
+    const POSITIONED: bool = false;
+
+    /// `E_π Q(s', ·)` under ε-greedy π ([`expected_value`]).
+    #[inline(always)]
+    fn bootstrap(next: &[f32], _: Option<usize>, epsilon: f32) -> f32 {
+        expected_value(next, epsilon)
+    }
+
+    /// `r + γ E_π Q(s', ·)`.
+    #[inline(always)]
+    fn target(reward: f32, gamma: f32, bootstrap: f32, _: f32) -> f32 {
+        reward + gamma * bootstrap
+    }
+
+    /// `s × dmetric` outside the bracket, as Eq. 3.
+    #[inline(always)]
+    fn penalty(cost: f32) -> f32 {
+        cost
+    }
+}
+
+/// `E_π Q(s', ·)` under ε-greedy π: every action with ε/n, the maximum with the rest
+/// (ties share it, and all have the maximum's value).
+fn expected_value(row: &[f32], epsilon: f32) -> f32 {
+    let mean = row.iter().sum::<f32>() / row.len() as f32;
+    epsilon * mean + (1.0 - epsilon) * max_value(row)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn expected_value_weights_the_maximum_by_one_minus_epsilon() {
+        let v = expected_value(&[1.0, 0.0, 0.0, 3.0], 0.2);
+        assert!((v - (0.2 * 1.0 + 0.8 * 3.0)).abs() < 1e-6);
+    }
+}
