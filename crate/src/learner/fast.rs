@@ -317,6 +317,50 @@ mod tests {
     }
 
     #[test]
+    fn the_fast_loop_is_the_dense_loop_bit_for_bit() {
+        // The dense loop runs any rule by the book (a pass over the row for every max and tie);
+        // the fast loop must give the same episodes, tables and greedy walks.
+        for (preset, alg, scale) in [
+            (Preset::Paper3x3, Algorithm::Qsd, 0.1),
+            (Preset::Paper3x3, Algorithm::Qsd, 0.0),
+            (Preset::Paper3x3, Algorithm::Q, 0.3),
+            (Preset::Paper4x4, Algorithm::Qsd, 0.05),
+        ] {
+            let mut c = preset.config();
+            c.algorithm = alg;
+            c.scale = scale;
+            c.episodes = 60;
+            let checked = c.check().unwrap();
+            let m = Model::new(&checked);
+            let states = checked.layout().states();
+            for run in 0..4 {
+                let mut fast = Learner::new(&m, states, run);
+                let mut dense = super::super::RivalLearner::new(&m, states, run);
+                let (mut t1, mut t2) = (Vec::new(), Vec::new());
+                for e in 0..m.episodes() {
+                    let a = fast.episode(&m, Some(&mut t1));
+                    let b = dense.episode(&m, Some(&mut t2));
+                    assert_eq!(
+                        (a, &t1),
+                        (b, &t2),
+                        "{alg:?} s = {scale} run {run} episode {e}"
+                    );
+                }
+                let bits = |q: &[f32]| q.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(&fast.q_table()), bits(dense.q_table()));
+                assert_eq!(fast.greedy_episode(&m), dense.greedy_episode(&m));
+            }
+        }
+    }
+
+    #[test]
+    #[should_panic(expected = "dense loop")]
+    fn a_rival_rule_is_refused() {
+        let (m, states) = model(|c| c.algorithm = Algorithm::Sarsa);
+        Learner::new(&m, states, 0);
+    }
+
+    #[test]
     fn greedy_episode_respects_the_step_limit() {
         let (m, states) = model(|_| {});
         let mut l = Learner::new(&m, states, 0);

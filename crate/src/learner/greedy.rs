@@ -31,3 +31,40 @@ pub(crate) fn greedy_walk(
     }
     (out, sequence)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::presets::Preset;
+
+    fn model() -> Model {
+        Model::new(&Preset::Paper3x3.config().check().unwrap())
+    }
+
+    #[test]
+    fn the_walk_stops_at_the_step_limit() {
+        // Cell 4 holds the object: choosing it forever never cleans the table.
+        let m = model();
+        let (e, seq) = greedy_walk(&m, |_, _| 4);
+        assert!(!e.terminated);
+        assert_eq!((e.steps, seq.len()), (m.max_steps, m.max_steps as usize));
+        assert_eq!(e.reward, f64::from(m.max_steps) * m.rewards[1]);
+    }
+
+    #[test]
+    fn the_walk_stops_at_the_terminal_state_and_sums_the_distance() {
+        let m = model();
+        let mut order = [0usize, 1, 2, 5, 8, 7, 6, 3].into_iter();
+        let mut prevs = Vec::new();
+        let (e, seq) = greedy_walk(&m, |_, prev| {
+            prevs.push(prev);
+            order.next().unwrap()
+        });
+        assert!(e.terminated);
+        assert_eq!(seq, [0, 1, 2, 5, 8, 7, 6, 3]);
+        assert_eq!(prevs[0], m.distances.start_index());
+        assert_eq!(&prevs[1..], &[0, 1, 2, 5, 8, 7, 6]);
+        // The first move is free (the arm starts over its first cell), then seven unit steps.
+        assert_eq!(e.distance, 7.0);
+    }
+}
