@@ -2,15 +2,15 @@
 //! [`crate::rules`]. The rule owns the mathematics (bootstrap, target, penalty: Eq. 1, Eq. 3 and
 //! the rivals); these files own the table and the episode, one job each:
 //!
-//! * [`model`]: what every run of an experiment shares ([`Model`], precomputed once) and what
+//! * `model.rs`: what every run of an experiment shares ([`Model`], precomputed once) and what
 //!   an episode did ([`Episode`]).
-//! * [`table`]: the sparse Q-table layout of the fast loop, with cached row summaries and tie
+//! * `table.rs`: the sparse Q-table layout of the fast loop, with cached row summaries and tie
 //!   masks.
-//! * [`fast`]: the hot loop ([`Learner`]) for the [`Fast`](crate::rules::Fast) rules, Q-learning
+//! * `fast.rs`: the hot loop ([`Learner`]) for the [`Fast`](crate::rules::Fast) rules, Q-learning
 //!   and Q-SD.
-//! * [`rivals`]: the plain dense loop ([`RivalLearner`]) for the rival rules; it runs any rule by
+//! * [`rivals`] (`rivals.rs`): the plain dense loop ([`RivalLearner`]) for the rival rules; it runs any rule by
 //!   the book, and the fast loop's results equal its own bit for bit.
-//! * [`greedy`]: the greedy evaluation walk both loops share.
+//! * `greedy.rs`: the greedy evaluation walk both loops share.
 //!
 //! Everything is plain integer and IEEE `f32`/`f64` arithmetic in a fixed order, so native and
 //! wasm builds agree bit for bit.

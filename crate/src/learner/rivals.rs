@@ -1,6 +1,6 @@
 //! The rival rules of [`Algorithm`](crate::rules::Algorithm) (SARSA, Expected SARSA, shaped-reward Q-SD and
 //! position-aware Q-SD) on a plain dense Q-table and a textbook loop. They are for comparison,
-//! not for speed: the paper's rules (Q, Q-SD) keep the optimised loop of [`super::fast`], which
+//! not for speed: the paper's rules (Q, Q-SD) keep the optimised loop of [`super::Learner`], which
 //! must agree with this one bit for bit. Same environment, rewards, distances, ε schedule and
 //! generator discipline, so a comparison differs only in the rule.
 

@@ -14,7 +14,7 @@ impl Rule for ExpectedSarsa {
     const ON_POLICY: bool = false;
     const POSITIONED: bool = false;
 
-    /// `E_π Q(s', ·)` under ε-greedy π ([`expected_value`]).
+    /// `E_π Q(s', ·)` under ε-greedy π: `ε · mean_a' Q(s', a') + (1 − ε) · max_a' Q(s', a')`.
     #[inline(always)]
     fn bootstrap(next: &[f32], _: Option<usize>, epsilon: f32) -> f32 {
         expected_value(next, epsilon)
