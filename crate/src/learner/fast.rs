@@ -55,25 +55,30 @@ impl Learner {
 
     /// Learns from the next episode (Algorithm 1). Records the chosen cells into `trace` if given.
     pub fn episode(&mut self, m: &Model, trace: Option<&mut Vec<u8>>) -> Episode {
-        match m.algorithm() {
-            Algorithm::Q => self.episode_with::<QLearning>(m, trace),
-            Algorithm::Qsd => self.episode_with::<Qsd>(m, trace),
-            other => unreachable!("{other:?} runs on the dense loop (see `Learner::new`)"),
-        }
-    }
-
-    /// [`Self::episode`] under the rule `R`.
-    #[inline(always)]
-    fn episode_with<R: Fast>(&mut self, m: &Model, trace: Option<&mut Vec<u8>>) -> Episode {
         let explore = m.explore[self.next_episode];
         self.next_episode += 1;
         match trace {
             Some(t) => {
                 t.clear();
-                self.learn_sized::<R, true>(m, explore, t)
+                self.learn::<true>(m, explore, t)
             }
             // An empty `Vec` does not allocate, and `TRACE = false` never touches it.
-            None => self.learn_sized::<R, false>(m, explore, &mut Vec::new()),
+            None => self.learn::<false>(m, explore, &mut Vec::new()),
+        }
+    }
+
+    /// Picks the copy of the loop specialised to the model's rule.
+    #[inline(always)]
+    fn learn<const TRACE: bool>(
+        &mut self,
+        m: &Model,
+        explore: Chance,
+        trace: &mut Vec<u8>,
+    ) -> Episode {
+        match m.algorithm() {
+            Algorithm::Q => self.learn_sized::<QLearning, TRACE>(m, explore, trace),
+            Algorithm::Qsd => self.learn_sized::<Qsd, TRACE>(m, explore, trace),
+            other => unreachable!("{other:?} runs on the dense loop (see `Learner::new`)"),
         }
     }
 
