@@ -73,7 +73,7 @@ pub enum Command {
         #[command(flatten)]
         config: ConfigArgs,
         /// Output format (one tour is not a table of rows).
-        #[arg(long, default_value = "table", value_parser = table_or_json())]
+        #[arg(long, default_value = "table", value_parser = table_or_json(), allow_hyphen_values = true)]
         format: Format,
     },
     /// Write the sweep's figures as SVG: reward, success, distance (Fig. 5-7) and normalised (Fig. 8).
@@ -85,7 +85,7 @@ pub enum Command {
         #[command(flatten)]
         scales: Scales,
         /// Directory to write the SVG files into (created if missing).
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         out: std::path::PathBuf,
     },
 }
@@ -109,7 +109,7 @@ pub struct Scales {
 #[derive(Debug, Args)]
 pub struct Output {
     /// Output format.
-    #[arg(long, value_enum, default_value_t = Format::Table)]
+    #[arg(long, value_enum, default_value_t = Format::Table, allow_hyphen_values = true)]
     pub format: Format,
 }
 
