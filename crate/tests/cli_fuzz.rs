@@ -12,13 +12,9 @@
 
 use proptest::prelude::*;
 use proptest::test_runner::Config as ProptestConfig;
-use std::io::Read;
-use std::path::PathBuf;
-use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
+use std::path::{Path, PathBuf};
 
-/// A case taking longer than this is a hang.
-const TIMEOUT: Duration = Duration::from_secs(30);
+mod common;
 
 const COMMANDS: [&str; 6] = ["train", "sweep", "compare", "optimum", "figures", "nope"];
 
@@ -148,37 +144,12 @@ fn scratch() -> PathBuf {
 }
 
 /// Runs `qsd args…` in `dir`; returns (exit code, stderr), failing on a hang.
-fn run(dir: &PathBuf, args: &[String]) -> (Option<i32>, String) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_qsd"))
-        .args(args)
-        .current_dir(dir)
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("spawn qsd");
-    let mut out = child.stdout.take().unwrap();
-    let mut err = child.stderr.take().unwrap();
-    let out = std::thread::spawn(move || std::io::copy(&mut out, &mut std::io::sink()));
-    let err = std::thread::spawn(move || {
-        let mut text = String::new();
-        let _ = err.read_to_string(&mut text);
-        text
-    });
-    let start = Instant::now();
-    let status = loop {
-        if let Some(status) = child.try_wait().expect("wait qsd") {
-            break status;
-        }
-        if start.elapsed() > TIMEOUT {
-            let _ = child.kill();
-            let _ = child.wait();
-            panic!("qsd {args:?} did not finish within {TIMEOUT:?}");
-        }
-        std::thread::sleep(Duration::from_millis(5));
-    };
-    let _ = out.join();
-    (status.code(), err.join().unwrap())
+fn run(dir: &Path, args: &[String]) -> (Option<i32>, String) {
+    let out = common::qsd_in(Some(dir), args);
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
 }
 
 /// The flags `command` takes (all of them for an unknown command).

@@ -3,16 +3,13 @@
 
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFile } from 'node:fs/promises';
-import { applyPreset, installSchema, parseHash, serialiseHash, toConfig } from '../../web/js/state.js';
+import { applyPreset, parseHash, serialiseHash, toConfig } from '../../web/js/state.js';
+import { loadCore } from './core-node.mjs';
 
 let qsd;
 let resolve;
 before(async () => {
-  qsd = await import('../../web/pkg/qsd.js');
-  qsd.initSync({ module: await readFile(new URL('../../web/pkg/qsd_bg.wasm', import.meta.url)) });
-  installSchema(qsd.schema());
-  resolve = async (pairs) => qsd.resolve_config(pairs);
+  ({ qsd, resolve } = await loadCore());
 });
 
 test('grid=RxC&objects=… round-trips and reaches the config', async () => {

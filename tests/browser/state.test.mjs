@@ -4,16 +4,13 @@
 
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFile } from 'node:fs/promises';
-import { FIELDS, PRESETS, applyPreset, defaultsFor, installSchema, parseHash, serialiseHash, toConfig } from '../../web/js/state.js';
+import { FIELDS, PRESETS, applyPreset, defaultsFor, parseHash, serialiseHash, toConfig } from '../../web/js/state.js';
+import { loadCore } from './core-node.mjs';
 
 let qsd;
 let resolve;
 before(async () => {
-  qsd = await import('../../web/pkg/qsd.js');
-  qsd.initSync({ module: await readFile(new URL('../../web/pkg/qsd_bg.wasm', import.meta.url)) });
-  installSchema(qsd.schema());
-  resolve = async (pairs) => qsd.resolve_config(pairs);
+  ({ qsd, resolve } = await loadCore());
 });
 
 test('the page’s fields, presets and option lists are the core’s', () => {

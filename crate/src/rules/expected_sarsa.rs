@@ -11,25 +11,11 @@ pub struct ExpectedSarsa;
 
 impl Rule for ExpectedSarsa {
     const ALGORITHM: Algorithm = Algorithm::ExpectedSarsa;
-    const ON_POLICY: bool = false;
-    const POSITIONED: bool = false;
 
     /// `E_π Q(s', ·)` under ε-greedy π: `ε · mean_a' Q(s', a') + (1 − ε) · max_a' Q(s', a')`.
     #[inline(always)]
     fn bootstrap(next: &[f32], _: Option<usize>, epsilon: f32) -> f32 {
         expected_value(next, epsilon)
-    }
-
-    /// `r + γ E_π Q(s', ·)`.
-    #[inline(always)]
-    fn target(reward: f32, gamma: f32, bootstrap: f32, _: f32) -> f32 {
-        reward + gamma * bootstrap
-    }
-
-    /// `s × dmetric` outside the bracket, as Eq. 3.
-    #[inline(always)]
-    fn penalty(cost: f32) -> f32 {
-        cost
     }
 }
 

@@ -89,23 +89,34 @@ pub trait Rule {
     const ALGORITHM: Algorithm;
     /// On-policy: the next action is chosen (ε-greedily) *before* the update, and the bootstrap
     /// reads it ([`Rule::bootstrap`]'s `next_action`); the agent then takes that action.
-    const ON_POLICY: bool;
+    const ON_POLICY: bool = false;
     /// The rule's states also hold the arm's cell (or "not moved yet"), so that a move's cost
     /// depends only on the state and the action.
-    const POSITIONED: bool;
+    const POSITIONED: bool = false;
 
     /// The value of `s'` the target bootstraps from: `next` is the row `Q(s', ·)`,
     /// `next_action` the action already chosen in `s'` (on-policy rules only, `None` otherwise)
     /// and `epsilon` the episode's ε. Never called for the terminal state `S_T`, whose value
-    /// is 0 (the loops bootstrap nothing from it).
-    fn bootstrap(next: &[f32], next_action: Option<usize>, epsilon: f32) -> f32;
+    /// is 0 (the loops bootstrap nothing from it). By default Eq. 1's `max_a' Q(s', a')`.
+    #[inline(always)]
+    fn bootstrap(next: &[f32], _next_action: Option<usize>, _epsilon: f32) -> f32 {
+        crate::policy::max_value(next)
+    }
 
     /// The target inside the α bracket from the step's reward `r`, the discount `γ`, the
-    /// bootstrapped value and the move's `cost`.
-    fn target(reward: f32, gamma: f32, bootstrap: f32, cost: f32) -> f32;
+    /// bootstrapped value and the move's `cost`. By default Eq. 1's `r + γ · bootstrap`: the
+    /// distance stays out of the target.
+    #[inline(always)]
+    fn target(reward: f32, gamma: f32, bootstrap: f32, _cost: f32) -> f32 {
+        reward + gamma * bootstrap
+    }
 
-    /// What the update subtracts outside the α bracket for a move of `cost`.
-    fn penalty(cost: f32) -> f32;
+    /// What the update subtracts outside the α bracket for a move of `cost`. By default
+    /// Eq. 3's `s × dmetric`, all of it.
+    #[inline(always)]
+    fn penalty(cost: f32) -> f32 {
+        cost
+    }
 
     /// The new `Q(s, a)` from its old value `q`: [`learn`] with this rule's target and penalty.
     #[inline(always)]

@@ -11,23 +11,10 @@ pub struct Sarsa;
 impl Rule for Sarsa {
     const ALGORITHM: Algorithm = Algorithm::Sarsa;
     const ON_POLICY: bool = true;
-    const POSITIONED: bool = false;
 
     /// `Q(s', a')` for the action `a'` taken next.
     #[inline(always)]
     fn bootstrap(next: &[f32], next_action: Option<usize>, _: f32) -> f32 {
         next[next_action.expect("an on-policy rule chooses a' before its update")]
-    }
-
-    /// `r + γ Q(s', a')`.
-    #[inline(always)]
-    fn target(reward: f32, gamma: f32, bootstrap: f32, _: f32) -> f32 {
-        reward + gamma * bootstrap
-    }
-
-    /// `s × dmetric` outside the bracket, as Eq. 3.
-    #[inline(always)]
-    fn penalty(cost: f32) -> f32 {
-        cost
     }
 }

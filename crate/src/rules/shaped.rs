@@ -1,7 +1,6 @@
 //! Shaped-reward Q-SD (a rival of Eq. 3).
 
 use super::{Algorithm, Rule};
-use crate::policy::max_value;
 
 /// Shaped-reward Q-SD: the distance penalty inside the target, as a reward,
 /// `Q(s, a) ← Q(s, a) + α[r + γ max_a' Q(s', a') − s × dmetric − Q(s, a)]`. Eq. 3 with scale
@@ -11,14 +10,6 @@ pub struct Shaped;
 
 impl Rule for Shaped {
     const ALGORITHM: Algorithm = Algorithm::Shaped;
-    const ON_POLICY: bool = false;
-    const POSITIONED: bool = false;
-
-    /// `max_a' Q(s', a')`, as Eq. 1.
-    #[inline(always)]
-    fn bootstrap(next: &[f32], _: Option<usize>, _: f32) -> f32 {
-        max_value(next)
-    }
 
     /// `(r + γ max_a' Q(s', a')) − s × dmetric`, in that order (the rounding is part of the
     /// results).
