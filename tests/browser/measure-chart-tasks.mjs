@@ -37,6 +37,7 @@ const context = await chromium.launchPersistentContext(profile, {
 });
 try {
   const page = await context.newPage();
+  page.on('dialog', (d) => d.accept()); // the long run's "this may take …, start it?"
   page.on('pageerror', (err) => console.log(`pageerror: ${err.message}`));
   await page.goto(`${server.url}#runs=200&episodes=10000`);
   await page.waitForFunction(() => window.qsdLab?.engineReady === true, null, { timeout: 20_000 });

@@ -20,13 +20,16 @@ function onReady(app, msg) {
     session.engine.schemaLoaded = true;
     installSchema(msg.schema);
     app.views.controls.describe();
-    app.hash.loadHash(location.hash).then(() => {
-      session.engine.linkRead = true;
-      app.hash.writeHash();
-      app.buttons.update();
-    });
+    app.hash.loadHash(location.hash)
+      .then(() => app.reload.restore())
+      .then(() => {
+        session.engine.linkRead = true;
+        app.hash.writeHash();
+        app.buttons.update();
+      });
   } else {
     app.validation.requestValidation();
+    app.sweeps.assembleAgain();
   }
   say(session.engine.restarts > 0 ? 'Training engine restarted. Press Train to train again.' : 'Ready. Press Train to start.', true);
   app.buttons.update();

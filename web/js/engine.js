@@ -72,7 +72,9 @@ export class Engine {
     const loaded = this.ready;
     worker.terminate();
     this.worker = null;
-    for (const { reject } of this.pending.values()) reject(new Error(`training engine restarted: ${message}`));
+    // `restarted` tells a caller its request was lost with the worker, not refused by it.
+    const lost = Object.assign(new Error(`training engine restarted: ${message}`), { restarted: true });
+    for (const { reject } of this.pending.values()) reject(lost);
     this.pending.clear();
     if (!loaded) this.loadFailures += 1;
     // A worker that never loaded is retried a few times with a growing delay

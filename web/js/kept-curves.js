@@ -19,6 +19,7 @@ export function createKeptCurves(app) {
     session.kept.push({ label, color: keptColor(session.keptTotal++), curves: clone });
     views.charts.setKept(session.kept);
     say(`Kept the curve ${label}.`, true);
+    app.reload.save();
     app.buttons.update();
   });
 
@@ -26,6 +27,7 @@ export function createKeptCurves(app) {
     session.kept.length = 0;
     views.charts.setKept(session.kept);
     say('Cleared the kept curves.', true);
+    app.reload.save();
     app.buttons.update();
   });
 
@@ -34,6 +36,7 @@ export function createKeptCurves(app) {
     session.kept.splice(index, 1);
     views.charts.setKept(session.kept);
     say(`Removed a kept curve; ${session.kept.length} left.`, true);
+    app.reload.save();
   }
 
   return { remove };

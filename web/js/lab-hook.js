@@ -23,6 +23,8 @@ export function installLabHook(app) {
     get optimum() { return session.optimum; },
     get lastTrainConfig() { return session.trainConfig; },
     get sweepWorkers() { return session.sweep.workers; },
+    /** The last finished sweep's JSON, or null. */
+    get sweepJson() { return session.sweep.last?.json ?? null; },
     /** Sweep workers alive now (0 after Cancel or the end of a sweep). */
     get sweepRunningWorkers() { return session.sweep.pool?.workers.length ?? 0; },
     get armPoseCount() { return session.geometry.get(session.state.grid)?.poses?.length ?? 0; },

@@ -21,6 +21,7 @@ import { engineEvents } from './engine-events.js';
 import { createExports } from './exports.js';
 import { createHashSync } from './hash-sync.js';
 import { createKeptCurves } from './kept-curves.js';
+import { createReload } from './reload.js';
 import { installLabHook } from './lab-hook.js';
 import { applyPageSettings } from './page-settings.js';
 import { createSettings } from './settings.js';
@@ -75,6 +76,7 @@ $('table-canvas').addEventListener('click', (e) => {
 
 Object.assign(app, {
   core: createCoreFields(app),
+  reload: createReload(app),
   hash: createHashSync(app),
   settings: createSettings(app),
   validation: createValidation(app),

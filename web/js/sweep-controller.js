@@ -9,6 +9,9 @@ import { SweepPool, sweepWorkerCount } from './sweep-pool.js';
 
 const $ = (id) => document.getElementById(id);
 
+/** Tries at assembling one finished sweep (a crash each time is the assembly's own fault). */
+const MAX_ASSEMBLIES = 3;
+
 /** @param {object} app the page (main.js); app.workerUrl is the worker module the pool starts */
 export function createSweepController(app) {
   const { session, views } = app;
@@ -22,6 +25,7 @@ export function createSweepController(app) {
     const plan = await app.core.planSweep(session.state.scales).catch((e) => ({ error: { field: null, message: e.message } }));
     if (plan.error) return app.validation.refuse({ message: `The core refuses this sweep: ${plan.error.message}`, ...focusFor(plan.error.field) });
     if (sweep.active) return; // a second press while the plan was checked
+    if (!app.validation.confirmLongRun(toConfig(session.state), plan.scales.length, sweepWorkerCount(plan.scales.length))) return;
     // A sweep pauses the training, as before: the pool wants the cores.
     if (session.run.status === 'running') {
       app.engine.post({ type: 'pause' });
@@ -41,11 +45,10 @@ export function createSweepController(app) {
       },
       onDone(reports) {
         if (sweep.active !== active) return;
-        // One worker (the page's engine) builds the sweep JSON from the per-scale results.
-        app.engine.request({ type: 'assemble', config, reports }).then(
-          (answer) => { if (sweep.active === active) onSweepDone(answer.json); },
-          (e) => { if (sweep.active === active) sweepFailed(e.message); },
-        );
+        // The finished scale factors are kept until the sweep is assembled, so a crash
+        // of the engine meanwhile costs a retry, not the work.
+        active.reports = reports;
+        assemble(active);
       },
       onError(message) {
         if (sweep.active === active) sweepFailed(message);
@@ -55,6 +58,27 @@ export function createSweepController(app) {
     $('sweep-progress').value = 0;
     say(`Sweep: starting ${scales.length} scale factors on ${workers} worker${workers === 1 ? '' : 's'}…`, true);
     app.buttons.update();
+  }
+
+  /** One worker (the page's engine) builds the sweep JSON from the per-scale results. */
+  function assemble(active) {
+    active.assemblies = (active.assemblies ?? 0) + 1;
+    app.engine.request({ type: 'assemble', config: active.config, reports: active.reports }).then(
+      (answer) => { if (sweep.active === active) onSweepDone(answer.json); },
+      (e) => {
+        if (sweep.active !== active) return;
+        // A restart rejects the request; the engine's next `ready` calls assembleAgain.
+        if (e.restarted && active.assemblies < MAX_ASSEMBLIES) {
+          say(`The engine restarted while assembling the sweep; its ${active.reports.length} finished scale factors are kept and it is assembled again.`, true);
+        } else sweepFailed(e.message);
+      },
+    );
+  }
+
+  /** After an engine restart: assemble a sweep whose scale factors had all finished. */
+  function assembleAgain() {
+    const active = sweep.active;
+    if (active?.reports) assemble(active);
   }
 
   /** Stop every sweep worker and forget the sweep. */
@@ -76,6 +100,7 @@ export function createSweepController(app) {
     sweep.last = { json, parsed: JSON.parse(json) };
     $('sweep-progress').value = 1;
     views.sweep.show(sweep.last.parsed);
+    app.reload.save();
     const opt = sweep.last.parsed.optimum_scale;
     say(Number.isFinite(opt) ? `Sweep finished: optimum s = ${opt.toFixed(2)}` : 'Sweep finished.', true);
     app.buttons.update();
@@ -99,5 +124,5 @@ export function createSweepController(app) {
     say(`Scale factor s set to the optimum, ${opt}.`, true);
   });
 
-  return { cancelSweep };
+  return { cancelSweep, assembleAgain };
 }

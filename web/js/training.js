@@ -42,13 +42,21 @@ export function createTraining(app) {
   function settingsChanged() {
     const key = JSON.stringify(toConfig(session.state));
     if (key === run.key) return;
-    if (run.status === 'running' && !app.validation.configProblem()) startTraining();
+    if (run.status === 'running' && !app.validation.configProblem()) {
+      if (app.validation.confirmLongRun(toConfig(session.state))) return startTraining();
+      app.engine.post({ type: 'pause' });
+      run.status = 'paused';
+      app.buttons.update();
+    }
     else if (run.status === 'paused') say('Settings changed: Train starts a new run with them.', true);
   }
 
   $('train').addEventListener('click', () => {
     if (run.status === 'running') return say('Already training.', true);
-    if (app.validation.canStart()) startTraining();
+    if (!app.validation.canStart()) return;
+    const config = toConfig(session.state);
+    const resumes = run.key === JSON.stringify(config) && run.status === 'paused';
+    if (resumes || app.validation.confirmLongRun(config)) startTraining();
   });
 
   $('pause').addEventListener('click', () => {
@@ -76,6 +84,7 @@ export function createTraining(app) {
     $('gap-text').hidden = true;
     newRun(null);
     session.result = null;
+    app.reload.save();
     views.charts.setCurrent(null, '');
     views.animator.clear();
     $('current-label').textContent = 'current run';
@@ -88,6 +97,8 @@ export function createTraining(app) {
     if (msg.run !== run.id) return; // from a run the page has moved on from
     run.curves = msg.curves;
     run.progress = msg.progress;
+    // The page's own speed, for the next estimate of a long run.
+    if (msg.steps_per_second > 0 && msg.finished) session.stepsPerSecond = msg.steps_per_second;
     if (!msg.running && run.status === 'running' && !msg.finished) run.status = 'paused';
     views.charts.setCurrent(msg.curves, `${runLabel(run.config, msg.finished)} (current)`);
     $('current-label').textContent = `current run: ${runLabel(run.config, msg.finished)}`;
@@ -116,6 +127,7 @@ export function createTraining(app) {
     $('gap-text').textContent = gap;
     $('gap-text').hidden = !gap;
     say(`Finished: ${run.config.runs} runs × ${run.config.episodes} episodes.${greedy}${gap ? ` ${gap}` : ''}`, true);
+    app.reload.save();
     app.buttons.update();
   }
 

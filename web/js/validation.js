@@ -8,6 +8,11 @@ import { say, showRunError } from './notices.js';
 
 const $ = (id) => document.getElementById(id);
 
+/** Work estimated to take longer than this asks first (issue: never a surprise hour). */
+const LONG_RUN_SECONDS = 30;
+/** The page's speed before it has measured its own: ~50 ns a step, slower than measured here. */
+const DEFAULT_STEPS_PER_SECOND = 20e6;
+
 /** The fields the shortest tour depends on (not s, α, …). */
 function optimumKey(config) {
   return JSON.stringify([config.grid, config.objects, config.distance, config.start]);
@@ -105,5 +110,25 @@ export function createValidation(app) {
     return true;
   }
 
-  return { requestValidation, configProblem, refuse, canStart };
+  /**
+   * Before work estimated to take over LONG_RUN_SECONDS starts: say how long and ask. The
+   * estimate is an upper bound (every episode to its step limit) at this machine's measured
+   * speed in the page (or a conservative default before the first run).
+   * @param {object} config
+   * @param {number} [jobs] trainings of this size (a sweep's scale factors)
+   * @param {number} [workers] how many train side by side
+   * @returns {boolean} go ahead
+   */
+  function confirmLongRun(config, jobs = 1, workers = 1) {
+    const steps = config.runs * config.episodes * config.max_steps * jobs;
+    const perSecond = session.stepsPerSecond || DEFAULT_STEPS_PER_SECOND;
+    const seconds = steps / (perSecond * workers);
+    if (seconds <= LONG_RUN_SECONDS) return true;
+    const time = seconds < 120 ? `${Math.round(seconds)} seconds` : seconds < 7200 ? `${Math.round(seconds / 60)} minutes` : `${(seconds / 3600).toFixed(1)} hours`;
+    const ok = window.confirm(`This may take up to about ${time} (${config.runs} runs × ${config.episodes} episodes × up to ${config.max_steps} steps${jobs > 1 ? ` × ${jobs} scale factors` : ''}). Start it?`);
+    if (!ok) say(`Not started: it could take up to about ${time}. Fewer runs or episodes make it quicker.`, true);
+    return ok;
+  }
+
+  return { requestValidation, configProblem, refuse, canStart, confirmLongRun };
 }

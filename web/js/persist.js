@@ -1,0 +1,80 @@
+// What the page keeps across a reload of the same tab: the finished result,
+// the kept curves and the last sweep, in IndexedDB (typed arrays are stored
+// as they are, so ten thousand episodes of eight kept curves fit), under an
+// id this tab keeps in sessionStorage (another tab starts afresh). Storage
+// that is unavailable (a private window, a full disk) only means nothing is
+// restored; the page never fails for it.
+
+const DB = 'qsd-lab';
+const STORE = 'tabs';
+const TAB_KEY = 'qsd-lab-tab';
+
+/** This tab's id (made once per tab; it survives reloads, not a new tab). */
+function tabId() {
+  let id = sessionStorage.getItem(TAB_KEY);
+  if (!id) {
+    id = `${Date.now().toString(36)}-${Math.random().toString(36).slice(2)}`;
+    sessionStorage.setItem(TAB_KEY, id);
+  }
+  return id;
+}
+
+function open() {
+  return new Promise((resolve, reject) => {
+    const request = indexedDB.open(DB, 1);
+    request.onupgradeneeded = () => request.result.createObjectStore(STORE);
+    request.onsuccess = () => resolve(request.result);
+    request.onerror = () => reject(request.error);
+  });
+}
+
+async function transact(mode, work) {
+  const db = await open();
+  try {
+    return await new Promise((resolve, reject) => {
+      const tx = db.transaction(STORE, mode);
+      const request = work(tx.objectStore(STORE));
+      tx.oncomplete = () => resolve(request?.result);
+      tx.onerror = () => reject(tx.error);
+      tx.onabort = () => reject(tx.error);
+    });
+  } finally {
+    db.close();
+  }
+}
+
+/**
+ * What is worth keeping of the session: plain data only.
+ * @param {object} session
+ */
+function snapshot(session) {
+  return {
+    savedAt: Date.now(),
+    result: session.result ? { json: session.result.json, config: session.result.config } : null,
+    kept: session.kept.map(({ label, color, curves }) => ({ label, color, curves })),
+    keptTotal: session.keptTotal,
+    sweep: session.sweep.last ? { json: session.sweep.last.json } : null,
+  };
+}
+
+/** Save the session's results for a reload of this tab (at most one write in flight). */
+export function createPersistence() {
+  let writing = Promise.resolve();
+  return {
+    save(session) {
+      const data = snapshot(session);
+      writing = writing
+        .then(() => transact('readwrite', (store) => store.put(data, tabId())))
+        .catch(() => {});
+      return writing;
+    },
+    /** The saved results of this tab, or null. */
+    async load() {
+      try {
+        return (await transact('readonly', (store) => store.get(tabId()))) ?? null;
+      } catch {
+        return null;
+      }
+    },
+  };
+}
