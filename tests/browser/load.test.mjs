@@ -27,7 +27,7 @@ test('the page loads with no console error and names every control', async () =>
   assert.deepEqual(await choosable.evaluateAll((os) => os.map((o) => o.value)), ['paper-3x3', 'paper-4x4']);
   // Hints state the core's ranges, with the page's own limit where it is tighter.
   assert.match(await page.locator('#h-alpha').textContent(), /\(0, 1\]/);
-  assert.match(await page.locator('#h-runs').textContent(), /1 to 100000 here \(the qsd command line: up to 1000000\)/);
+  assert.match(await page.locator('#h-runs').textContent(), /1 to 100000 in the page \(qsd: up to 1000000\)/);
   for (const name of ['Train', 'Pause', 'Step episode', 'Reset', 'Run sweep', 'Export JSON', 'Export CSV', 'Export figures', 'Keep', 'Show greedy policy']) {
     assert.equal(await page.getByRole('button', { name, exact: true }).count(), 1, `one button "${name}"`);
   }

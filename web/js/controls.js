@@ -42,7 +42,7 @@ export class Controls {
         const options = CHOICES[name].map((o) => new Option(name === 'preset' ? PRESETS[o.name].label : o.label, o.name));
         if (name === 'preset') {
           // Shown only for a link that names no preset on a custom grid (the core's rule 1).
-          const none = new Option(`None (a custom table on ${PRESETS[CHOICES.preset[0].name].label}'s values)`, '');
+          const none = new Option('None (custom table)', '');
           none.disabled = true;
           options.push(none);
         }
@@ -52,7 +52,7 @@ export class Controls {
       if (hint && (hint.dataset.schema !== undefined || hint.textContent.trim() === '')) {
         hint.dataset.schema = '';
         const limit = PAGE_LIMITS[name];
-        const allowed = limit ? `${spec.min} to ${limit} here (the qsd command line: up to ${spec.max})` : describeRange(spec);
+        const allowed = limit ? `${spec.min} to ${limit} in the page (qsd: up to ${spec.max})` : describeRange(spec);
         hint.textContent = `${spec.help}. Allowed: ${allowed}.`;
       }
     }

@@ -57,7 +57,7 @@ export function createReload(app) {
         views.sweep.show(session.sweep.last.parsed);
         parts.push('the last sweep');
       }
-      if (parts.length) say(`Restored ${parts.join(', ')} from before the reload.`, true);
+      if (parts.length) say(`Restored from before the reload: ${parts.join('; ')}.`, true);
       app.buttons.update();
     },
   };
