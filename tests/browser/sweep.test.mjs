@@ -45,3 +45,26 @@ test('Cancel stops a running sweep', async () => {
   assert.equal(await page.locator('#sweep-success tr').count(), 0);
   await page.close();
 });
+
+test('a bad scale list is refused by the core before any work, naming Scales', async () => {
+  const { page, errors } = await openLab(env, 'runs=20&episodes=40');
+  const scales = page.getByLabel('Scales', { exact: true });
+  for (const [text, why] of [[Array(100).fill('0.1').join(','), /give 1 to 64 scale factors, got 100/], ['0,5000', /out of range \(allowed: \[0, 1000\] \(each\)\)/], ['0,0x1', /out of range/]]) {
+    await scales.fill(text);
+    await page.waitForFunction(() => document.getElementById('f-scales').getAttribute('aria-invalid') === 'true');
+    assert.match(await page.locator('#e-scales').textContent(), why);
+    await page.getByRole('button', { name: 'Run sweep', exact: true }).click();
+    assert.match(await page.locator('#status').textContent(), /Fix Scales first/);
+    assert.equal(await page.evaluate(() => window.qsdLab.sweepWorkers), 0, 'no worker was started');
+  }
+  // A link with a bad list is refused the same way when the sweep is asked for.
+  await page.goto('about:blank');
+  await page.goto(`${env.url}#runs=20&scales=0,5000`);
+  await page.waitForFunction(() => window.qsdLab?.engineReady === true);
+  await page.getByRole('button', { name: 'Run sweep', exact: true }).click();
+  await waitForStatus(page, 'The core refuses this sweep: scales: must be in [0, 1000] (each), got 5000');
+  assert.equal(await page.evaluate(() => document.activeElement.id), 'f-scales');
+  assert.equal(await page.evaluate(() => window.qsdLab.sweepWorkers), 0);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
