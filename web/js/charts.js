@@ -20,6 +20,8 @@ export const CHARTS = [
 
 const ASPECT = 0.72;
 const REFERENCE_COLOR = '#7b5ea7';
+/** The run before the current one: faint, dotted, behind everything. */
+const GHOST_COLOR = '#a3adb8';
 const EXPORT_SIZE = { width: 720, height: 320 };
 
 /**
@@ -43,6 +45,8 @@ export class ChartPanel {
     this.current = null;
     /** @type {CurveSet[]} */
     this.kept = [];
+    /** @type {CurveSet|null} the run before the current one (setGhost) */
+    this.ghost = null;
     this.frame = 0;
     /** Redraws done so far (the tests check that progress bursts coalesce into one per frame). */
     this.draws = 0;
@@ -55,6 +59,22 @@ export class ChartPanel {
     /** @type {{ perStep: number, label: string }|null} the optimum, drawn as a dashed line */
     this.reference = null;
     new ResizeObserver(() => this.redraw()).observe(Object.values(canvases)[0].parentElement);
+  }
+
+  /**
+   * Show (or clear, with null) the run before the current one as a faint ghost,
+   * so a change of settings reads as before / after.
+   */
+  setGhost(curves, label) {
+    this.ghost = curves ? { label: `before: ${label}`, color: GHOST_COLOR, curves, ghost: true } : null;
+    this.keptVersion += 1;
+    this.renderLegend();
+    this.redraw();
+  }
+
+  /** The curves that never change while the current one grows: the ghost, then the kept ones. */
+  frozen() {
+    return this.ghost ? [this.ghost, ...this.kept] : this.kept;
   }
 
   /** Show the current run's curves (label e.g. "s = 0.10 (training)"). */
@@ -104,15 +124,16 @@ export class ChartPanel {
     this.redraw();
   }
 
-  /** All series of one chart: kept ones first so the current line is on top. */
+  /** All series of one chart: the ghost and kept ones first so the current line is on top. */
   series(chart) {
-    const sets = [...this.kept, ...(this.current ? [this.current] : [])];
-    return sets.map((set, i) => ({
+    const sets = [...this.frozen(), ...(this.current ? [this.current] : [])];
+    const keptIndex = (set) => this.kept.indexOf(set);
+    return sets.map((set) => ({
       label: set.label,
       color: set.color,
       data: set.curves[chart.curve] ?? [],
-      width: set === this.current ? 2.2 : 1.6,
-      dash: set === this.current || i % 2 === 0 ? [] : [6, 3],
+      width: set === this.current ? 2.2 : set.ghost ? 2 : 1.6,
+      dash: set.ghost ? [2, 3] : set === this.current || keptIndex(set) % 2 === 0 ? [] : [6, 3],
       // Kept curves are copies that never change: their decimation is cached.
       frozen: set !== this.current,
     }));
@@ -154,7 +175,7 @@ export class ChartPanel {
       ctx.setTransform(1, 0, 0, 1, 0, 0);
       ctx.drawImage(this.keptLayer(chart, layout, canvas, dpr), 0, 0);
       ctx.restore();
-      drawChartLines(new CanvasPainter(ctx), layout, this.kept.length);
+      drawChartLines(new CanvasPainter(ctx), layout, this.frozen().length);
       canvas.setAttribute('aria-label', `${chart.title}. ${this.describe(chart)}`);
     }
   }
@@ -183,7 +204,7 @@ export class ChartPanel {
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     const p = new CanvasPainter(ctx);
     drawChartFrame(p, layout);
-    drawChartLines(p, layout, 0, this.kept.length);
+    drawChartLines(p, layout, 0, this.frozen().length);
     return layer.canvas;
   }
 
@@ -204,25 +225,34 @@ export class ChartPanel {
   renderLegend() {
     const items = [];
     this.kept.forEach((set, i) => items.push({ set, index: i }));
+    const ghost = this.ghost ? [this.legendItem(this.ghost, 'ghost')] : [];
     this.legend.replaceChildren(
+      ...ghost,
       ...items.map(({ set, index }) => {
-        const li = document.createElement('li');
-        const swatch = document.createElement('span');
-        swatch.className = 'swatch';
-        swatch.style.background = set.color;
-        if (index % 2 === 1) swatch.classList.add('dashed');
-        const label = document.createElement('span');
-        label.textContent = set.label;
+        const li = this.legendItem(set, index % 2 === 1 ? 'dashed' : '');
         const remove = document.createElement('button');
         remove.type = 'button';
         remove.className = 'link-button';
         remove.textContent = 'Remove';
         remove.setAttribute('aria-label', `Remove ${set.label}`);
         remove.addEventListener('click', () => this.onRemove(index));
-        li.append(swatch, label, remove);
+        li.append(remove);
         return li;
       }),
     );
+  }
+
+  /** A legend line: a swatch (`style`: '', 'dashed' or 'ghost') and the curve's label. */
+  legendItem(set, style) {
+    const li = document.createElement('li');
+    const swatch = document.createElement('span');
+    swatch.className = 'swatch';
+    swatch.style.background = set.color;
+    if (style) swatch.classList.add(style);
+    const label = document.createElement('span');
+    label.textContent = set.label;
+    li.append(swatch, label);
+    return li;
   }
 
   /**
@@ -234,7 +264,7 @@ export class ChartPanel {
     const files = [];
     for (const chart of CHARTS) {
       const { width, height } = EXPORT_SIZE;
-      const legendH = 18 * (this.kept.length + (this.current ? 1 : 0));
+      const legendH = 18 * (this.frozen().length + (this.current ? 1 : 0));
       if (format === 'svg') {
         const p = new SvgPainter(width, height + legendH);
         drawLineChart(p, this.spec(chart, width, height, true, 2));
@@ -260,10 +290,10 @@ export class ChartPanel {
 
   /** A legend under an exported figure (the page's legend is HTML). */
   drawLegend(p, top) {
-    const sets = [...this.kept, ...(this.current ? [this.current] : [])];
-    sets.forEach((set, i) => {
+    const series = this.series(CHARTS[0]);
+    series.forEach((set, i) => {
       const y = top + 9 + 18 * i;
-      p.line([[56, y], [82, y]], { color: set.color, width: 2.2, dash: set !== this.current && i % 2 === 1 ? [6, 3] : [] });
+      p.line([[56, y], [82, y]], { color: set.color, width: 2.2, dash: set.dash });
       p.text(set.label, 90, y, { baseline: 'middle', size: 12 });
     });
   }

@@ -15,6 +15,7 @@ import { GridEditor } from './grid-editor.js';
 import { SweepView } from './sweep-view.js';
 import { TableView } from './table-view.js';
 import { createSession } from './session.js';
+import { PAGE_DEFAULTS } from './state.js';
 import { createButtons } from './buttons.js';
 import { createCoreFields } from './core-fields.js';
 import { engineEvents } from './engine-events.js';
@@ -35,7 +36,7 @@ const WORKER_URL = new URL('./worker.js', import.meta.url);
 
 // The settings are read from the link once the core's schema has arrived
 // (engine-events.js); until then only the page's own settings exist.
-const session = createSession({ pace: 'max', speed: 4, classroom: false, distance_view: 'step' });
+const session = createSession({ ...PAGE_DEFAULTS });
 const app = { session, workerUrl: WORKER_URL };
 
 // ---------------------------------------------------------------- views --

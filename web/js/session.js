@@ -67,6 +67,8 @@ export function createSession(state) {
     shownGrid: null,
     /** @type {{field: string, allowed: string|null, got: string|null, message: string}|null} the core's objection to the settings, typed, or null */
     coreError: null,
+    /** the pending retrain after a settings change (training.js) */
+    retrainTimer: 0,
     /** steps per second the engine trained at in this page (0: not measured yet) */
     stepsPerSecond: 0,
     /** the answer the page waits for; older answers are dropped */

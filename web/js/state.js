@@ -67,9 +67,10 @@ const PAGE_FIELDS = {
   speed: { type: 'number', url: 'speed', label: 'Animation speed', min: 0.5, max: 20 },
   distance_view: { type: 'enum', url: 'distance-view', label: 'Distance shown', values: ['step', 'episode'] },
   classroom: { type: 'bool', url: 'classroom', label: 'Classroom mode' },
+  auto: { type: 'bool', url: 'auto', label: 'Retrain when a setting changes' },
 };
 
-const PAGE_DEFAULTS = { pace: 'max', speed: 4, classroom: false, distance_view: 'step' };
+export const PAGE_DEFAULTS = { pace: 'max', speed: 4, classroom: false, distance_view: 'step', auto: true };
 
 /**
  * Every field by state key. A null-prototype object, so a link key such as
@@ -289,7 +290,6 @@ export function serialiseHash(state) {
     if (name === 'preset' || name === 'grid' || name === 'objects') continue;
     const text = formatField(name, state[name]);
     if (spec.always || text !== formatField(name, defaults[name])) {
-      if (spec.type === 'bool' && !state[name]) continue;
       parts.push(`${spec.url}=${enc(text)}`);
     }
   }
@@ -314,6 +314,6 @@ export function toConfig(state) {
  * @param {string} preset
  */
 export function applyPreset(state, preset) {
-  const keep = { scale: state.scale, seed: state.seed, pace: state.pace, speed: state.speed, classroom: state.classroom, distance_view: state.distance_view };
+  const keep = { scale: state.scale, seed: state.seed, pace: state.pace, speed: state.speed, classroom: state.classroom, distance_view: state.distance_view, auto: state.auto };
   Object.assign(state, defaultsFor(preset), keep);
 }

@@ -10,6 +10,9 @@ import { focusFor } from './core-fields.js';
 
 const $ = (id) => document.getElementById(id);
 
+/** How long a control must be still before the page retrains by itself (a slider sends many inputs). */
+const RETRAIN_DELAY_MS = 80;
+
 /** @param {object} app the page (main.js) */
 export function createTraining(app) {
   const { session, views } = app;
@@ -28,8 +31,13 @@ export function createTraining(app) {
   function startTraining() {
     const config = toConfig(session.state);
     const key = JSON.stringify(config);
-    // Train after Pause (same settings) resumes; anything else starts afresh.
-    if (!(run.key === key && run.status === 'paused')) newRun(config);
+    // Train after Pause (same settings) resumes; anything else starts afresh, with the
+    // last finished run drawn behind it as the "before" ghost.
+    if (!(run.key === key && run.status === 'paused')) {
+      newRun(config);
+      showGhost(key);
+      $('gap-text').hidden = true; // it described the run before
+    }
     run.status = 'running';
     run.stepping = false;
     session.trainConfig = config;
@@ -38,17 +46,50 @@ export function createTraining(app) {
     app.buttons.update();
   }
 
-  /** A config change while training restarts it with the new settings (drag s, watch the curves). */
+  /** The last finished run as the ghost of a new run for `key` (none when it is the same config). */
+  function showGhost(key) {
+    const { result } = session;
+    if (result && JSON.stringify(result.config) !== key) views.charts.setGhost(result.parsed.curves, runLabel(result.config, true));
+    else views.charts.setGhost(null);
+  }
+
+  /**
+   * A config change: with "Retrain when a setting changes" (or while training) a new run
+   * starts by itself once the control has been still for RETRAIN_DELAY_MS; otherwise what
+   * describes the last run says it is the last run's, not these settings'.
+   */
   function settingsChanged() {
-    const key = JSON.stringify(toConfig(session.state));
-    if (key === run.key) return;
-    if (run.status === 'running' && !app.validation.configProblem()) {
-      if (app.validation.confirmLongRun(toConfig(session.state))) return startTraining();
-      app.engine.post({ type: 'pause' });
-      run.status = 'paused';
-      app.buttons.update();
+    clearTimeout(session.retrainTimer);
+    const config = toConfig(session.state);
+    if (JSON.stringify(config) === run.key) return;
+    const auto = session.state.auto || run.status === 'running';
+    if (!auto) {
+      markStale();
+      if (run.status === 'paused') say('Settings changed: Train starts a new run with them.', true);
+      return;
     }
-    else if (run.status === 'paused') say('Settings changed: Train starts a new run with them.', true);
+    session.retrainTimer = setTimeout(() => {
+      if (JSON.stringify(toConfig(session.state)) === run.key) return;
+      if (!app.engine.ready || session.sweep.active || app.validation.configProblem()) return markStale();
+      if (!app.validation.confirmLongRun(toConfig(session.state), 1, 1, { ask: false })) {
+        if (run.status === 'running') {
+          app.engine.post({ type: 'pause' });
+          run.status = 'paused';
+        }
+        markStale();
+        return app.buttons.update();
+      }
+      startTraining();
+    }, RETRAIN_DELAY_MS);
+  }
+
+  /** The shown run is no longer the settings': its labels say so. */
+  function markStale() {
+    if (!run.config) return;
+    $('current-label').textContent = `last run: ${runLabel(run.config, run.status === 'finished')} (not the settings shown now; press Train)`;
+    if (!$('gap-text').hidden && !$('gap-text').textContent.startsWith('For the last run')) {
+      $('gap-text').textContent = `For the last run (${runLabel(run.config, true)}): ${$('gap-text').textContent}`;
+    }
   }
 
   $('train').addEventListener('click', () => {

@@ -117,14 +117,20 @@ export function createValidation(app) {
    * @param {object} config
    * @param {number} [jobs] trainings of this size (a sweep's scale factors)
    * @param {number} [workers] how many train side by side
+   * @param {{ ask?: boolean }} [options] ask: false never asks; long work is then not started
+   *   and the status line says so (a retrain by itself must not pop a dialog at every move)
    * @returns {boolean} go ahead
    */
-  function confirmLongRun(config, jobs = 1, workers = 1) {
+  function confirmLongRun(config, jobs = 1, workers = 1, { ask = true } = {}) {
     const steps = config.runs * config.episodes * config.max_steps * jobs;
     const perSecond = session.stepsPerSecond || DEFAULT_STEPS_PER_SECOND;
     const seconds = steps / (perSecond * workers);
     if (seconds <= LONG_RUN_SECONDS) return true;
     const time = seconds < 120 ? `${Math.round(seconds)} seconds` : seconds < 7200 ? `${Math.round(seconds / 60)} minutes` : `${(seconds / 3600).toFixed(1)} hours`;
+    if (!ask) {
+      say(`Not retrained by itself: it could take up to about ${time}. Press Train to start it.`, true);
+      return false;
+    }
     const ok = window.confirm(`This may take up to about ${time} (${config.runs} runs × ${config.episodes} episodes × up to ${config.max_steps} steps${jobs > 1 ? ` × ${jobs} scale factors` : ''}). Start it?`);
     if (!ok) say(`Not started: it could take up to about ${time}. Fewer runs or episodes make it quicker.`, true);
     return ok;

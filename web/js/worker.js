@@ -297,6 +297,8 @@ function handle(msg) {
       train.run = msg.run ?? 0;
       train.running = true;
       postProgress();
+      // The first slice's curves go out at once (a moved slider wants its first curve fast).
+      train.lastReport = -Infinity;
       continueTraining();
       break;
     case 'resume':

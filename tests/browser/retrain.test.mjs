@@ -1,0 +1,59 @@
+// Classroom slider experiments: moving s retrains by itself, the run before
+// stays as a faint "before" ghost with its label, and with the toggle off the
+// last run's sentences say they are the last run's. The latency from the last
+// slider input to the finished 1000-run curves is printed (the target lives
+// in the README's speed section, not in a timed assertion).
+
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { launch, openLab, waitForStatus } from './harness.mjs';
+
+let env;
+before(async () => { env = await launch(); });
+after(async () => { await env?.close(); });
+
+/** Set s in the exact box and measure, in the page, until the new run's first curve and its end. */
+async function moveS(page, value) {
+  await page.getByLabel('Scale factor s (exact)').fill(String(value));
+  const t0 = await page.evaluate(() => performance.now());
+  const partial = await page.waitForFunction((s) => {
+    const r = window.qsdLab.run;
+    return r.config?.scale === s && r.curves?.success_rate?.length > 0 ? performance.now() : false;
+  }, value, { timeout: 30_000 });
+  const done = await page.waitForFunction((s) => {
+    const r = window.qsdLab.run;
+    return r.config?.scale === s && r.status === 'finished' ? performance.now() : false;
+  }, value, { timeout: 30_000 });
+  return { partial: (await partial.jsonValue()) - t0, finished: (await done.jsonValue()) - t0 };
+}
+
+for (const preset of ['paper-3x3', 'paper-4x4']) {
+  test(`${preset}: moving s retrains by itself and keeps the run before as a ghost`, async () => {
+    const { page, errors } = await openLab(env, `preset=${preset}`);
+    await page.getByRole('button', { name: 'Train', exact: true }).click();
+    await waitForStatus(page, 'Finished');
+    const times = [];
+    for (const s of [0.1, 0.2, 0.05]) times.push(await moveS(page, s));
+    const legend = await page.locator('#legend').textContent();
+    assert.match(legend, /before: qsd, s = 0\.20/, 'the run before is the ghost, with its label');
+    assert.match(await page.locator('#current-label').textContent(), /s = 0\.05/);
+    const ms = (k) => times.map((t) => Math.round(t[k])).join(', ');
+    console.log(`# ${preset}, 1000 runs: first partial curve after ${ms('partial')} ms; finished after ${ms('finished')} ms (the 80 ms retrain delay included)`);
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+}
+
+test('with retraining off, a changed s leaves the last run labelled as the last run', async () => {
+  const { page } = await openLab(env, 'runs=50&auto=0');
+  assert.equal(await page.getByLabel('Retrain when a setting changes').isChecked(), false);
+  await page.getByRole('button', { name: 'Train', exact: true }).click();
+  await waitForStatus(page, 'Finished');
+  await page.getByLabel('Scale factor s (exact)').fill('0.2');
+  await page.waitForFunction(() => /last run: qsd, s = 0\.00.*not the settings shown now/.test(document.getElementById('current-label').textContent));
+  await page.waitForTimeout(400);
+  assert.equal(await page.evaluate(() => window.qsdLab.run.config.scale), 0, 'nothing retrained');
+  const gap = page.locator('#gap-text');
+  if (await gap.isVisible()) assert.match(await gap.textContent(), /^For the last run \(qsd, s = 0\.00/);
+  await page.close();
+});
