@@ -205,7 +205,8 @@ export class ArmView {
     const oy = top + zMax * scale;
     const sx = (r, z) => [ox + r * scale, oy - z * scale];
 
-    this.caption(ctx, 'Side view (in the arm’s plane)', box.x + 4, 4);
+    // The long caption only where it fits (a phone's half-width box has room for two words).
+    this.caption(ctx, box.w >= 200 ? 'Side view (in the arm’s plane)' : 'Side view', box.x + 4, 4);
     // Table: a slab at z = 0 over the cells' span, with legs.
     const near = Math.min(...toolR) - cs / 2;
     const far = Math.max(...toolR) + cs / 2;

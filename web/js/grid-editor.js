@@ -55,7 +55,7 @@ export class GridEditor {
     this.els.rows.value = String(rows);
     this.els.cols.value = String(cols);
     const objects = new Set(this.state.objects);
-    this.els.cells.style.gridTemplateColumns = `repeat(${cols}, 2.4rem)`;
+    this.els.cells.style.gridTemplateColumns = `repeat(${cols}, var(--cell, 2.4rem))`;
     const buttons = [];
     for (let g = 0; g < rows * cols; g++) {
       const b = document.createElement('button');
