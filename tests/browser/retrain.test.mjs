@@ -57,3 +57,28 @@ test('with retraining off, a changed s leaves the last run labelled as the last 
   if (await gap.isVisible()) assert.match(await gap.textContent(), /^For the last run \(qsd, s = 0\.00/);
   await page.close();
 });
+
+test('a chart reads out the episode and every curve, by pointer and by keyboard', async () => {
+  const { page, errors } = await openLab(env, 'runs=50&episodes=40');
+  // An empty chart claims no range: no tick labels yet, only its message.
+  await page.getByRole('button', { name: 'Train', exact: true }).click();
+  await waitForStatus(page, 'Finished');
+  await page.getByLabel('Scale factor s (exact)').fill('0.2');
+  await page.waitForFunction(() => window.qsdLab.run.config?.scale === 0.2 && window.qsdLab.run.status === 'finished');
+  const chart = page.locator('#chart-success');
+  await chart.focus();
+  const readout = page.locator('#chart-success ~ .readout');
+  await page.waitForFunction(() => /^Episode 40 — /.test(document.querySelector('#chart-success ~ .readout').textContent));
+  await page.keyboard.press('Home');
+  await page.keyboard.press('ArrowRight');
+  const text = await readout.textContent();
+  assert.match(text, /^Episode 2 — before: qsd, s = 0\.00, euclidean: [\d.]+%; qsd, s = 0\.20, euclidean \(current\): [\d.]+%$/);
+  // The values are the curves' own.
+  const want = await page.evaluate(() => (window.qsdLab.run.curves.success_rate[1] * 100).toFixed(1));
+  assert.ok(text.endsWith(`${want}%`), `${text} ends with ${want}%`);
+  const box = await chart.boundingBox();
+  await page.mouse.move(box.x + box.width - 16, box.y + box.height / 2);
+  assert.match(await readout.textContent(), /^Episode (39|40) — /);
+  assert.deepEqual(errors, []);
+  await page.close();
+});

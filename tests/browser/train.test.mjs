@@ -43,14 +43,24 @@ test('Pause stops a slow training and Train resumes it', async () => {
   await page.close();
 });
 
-test('classroom=1 hides the advanced controls but keeps s and the run buttons', async () => {
-  const { page } = await openLab(env, 'classroom=1');
+test('classroom=1 keeps s, Train, the preset, Keep and the sweep, hides the rest, and labels curves plainly', async () => {
+  const { page } = await openLab(env, 'classroom=1&runs=20&scale=0.05');
   assert.equal(await page.getByLabel('Learning rate α').isVisible(), false);
   assert.equal(await page.getByLabel('Runs', { exact: true }).isVisible(), false);
   assert.equal(await page.getByLabel('Seed', { exact: true }).isVisible(), false);
   assert.equal(await page.getByLabel('Scale factor s', { exact: true }).isVisible(), true);
-  for (const name of ['Train', 'Pause', 'Step episode', 'Reset']) {
+  for (const name of ['Train', 'Pause', 'Step episode', 'Reset', 'Keep', 'Run sweep']) {
     assert.equal(await page.getByRole('button', { name, exact: true }).isVisible(), true, name);
   }
+  assert.equal(await page.getByLabel('Preset', { exact: true }).isVisible(), true);
+  assert.equal(await page.getByLabel('Scales', { exact: true }).isVisible(), true);
+  assert.equal(await page.getByRole('button', { name: 'Export JSON', exact: true }).isVisible(), false);
+  await page.getByRole('button', { name: 'Train', exact: true }).click();
+  await waitForStatus(page, 'Finished');
+  await page.getByRole('button', { name: 'Keep', exact: true }).click();
+  const kept = page.locator('#legend li span[title]').first();
+  assert.equal(await kept.textContent(), 's = 0.05');
+  assert.equal(await kept.getAttribute('title'), 'qsd, s = 0.05, euclidean');
+  assert.equal(await page.locator('#current-label').textContent(), 'current run: s = 0.05');
   await page.close();
 });

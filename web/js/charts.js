@@ -47,6 +47,12 @@ export class ChartPanel {
     this.kept = [];
     /** @type {CurveSet|null} the run before the current one (setGhost) */
     this.ghost = null;
+    /** Legend labels in plain words (setPlainLabels). */
+    this.plain = false;
+    /** Per chart: the last drawn layout (the readout maps the pointer through it). */
+    this.layouts = {};
+    /** Per chart: the episode the readout points at (a dashed guide is drawn there). */
+    this.cursor = {};
     this.frame = 0;
     /** Redraws done so far (the tests check that progress bursts coalesce into one per frame). */
     this.draws = 0;
@@ -65,8 +71,8 @@ export class ChartPanel {
    * Show (or clear, with null) the run before the current one as a faint ghost,
    * so a change of settings reads as before / after.
    */
-  setGhost(curves, label) {
-    this.ghost = curves ? { label: `before: ${label}`, color: GHOST_COLOR, curves, ghost: true } : null;
+  setGhost(curves, label, plain = label) {
+    this.ghost = curves ? { label: `before: ${label}`, plain: `before: ${plain}`, color: GHOST_COLOR, curves, ghost: true } : null;
     this.keptVersion += 1;
     this.renderLegend();
     this.redraw();
@@ -78,9 +84,16 @@ export class ChartPanel {
   }
 
   /** Show the current run's curves (label e.g. "s = 0.10 (training)"). */
-  setCurrent(curves, label) {
-    this.current = curves ? { label, color: COLORS.current, curves } : null;
+  setCurrent(curves, label, plain = label) {
+    this.current = curves ? { label, plain, color: COLORS.current, curves } : null;
     this.redraw();
+  }
+
+  /** Name the curves in the legend in plain words (classroom mode), the full label on hover. */
+  setPlainLabels(plain) {
+    if (this.plain === plain) return;
+    this.plain = plain;
+    this.renderLegend();
   }
 
   /**
@@ -130,6 +143,7 @@ export class ChartPanel {
     const keptIndex = (set) => this.kept.indexOf(set);
     return sets.map((set) => ({
       label: set.label,
+      plain: set.plain,
       color: set.color,
       data: set.curves[chart.curve] ?? [],
       width: set === this.current ? 2.2 : set.ghost ? 2 : 1.6,
@@ -175,7 +189,14 @@ export class ChartPanel {
       ctx.setTransform(1, 0, 0, 1, 0, 0);
       ctx.drawImage(this.keptLayer(chart, layout, canvas, dpr), 0, 0);
       ctx.restore();
-      drawChartLines(new CanvasPainter(ctx), layout, this.frozen().length);
+      const p = new CanvasPainter(ctx);
+      drawChartLines(p, layout, this.frozen().length);
+      this.layouts[chart.id] = layout;
+      const at = this.cursor[chart.id];
+      if (Number.isFinite(at) && layout.count) {
+        const x = layout.margin.left + ((at - layout.xMin) / (layout.xMax - layout.xMin)) * layout.plotW;
+        p.line([[x, layout.margin.top], [x, layout.margin.top + layout.plotH]], { color: COLORS.axis, width: 1, dash: [3, 3] });
+      }
       canvas.setAttribute('aria-label', `${chart.title}. ${this.describe(chart)}`);
     }
   }
@@ -250,7 +271,8 @@ export class ChartPanel {
     swatch.style.background = set.color;
     if (style) swatch.classList.add(style);
     const label = document.createElement('span');
-    label.textContent = set.label;
+    label.textContent = this.plain && set.plain ? set.plain : set.label;
+    label.title = set.label;
     li.append(swatch, label);
     return li;
   }

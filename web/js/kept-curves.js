@@ -3,7 +3,7 @@
 
 import { keptColor } from './charts.js';
 import { say } from './notices.js';
-import { runLabel } from './labels.js';
+import { runNames } from './labels.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -14,9 +14,9 @@ export function createKeptCurves(app) {
   $('keep').addEventListener('click', () => {
     const { run } = session;
     if (!run.curves) return say('Nothing to keep yet: train first.', true);
-    const label = runLabel(run.config, run.status === 'finished');
+    const { label, plain } = runNames(run.config, run.status === 'finished');
     const clone = Object.fromEntries(Object.entries(run.curves).map(([k, v]) => [k, Float64Array.from(v)]));
-    session.kept.push({ label, color: keptColor(session.keptTotal++), curves: clone });
+    session.kept.push({ label, plain, color: keptColor(session.keptTotal++), curves: clone });
     views.charts.setKept(session.kept);
     say(`Kept the curve ${label}.`, true);
     app.reload.save();

@@ -2,7 +2,7 @@
 // progress line, and the greedy policy's gap to the shortest tour. Pure
 // functions of a config, a progress report or a result.
 
-import { PRESETS, defaultsFor } from './state.js';
+import { CHOICES, PRESETS, defaultsFor } from './state.js';
 
 /** The layout in a label: nothing for the paper's 3×3, else "4x4" or "3x3, objects 2,7". */
 export function layoutLabel(config) {
@@ -17,6 +17,25 @@ export function layoutLabel(config) {
 /** A run's label, e.g. "qsd, s = 0.10, joint" (what Keep puts in the legend). */
 export function runLabel(config, finished) {
   return `${config.algorithm}, s = ${config.scale.toFixed(2)}, ${config.distance}${layoutLabel(config)}${finished ? '' : ' (partial)'}`;
+}
+
+/**
+ * A run's label in plain words for a class: "s = 0.20", plus only what differs from the
+ * paper's Q-SD in cells on its own table ("s = 0.20, Q-learning, 4x4").
+ */
+export function plainLabel(config, finished) {
+  const parts = [`s = ${config.scale.toFixed(2)}`];
+  const name = (field, value) => CHOICES[field]?.find((o) => o.name === value)?.label ?? value;
+  if (config.algorithm !== 'qsd') parts.push(name('algorithm', config.algorithm));
+  if (config.distance !== 'euclidean') parts.push(name('distance', config.distance).toLowerCase());
+  const layout = layoutLabel(config).replace(/^, /, '');
+  if (layout) parts.push(layout);
+  return `${parts.join(', ')}${finished ? '' : ' (partial)'}`;
+}
+
+/** Both names of a run: `label` (full, as the legend's tooltip and exports say it) and `plain`. */
+export function runNames(config, finished) {
+  return { label: runLabel(config, finished), plain: plainLabel(config, finished) };
 }
 
 /** "Training: episode 12 of 100 (runs 1–250 of 1000)" from the core's progress. */

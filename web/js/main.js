@@ -9,6 +9,7 @@
 import { EpisodeAnimator } from './animator.js';
 import { ArmView } from './arm-view.js';
 import { ChartPanel } from './charts.js';
+import { attachReadouts } from './chart-readout.js';
 import { Controls } from './controls.js';
 import { Engine } from './engine.js';
 import { GridEditor } from './grid-editor.js';
@@ -64,6 +65,7 @@ app.views = {
   gridEditor: new GridEditor({ rows: $('f-rows'), cols: $('f-cols'), cells: $('cell-editor') }, session.state, (name) => app.settings.onFieldChange(name)),
 };
 app.views.animator.setSpeed(session.state.speed);
+attachReadouts(app.views.charts, () => Boolean(session.state.classroom));
 
 // Clicking a cell of the table picture toggles an object there (the layout
 // editor's buttons do the same from the keyboard).

@@ -13,6 +13,8 @@ const $ = (id) => document.getElementById(id);
 export function applyPageSettings({ session, views }) {
   const { state } = session;
   document.body.classList.toggle('classroom', Boolean(state.classroom));
+  document.body.classList.toggle('presenter', Boolean(state.presenter));
+  views.charts.setPlainLabels(Boolean(state.classroom));
   views.animator.setSpeed(state.speed);
   views.charts.setDistanceView(state.distance_view);
   const perEpisode = state.distance_view === 'episode';

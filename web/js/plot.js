@@ -299,13 +299,13 @@ export function drawChartFrame(p, layout) {
   p.rect(0, 0, width, height, { fill: COLORS.paper });
   if (spec.title) p.text(spec.title, margin.left, 18, { size: 14, weight: 'bold' });
 
-  // Grid and axes.
-  for (const t of niceTicks(yMin, yMax, 5)) {
+  // Grid and axes; an empty chart shows no ticks, so it claims no range it has not seen.
+  for (const t of count ? niceTicks(yMin, yMax, 5) : []) {
     if (t < yMin || t > yMax) continue;
     p.line([[margin.left, ys(t)], [margin.left + plotW, ys(t)]], { color: COLORS.grid });
     p.text(formatTick(t), margin.left - 6, ys(t), { align: 'right', baseline: 'middle', size: 11, color: COLORS.muted });
   }
-  for (const t of niceTicks(xMin, xMax, 6)) {
+  for (const t of count ? niceTicks(xMin, xMax, 6) : []) {
     if (t < xMin || t > xMax) continue;
     p.line([[xs(t), margin.top + plotH], [xs(t), margin.top + plotH + 4]], { color: COLORS.axis });
     p.text(formatTick(t), xs(t), margin.top + plotH + 7, { align: 'center', baseline: 'top', size: 11, color: COLORS.muted });

@@ -26,8 +26,7 @@ export function createReload(app) {
     run.id += 1;
     Object.assign(run, { key: JSON.stringify(config), config, status: 'finished', curves: typed(parsed.curves), progress: null });
     session.result = { json, config, parsed, runId: run.id };
-    views.charts.setCurrent(run.curves, `${runLabel(config, true)} (current)`);
-    $('current-label').textContent = `current run: ${runLabel(config, true)}`;
+    app.training.showCurrent(run.curves, true);
     const gap = gapText(parsed.greedy);
     $('gap-text').textContent = gap;
     $('gap-text').hidden = !gap;

@@ -68,9 +68,10 @@ const PAGE_FIELDS = {
   distance_view: { type: 'enum', url: 'distance-view', label: 'Distance shown', values: ['step', 'episode'] },
   classroom: { type: 'bool', url: 'classroom', label: 'Classroom mode' },
   auto: { type: 'bool', url: 'auto', label: 'Retrain when a setting changes' },
+  presenter: { type: 'bool', url: 'presenter', label: 'Presenter: large type' },
 };
 
-export const PAGE_DEFAULTS = { pace: 'max', speed: 4, classroom: false, distance_view: 'step', auto: true };
+export const PAGE_DEFAULTS = { pace: 'max', speed: 4, classroom: false, presenter: false, distance_view: 'step', auto: true };
 
 /**
  * Every field by state key. A null-prototype object, so a link key such as
@@ -314,6 +315,7 @@ export function toConfig(state) {
  * @param {string} preset
  */
 export function applyPreset(state, preset) {
-  const keep = { scale: state.scale, seed: state.seed, pace: state.pace, speed: state.speed, classroom: state.classroom, distance_view: state.distance_view, auto: state.auto };
+  const keep = { scale: state.scale, seed: state.seed };
+  for (const name of Object.keys(PAGE_DEFAULTS)) keep[name] = state[name];
   Object.assign(state, defaultsFor(preset), keep);
 }

@@ -5,7 +5,7 @@
 
 import { toConfig } from './state.js';
 import { say, showRunError } from './notices.js';
-import { gapText, progressText, runLabel } from './labels.js';
+import { gapText, progressText, runLabel, runNames } from './labels.js';
 import { focusFor } from './core-fields.js';
 
 const $ = (id) => document.getElementById(id);
@@ -49,7 +49,10 @@ export function createTraining(app) {
   /** The last finished run as the ghost of a new run for `key` (none when it is the same config). */
   function showGhost(key) {
     const { result } = session;
-    if (result && JSON.stringify(result.config) !== key) views.charts.setGhost(result.parsed.curves, runLabel(result.config, true));
+    if (result && JSON.stringify(result.config) !== key) {
+      const { label, plain } = runNames(result.config, true);
+      views.charts.setGhost(result.parsed.curves, label, plain);
+    }
     else views.charts.setGhost(null);
   }
 
@@ -81,6 +84,14 @@ export function createTraining(app) {
       }
       startTraining();
     }, RETRAIN_DELAY_MS);
+  }
+
+  /** The current run's curves, named in the legend and under the charts. */
+  function showCurrent(curves, finished) {
+    const { label, plain } = runNames(run.config, finished);
+    views.charts.setCurrent(curves, `${label} (current)`, `${plain} (current)`);
+    $('current-label').textContent = `current run: ${session.state.classroom ? plain : label}`;
+    $('current-label').title = label;
   }
 
   /** The shown run is no longer the settings': its labels say so. */
@@ -141,8 +152,7 @@ export function createTraining(app) {
     // The page's own speed, for the next estimate of a long run.
     if (msg.steps_per_second > 0 && msg.finished) session.stepsPerSecond = msg.steps_per_second;
     if (!msg.running && run.status === 'running' && !msg.finished) run.status = 'paused';
-    views.charts.setCurrent(msg.curves, `${runLabel(run.config, msg.finished)} (current)`);
-    $('current-label').textContent = `current run: ${runLabel(run.config, msg.finished)}`;
+    showCurrent(msg.curves, msg.finished);
     const p = msg.progress;
     if (!msg.finished) say(progressText(p, run.status === 'running' ? 'Training' : 'Paused'), run.status !== 'running');
     if (msg.live && msg.live.length) {
@@ -187,5 +197,5 @@ export function createTraining(app) {
     if (run.status === 'running' || run.status === 'paused') run.status = 'lost';
   }
 
-  return { settingsChanged, onProgress, onFinished, onConfigError, onEngineLost };
+  return { settingsChanged, onProgress, onFinished, onConfigError, onEngineLost, showCurrent };
 }
