@@ -35,6 +35,7 @@ export function createHashSync(app) {
     applyPageSettings(app);
     showGrid(app);
     app.validation.requestValidation();
+    app.lessons.show();
   }
 
   window.addEventListener('hashchange', async () => {

@@ -23,6 +23,7 @@ import { engineEvents } from './engine-events.js';
 import { createExports } from './exports.js';
 import { createHashSync } from './hash-sync.js';
 import { createKeptCurves } from './kept-curves.js';
+import { createLessonPanel } from './lesson-panel.js';
 import { createReload } from './reload.js';
 import { installLabHook } from './lab-hook.js';
 import { applyPageSettings } from './page-settings.js';
@@ -89,6 +90,7 @@ Object.assign(app, {
   tours: createTours(app),
   sweeps: createSweepController(app),
   exports: createExports(app),
+  lessons: createLessonPanel(app),
 });
 app.engine = new Engine(WORKER_URL, engineEvents(app));
 

@@ -69,9 +69,12 @@ const PAGE_FIELDS = {
   classroom: { type: 'bool', url: 'classroom', label: 'Classroom mode' },
   auto: { type: 'bool', url: 'auto', label: 'Retrain when a setting changes' },
   presenter: { type: 'bool', url: 'presenter', label: 'Presenter: large type' },
+  // A lesson from web/lessons/ and its step (lesson-panel.js).
+  lesson: { type: 'name', url: 'lesson', label: 'Lesson' },
+  step: { type: 'number', url: 'step', label: 'Lesson step', min: 1, max: 50 },
 };
 
-export const PAGE_DEFAULTS = { pace: 'max', speed: 4, classroom: false, presenter: false, distance_view: 'step', auto: true };
+export const PAGE_DEFAULTS = { pace: 'max', speed: 4, classroom: false, presenter: false, distance_view: 'step', auto: true, lesson: '', step: 1 };
 
 /**
  * Every field by state key. A null-prototype object, so a link key such as
@@ -159,6 +162,8 @@ export function parsePageField(name, raw) {
       if (['1', 'true', 'yes', 'on'].includes(text)) return { value: true };
       if (['0', 'false', 'no', 'off', ''].includes(text)) return { value: false };
       return { error: 'is not 0 or 1' };
+    case 'name':
+      return /^([a-z0-9]+(-[a-z0-9]+)*)?$/.test(text) ? { value: text } : { error: 'is not a name (lowercase words joined by hyphens)' };
     case 'number': {
       const value = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/.test(text) ? Number(text) : NaN;
       if (!Number.isFinite(value)) return { error: 'is not a number' };
