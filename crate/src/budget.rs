@@ -10,15 +10,18 @@ use crate::error::ConfigError;
 use crate::experiment::Experiment;
 use crate::layout::human_bytes;
 
-/// Memory one training may take in all (tables, per-episode sums, reports).
-pub const MEMORY_BUDGET: u64 = 2 << 30;
+/// Memory one training may take in all (tables, per-episode sums, reports). 3 GiB: the largest
+/// sweep the limits allow (64 scale factors × 100 000 episodes) needs about 2.2 GB on one
+/// worker since the sums of squares and the standard errors joined the sums and curves.
+pub const MEMORY_BUDGET: u64 = 3 << 30;
 
-/// Bytes of one experiment's per-episode sums ([`crate::metrics::Totals`]): three `u64` and
-/// three `i128` per episode.
-pub const SUMS_BYTES_PER_EPISODE: u64 = 3 * 8 + 3 * 16;
+/// Bytes of one experiment's per-episode sums ([`crate::metrics::Totals`]): four `u64` and
+/// six `i128` per episode (the sums and the sums of squares behind the standard errors).
+pub const SUMS_BYTES_PER_EPISODE: u64 = 4 * 8 + 6 * 16;
 
-/// Bytes of one experiment's averaged curves ([`crate::metrics::Curves`]): five `f64` per episode.
-pub const CURVES_BYTES_PER_EPISODE: u64 = 5 * 8;
+/// Bytes of one experiment's averaged curves and their standard errors
+/// ([`crate::metrics::Curves`], twice): ten `f64` per episode.
+pub const CURVES_BYTES_PER_EPISODE: u64 = 10 * 8;
 
 /// A conservative cost of one environment step on one thread, in nanoseconds: the README's
 /// speed section measures 10–16 ns natively (Q and Q-SD); the rivals' dense loop is slower.
@@ -122,9 +125,14 @@ mod tests {
         let e = exps(100_000, 64);
         let one = bytes_needed(&e, 1);
         let two = bytes_needed(&e, 2);
-        // Each worker keeps 72 bytes per episode for each of the 64 scales (and one unit's).
+        // Each worker keeps 128 bytes per episode for each of the 64 scales (and one unit's).
         assert!(two - one >= 64 * 100_000 * SUMS_BYTES_PER_EPISODE);
         assert!(one >= 64 * 100_000 * (2 * SUMS_BYTES_PER_EPISODE + CURVES_BYTES_PER_EPISODE));
+    }
+
+    #[test]
+    fn the_largest_sweep_fits_one_worker() {
+        assert!(bytes_needed(&exps(100_000, crate::sweep::MAX_SCALES), 1) <= MEMORY_BUDGET);
     }
 
     #[test]

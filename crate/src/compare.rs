@@ -18,6 +18,8 @@ pub struct AlgorithmResult {
     pub total_steps: u64,
     /// The averaged curves.
     pub curves: Curves,
+    /// Their standard errors (see [`crate::TrainReport::curves_stderr`]).
+    pub curves_stderr: Curves,
     /// The greedy evaluation.
     pub greedy: Greedy,
     /// The row of Tables III–VI.
@@ -30,6 +32,7 @@ impl From<crate::TrainReport> for AlgorithmResult {
             algorithm: r.config.algorithm,
             total_steps: r.total_steps,
             curves: r.curves,
+            curves_stderr: r.curves_stderr,
             greedy: r.greedy,
             table: r.table,
         }

@@ -145,6 +145,7 @@ impl Experiment {
             total_steps: all.totals.total_steps(),
             table: TableRow::from_curves(&curves, u64::from(self.checked.config().runs)),
             curves,
+            curves_stderr: all.totals.stderr(),
             greedy: all.greedy.summary(self.optimum().optimal_tour_length),
         }
     }
@@ -293,9 +294,18 @@ impl Trainer {
 
     /// The curves so far: episode `e` averaged over every run that has completed it.
     pub fn curves(&self) -> crate::metrics::Curves {
+        self.totals_so_far().curves()
+    }
+
+    /// The standard errors of [`Self::curves`] (the 95% band is ±1.96 of them).
+    pub fn curves_stderr(&self) -> crate::metrics::Curves {
+        self.totals_so_far().stderr()
+    }
+
+    fn totals_so_far(&self) -> Totals {
         let mut all = self.done.totals.clone();
         all.merge(&self.live);
-        all.curves()
+        all
     }
 
     /// The cells chosen in the latest episode of the block's first run.

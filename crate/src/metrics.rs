@@ -1,18 +1,49 @@
-//! Per-episode metrics averaged over runs (the curves of Fig. 5–7), accumulated exactly.
+//! Per-episode metrics averaged over runs (the curves of Fig. 5–7) and their standard errors,
+//! accumulated exactly.
 //!
-//! Each run's per-episode value is truncated once to a fixed-point integer (2⁻³² units; an
-//! `i64` holds any one episode's value within the config limits) and summed in `i128`. Integer sums do not depend on order, so runs split across calls, workers or threads
-//! merge into bit-identical aggregates.
+//! Each run's per-episode value `v` is truncated once to a fixed-point integer `x = ⌊v·2³²⌋`
+//! (an `i64`: within the config limits `|v| < 2²⁷`, see below) and summed in `i128`. Integer sums
+//! do not depend on order, so runs split across calls, workers or threads merge into
+//! bit-identical aggregates. The same holds for the sums of squares behind the 95% bands:
+//!
+//! - **Scale of a square.** `x²` is in 2⁻⁶⁴ units and reaches 2¹¹⁸; a million of them would
+//!   overflow `i128`. So each square is kept in the *same* 2⁻³² units as the values, `⌊x²/2³²⌋`
+//!   (an exact integer operation on `x`, the same bits on every target), losing under 2⁻³² of
+//!   `v²` per run.
+//! - **Bounds.** The largest episode value is the reward: at most 1000 per step × 100 000 steps
+//!   = 10⁸ < 2²⁷ (a move costs at most six joints × 2π ≈ 38, the joint model's, the largest,
+//!   so a distance stays below 2²²). So `|x| < 2⁵⁹` fits `i64`, a square in 2⁻³² units is below 2⁸⁶, and the sum over at most
+//!   10⁶ < 2²⁰ runs below 2¹⁰⁶, far inside `i128` (2¹²⁷). Steps are integers: `steps²` summed
+//!   over runs is at most 10¹⁰ × 10⁶ = 10¹⁶, inside `u64` (1.8·10¹⁹).
+//! - **From sums to a standard error** (over `n ≥ 2` runs; fewer: NaN, `null` in JSON). Success
+//!   is binomial: `√(p(1−p)/n)`. Steps: the exact integer `n·Σk² − (Σk)²`, then
+//!   `√(that / (n²(n−1)))`. The fixed-point metrics: the sample variance
+//!   `(Σv²/n − (Σv/n)²)·n/(n−1)` in `f64` from the exact sums (clamped at 0), then `√(var/n)`.
+//!   The `f64` step rounds once per episode, after the sums, so it too is order independent.
 
 use crate::learner::Episode;
-use serde::{Deserialize, Serialize};
+use crate::math;
+use serde::{Deserialize, Deserializer, Serialize};
 
 const FIXED: f64 = 4_294_967_296.0; // 2^32
 
-/// `v` in fixed point. Truncation (not `round`, a libm call) keeps this a single instruction.
+/// `v` in fixed point, as the `i64` that every sum and square starts from. Truncation (not
+/// `round`, a libm call) keeps this a single instruction.
+#[inline]
+fn fixed64(v: f64) -> i64 {
+    (v * FIXED) as i64
+}
+
+/// `v` in fixed point.
 #[inline]
 pub(crate) fn fixed(v: f64) -> i128 {
-    i128::from((v * FIXED) as i64)
+    i128::from(fixed64(v))
+}
+
+/// `x²` in the same 2⁻³² units as `x` (floor; `x²` is never negative).
+#[inline]
+fn square(x: i64) -> i128 {
+    (i128::from(x) * i128::from(x)) >> 32
 }
 
 /// Back from fixed point, divided by `n`.
@@ -20,87 +51,192 @@ pub(crate) fn unfixed(sum: i128, n: f64) -> f64 {
     sum as f64 / FIXED / n
 }
 
+/// One episode index's sums over runs, side by side so an episode's update touches two cache
+/// lines rather than ten vectors.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+struct Sums {
+    runs: u64,
+    successes: u64,
+    steps: u64,
+    steps_sq: u64,
+    reward: i128,
+    reward_sq: i128,
+    distance: i128,
+    distance_sq: i128,
+    step_distance: i128,
+    step_distance_sq: i128,
+}
+
+impl Sums {
+    fn merge(&mut self, o: &Sums) {
+        self.runs += o.runs;
+        self.successes += o.successes;
+        self.steps += o.steps;
+        self.steps_sq += o.steps_sq;
+        self.reward += o.reward;
+        self.reward_sq += o.reward_sq;
+        self.distance += o.distance;
+        self.distance_sq += o.distance_sq;
+        self.step_distance += o.step_distance;
+        self.step_distance_sq += o.step_distance_sq;
+    }
+}
+
 /// Sums over runs, per episode index. Merge partial sums with [`Totals::merge`].
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Totals {
-    runs: Vec<u64>,
-    successes: Vec<u64>,
-    steps: Vec<u64>,
-    reward: Vec<i128>,
-    distance: Vec<i128>,
-    step_distance: Vec<i128>,
+    sums: Vec<Sums>,
+}
+
+/// The standard error of a fixed-point metric's mean from its sum and sum of squares.
+fn stderr_fixed(sum: i128, sum_sq: i128, n: u64) -> f64 {
+    if n < 2 {
+        return f64::NAN;
+    }
+    let nf = n as f64;
+    let mean = unfixed(sum, nf);
+    let var = (unfixed(sum_sq, nf) - mean * mean).max(0.0) * nf / (nf - 1.0);
+    math::sqrt(var / nf)
+}
+
+/// The standard error of the mean step count, from exact integer sums.
+fn stderr_count(sum: u64, sum_sq: u64, n: u64) -> f64 {
+    if n < 2 {
+        return f64::NAN;
+    }
+    let (sum, sum_sq, n) = (u128::from(sum), u128::from(sum_sq), u128::from(n));
+    let spread = n * sum_sq - sum * sum; // n²·(population variance) ≥ 0, exact
+    math::sqrt(spread as f64 / (n * n * (n - 1)) as f64)
+}
+
+/// The binomial standard error of a success rate, `√(p(1−p)/n)`.
+fn stderr_binomial(successes: u64, n: u64) -> f64 {
+    if n < 2 {
+        return f64::NAN;
+    }
+    let p = successes as f64 / n as f64;
+    math::sqrt(p * (1.0 - p) / n as f64)
 }
 
 impl Totals {
     /// Empty sums for `episodes` episodes.
     pub fn new(episodes: usize) -> Self {
         Totals {
-            runs: vec![0; episodes],
-            successes: vec![0; episodes],
-            steps: vec![0; episodes],
-            reward: vec![0; episodes],
-            distance: vec![0; episodes],
-            step_distance: vec![0; episodes],
+            sums: vec![Sums::default(); episodes],
         }
     }
 
     /// Adds one run's episode `e`.
     #[inline]
     pub fn add(&mut self, e: usize, ep: &Episode) {
-        self.runs[e] += 1;
-        self.successes[e] += u64::from(ep.terminated);
-        self.steps[e] += u64::from(ep.steps);
-        self.reward[e] += fixed(ep.reward);
-        self.distance[e] += fixed(ep.distance);
-        self.step_distance[e] += fixed(ep.distance / f64::from(ep.steps));
+        let s = &mut self.sums[e];
+        let (reward, distance) = (fixed64(ep.reward), fixed64(ep.distance));
+        let step_distance = fixed64(ep.distance / f64::from(ep.steps));
+        s.runs += 1;
+        s.successes += u64::from(ep.terminated);
+        s.steps += u64::from(ep.steps);
+        s.steps_sq += u64::from(ep.steps) * u64::from(ep.steps);
+        s.reward += i128::from(reward);
+        s.reward_sq += square(reward);
+        s.distance += i128::from(distance);
+        s.distance_sq += square(distance);
+        s.step_distance += i128::from(step_distance);
+        s.step_distance_sq += square(step_distance);
     }
 
     /// Adds another set of sums (other runs of the same experiment).
     pub fn merge(&mut self, other: &Totals) {
-        fn add<T: Copy + std::ops::AddAssign>(a: &mut [T], b: &[T]) {
-            a.iter_mut().zip(b).for_each(|(x, &y)| *x += y);
-        }
-        add(&mut self.runs, &other.runs);
-        add(&mut self.successes, &other.successes);
-        add(&mut self.steps, &other.steps);
-        add(&mut self.reward, &other.reward);
-        add(&mut self.distance, &other.distance);
-        add(&mut self.step_distance, &other.step_distance);
+        self.sums
+            .iter_mut()
+            .zip(&other.sums)
+            .for_each(|(a, b)| a.merge(b));
     }
 
     /// Every environment step taken, over all runs and episodes.
     pub fn total_steps(&self) -> u64 {
-        self.steps.iter().sum()
+        self.sums.iter().map(|s| s.steps).sum()
+    }
+
+    fn each(&self, f: impl Fn(&Sums) -> f64) -> Vec<f64> {
+        self.sums.iter().map(f).collect()
     }
 
     /// The averaged curves; an episode no run has reached yet is NaN (`null` in JSON).
     pub fn curves(&self) -> Curves {
-        let n = |e: usize| self.runs[e] as f64;
-        let mean_int = |v: &[u64]| (0..v.len()).map(|e| v[e] as f64 / n(e)).collect();
-        let mean_fixed = |v: &[i128]| (0..v.len()).map(|e| unfixed(v[e], n(e))).collect();
+        let n = |s: &Sums| s.runs as f64;
         Curves {
-            success_rate: mean_int(&self.successes),
-            mean_reward: mean_fixed(&self.reward),
-            mean_steps: mean_int(&self.steps),
-            mean_episode_distance: mean_fixed(&self.distance),
-            mean_step_distance: mean_fixed(&self.step_distance),
+            success_rate: self.each(|s| s.successes as f64 / n(s)),
+            mean_reward: self.each(|s| unfixed(s.reward, n(s))),
+            mean_steps: self.each(|s| s.steps as f64 / n(s)),
+            mean_episode_distance: self.each(|s| unfixed(s.distance, n(s))),
+            mean_step_distance: self.each(|s| unfixed(s.step_distance, n(s))),
+        }
+    }
+
+    /// The standard error of every curve's mean, per episode (the 95% band is ±1.96 of it); an
+    /// episode fewer than two runs have reached is NaN (`null` in JSON). See the module doc.
+    pub fn stderr(&self) -> Curves {
+        Curves {
+            success_rate: self.each(|s| stderr_binomial(s.successes, s.runs)),
+            mean_reward: self.each(|s| stderr_fixed(s.reward, s.reward_sq, s.runs)),
+            mean_steps: self.each(|s| stderr_count(s.steps, s.steps_sq, s.runs)),
+            mean_episode_distance: self.each(|s| stderr_fixed(s.distance, s.distance_sq, s.runs)),
+            mean_step_distance: self
+                .each(|s| stderr_fixed(s.step_distance, s.step_distance_sq, s.runs)),
         }
     }
 }
 
-/// The averaged curves of an experiment: one number per episode, averaged over runs.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// A curve as JSON holds it: NaN is written as `null`, so `null` reads back as NaN.
+fn nullable<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
+    let values = Vec::<Option<f64>>::deserialize(d)?;
+    Ok(values.into_iter().map(|v| v.unwrap_or(f64::NAN)).collect())
+}
+
+/// The averaged curves of an experiment: one number per episode, averaged over runs. The same
+/// type holds their standard errors (`curves_stderr` in the reports). Two are equal when every
+/// number has the same bits (so a NaN, an episode without a value, equals itself).
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Curves {
     /// Fraction of runs whose episode terminated (Fig. 6).
+    #[serde(deserialize_with = "nullable")]
     pub success_rate: Vec<f64>,
     /// Mean summed reward of the episode (Fig. 5).
+    #[serde(deserialize_with = "nullable")]
     pub mean_reward: Vec<f64>,
     /// Mean number of steps.
+    #[serde(deserialize_with = "nullable")]
     pub mean_steps: Vec<f64>,
     /// Mean summed distance of the episode.
+    #[serde(deserialize_with = "nullable")]
     pub mean_episode_distance: Vec<f64>,
     /// Mean of episode distance ÷ its steps: the paper's "average distance" (Fig. 7).
+    #[serde(deserialize_with = "nullable")]
     pub mean_step_distance: Vec<f64>,
+}
+
+impl Curves {
+    fn all(&self) -> [&Vec<f64>; 5] {
+        [
+            &self.success_rate,
+            &self.mean_reward,
+            &self.mean_steps,
+            &self.mean_episode_distance,
+            &self.mean_step_distance,
+        ]
+    }
+}
+
+impl PartialEq for Curves {
+    fn eq(&self, other: &Self) -> bool {
+        let same = |a: &Vec<f64>, b: &Vec<f64>| {
+            a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+        };
+        self.all()
+            .into_iter()
+            .zip(other.all())
+            .all(|(a, b)| same(a, b))
+    }
 }
 
 #[cfg(test)]
@@ -129,9 +265,16 @@ mod tests {
         assert_eq!(t.total_steps(), 18);
     }
 
-    #[test]
-    fn merge_is_order_independent_bit_for_bit() {
-        let eps: Vec<Episode> = (0..50)
+    /// The textbook two-pass standard error of the mean, `s/√n`.
+    fn two_pass(values: &[f64]) -> f64 {
+        let n = values.len() as f64;
+        let mean = values.iter().sum::<f64>() / n;
+        let var = values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0);
+        (var / n).sqrt()
+    }
+
+    fn many() -> Vec<Episode> {
+        (0..50)
             .map(|i| {
                 ep(
                     i % 3 == 0,
@@ -140,7 +283,66 @@ mod tests {
                     1.414 * i as f64,
                 )
             })
-            .collect();
+            .collect()
+    }
+
+    #[test]
+    fn standard_errors_match_the_two_pass_formula() {
+        let eps = many();
+        let mut t = Totals::new(1);
+        eps.iter().for_each(|e| t.add(0, e));
+        let se = t.stderr();
+        let of = |f: fn(&Episode) -> f64| two_pass(&eps.iter().map(f).collect::<Vec<_>>());
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.max(1.0);
+        assert!(close(se.mean_reward[0], of(|e| e.reward)));
+        assert!(close(se.mean_steps[0], of(|e| f64::from(e.steps))));
+        assert!(close(se.mean_episode_distance[0], of(|e| e.distance)));
+        let per_step = of(|e| e.distance / f64::from(e.steps));
+        assert!(close(se.mean_step_distance[0], per_step));
+        // 17 successes of 50: the binomial √(p(1−p)/n).
+        let p: f64 = 17.0 / 50.0;
+        assert_eq!(se.success_rate[0], (p * (1.0 - p) / 50.0).sqrt());
+    }
+
+    #[test]
+    fn equal_values_have_no_spread_and_one_run_no_band() {
+        let mut t = Totals::new(1);
+        for _ in 0..5 {
+            t.add(0, &ep(true, 9, 8.37, 12.1));
+        }
+        let se = t.stderr();
+        assert_eq!(se.mean_steps[0], 0.0);
+        assert_eq!(se.success_rate[0], 0.0);
+        // Truncated squares may dip below the square of the mean; the variance is clamped.
+        assert!(se.mean_reward[0] >= 0.0 && se.mean_reward[0] < 1e-6);
+        let mut one = Totals::new(1);
+        one.add(0, &ep(true, 9, 8.0, 12.0));
+        assert!(one.stderr().mean_reward[0].is_nan());
+        assert!(one.stderr().success_rate[0].is_nan());
+    }
+
+    #[test]
+    fn the_largest_values_within_the_config_limits_do_not_overflow() {
+        // Reward 1000 × 100 000 steps in every one of a million runs: the sums stay in range.
+        let big = ep(true, 100_000, 1e8, 4e6);
+        let mut one = Totals::new(1);
+        one.add(0, &big);
+        let mut all = Totals::new(1);
+        for _ in 0..1_000_000 / 1000 {
+            let mut block = Totals::new(1);
+            (0..1000).for_each(|_| block.add(0, &big));
+            all.merge(&block);
+        }
+        assert_eq!(all.sums[0].runs, 1_000_000);
+        assert_eq!(all.sums[0].reward_sq, one.sums[0].reward_sq * 1_000_000);
+        assert!((all.curves().mean_reward[0] - 1e8).abs() < 1e-3);
+        assert!(all.stderr().mean_reward[0] < 1e-3);
+        assert_eq!(all.stderr().mean_steps[0], 0.0);
+    }
+
+    #[test]
+    fn merge_is_order_independent_bit_for_bit() {
+        let eps = many();
         let mut all = Totals::new(1);
         eps.iter().for_each(|e| all.add(0, e));
         let (mut a, mut b) = (Totals::new(1), Totals::new(1));
@@ -148,10 +350,20 @@ mod tests {
         eps[17..].iter().rev().for_each(|e| b.add(0, e));
         b.merge(&a);
         assert_eq!(b, all);
+        assert_eq!(b.stderr(), all.stderr());
     }
 
     #[test]
-    fn unreached_episodes_are_nan() {
-        assert!(Totals::new(2).curves().success_rate[1].is_nan());
+    fn unreached_episodes_are_nan_and_read_back_from_null() {
+        let t = Totals::new(2);
+        assert!(t.curves().success_rate[1].is_nan());
+        let json = serde_json::to_string(&t.stderr()).unwrap();
+        assert!(json.contains("[null,null]"), "{json}");
+        let back: Curves = serde_json::from_str(&json).unwrap();
+        assert!(back.mean_reward.iter().all(|v| v.is_nan()));
+        assert_eq!(back, t.stderr(), "equal bits, NaN included");
+        let mut other = t.stderr();
+        other.mean_steps[0] = 0.0;
+        assert_ne!(other, t.stderr());
     }
 }

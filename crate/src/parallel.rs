@@ -195,19 +195,19 @@ mod tests {
         c.runs = 3;
         let three_runs = Experiment::new(c.check().unwrap());
         assert_eq!(workers(std::slice::from_ref(&three_runs), 7, "runs"), Ok(3));
-        // 18 free cells of 20: ~25 MB a table, so 2 GiB holds about 85 of them, not 256.
+        // 18 free cells of 20: ~25 MB a table, so 3 GiB holds about 128 of them, not 256.
         let mut c = crate::presets::Preset::Paper3x3.config();
         c.grid = "4x5".to_string();
         c.objects = vec![0, 19];
         let big = Experiment::new(c.check().unwrap());
         let n = workers(std::slice::from_ref(&big), 256, "grid").unwrap();
-        assert!((80..=90).contains(&n), "{n}");
+        assert!((120..=135).contains(&n), "{n}");
     }
 
     #[test]
     fn a_long_sweep_on_many_threads_gets_few_workers() {
-        // 64 scales x 100000 episodes: ~460 MB of sums per worker, so 256 threads would need
-        // over 100 GiB; the budget allows a few workers instead.
+        // 64 scales x 100000 episodes: ~830 MB of sums per worker, so 256 threads would need
+        // over 200 GiB; the budget allows a few workers instead.
         let mut c = crate::presets::Preset::Paper3x3.config();
         c.episodes = 100_000;
         c.runs = 256;

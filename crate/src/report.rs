@@ -36,6 +36,8 @@ pub struct TrainReport {
     pub total_steps: u64,
     /// The averaged curves (Fig. 5–7).
     pub curves: Curves,
+    /// The standard error of each curve's mean, per episode; the 95% band is ±1.96 of it.
+    pub curves_stderr: Curves,
     /// The greedy evaluation of the learned policies.
     pub greedy: Greedy,
     /// This configuration's row of Tables III–VI.
@@ -51,6 +53,8 @@ pub struct ScaleResult {
     pub total_steps: u64,
     /// The averaged curves.
     pub curves: Curves,
+    /// Their standard errors (see [`TrainReport::curves_stderr`]).
+    pub curves_stderr: Curves,
     /// The greedy evaluation.
     pub greedy: Greedy,
     /// The row of Tables III–VI.

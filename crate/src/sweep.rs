@@ -138,6 +138,7 @@ pub fn assemble(config: crate::Config, reports: Vec<TrainReport>) -> SweepReport
             scale: r.config.scale,
             total_steps: r.total_steps,
             curves: r.curves,
+            curves_stderr: r.curves_stderr,
             greedy: r.greedy,
             table: r.table,
             normalised: n,
