@@ -29,6 +29,7 @@ pub mod learner;
 mod math;
 pub mod metrics;
 pub mod optimum;
+pub mod paper;
 // Threads: none on wasm32, where the page trains a slice at a time in a Web Worker instead.
 #[cfg(not(target_arch = "wasm32"))]
 pub mod parallel;
@@ -41,6 +42,7 @@ pub mod rules;
 pub mod schema;
 pub mod sweep;
 pub mod tables;
+pub mod tradeoff;
 
 #[cfg(feature = "cli")]
 pub mod figures;

@@ -68,12 +68,17 @@ impl Preset {
         }
     }
 
+    /// The paper's published Tables III–VI for this grid ([`crate::paper`]).
+    pub fn published(self) -> crate::paper::Published {
+        match self {
+            Preset::Paper3x3 => crate::paper::PAPER_3X3,
+            Preset::Paper4x4 => crate::paper::PAPER_4X4,
+        }
+    }
+
     /// The paper's scale factors for this grid (Tables III–VI).
     pub fn paper_scales(self) -> &'static [f64] {
-        match self {
-            Preset::Paper3x3 => &[0.0, 0.04, 0.08, 0.10, 0.15, 0.20, 0.24],
-            Preset::Paper4x4 => &[0.0, 0.04, 0.06, 0.08, 0.10, 0.12],
-        }
+        self.published().scales
     }
 
     /// The full configuration.

@@ -61,6 +61,9 @@ pub struct ScaleResult {
     pub table: TableRow,
     /// Fig. 8's normalised metrics.
     pub normalised: Normalised,
+    /// The paper's published row for this `s` (Tables III–VI, [`crate::paper`]), when the
+    /// layout is the paper's and the paper tried this `s`; else `null`.
+    pub paper: Option<TableRow>,
 }
 
 /// The result of `qsd sweep`.
@@ -70,8 +73,16 @@ pub struct SweepReport {
     pub config: Config,
     /// One result per scale factor, in the order given.
     pub results: Vec<ScaleResult>,
-    /// The chosen scale factor (see [`crate::tables`] for the rule).
+    /// The chosen scale factor by the paper's Fig. 8 rule (see [`crate::tables`]).
     pub optimum_scale: f64,
+    /// The Fig. 8 rule among the `s` that keep success (see [`crate::tradeoff`]).
+    pub balanced_scale: f64,
+    /// `optimum_scale` is the smallest or largest `s` swept: the optimum may lie beyond.
+    pub optimum_at_edge: bool,
+    /// `balanced_scale` is the smallest or largest `s` swept.
+    pub balanced_at_edge: bool,
+    /// The `s` on the Pareto front of (maximum success, total distance), in sweep order.
+    pub pareto_front: Vec<f64>,
 }
 
 /// The result of `qsd optimum`: the layout and its shortest cleaning tour.

@@ -6,6 +6,7 @@ use crate::error::ConfigError;
 use crate::experiment::{Experiment, Partial};
 use crate::report::{ScaleResult, SweepReport, TrainReport};
 use crate::tables::normalise_rows;
+use crate::tradeoff;
 
 /// Most scale factors one sweep takes.
 pub const MAX_SCALES: usize = 64;
@@ -127,14 +128,20 @@ impl Sweep {
 }
 
 /// Builds the sweep report of `base` from one train report per scale factor (in sweep order).
+/// Fig. 8's pick and the balanced pick, their edge flags and the Pareto front come from the
+/// table rows ([`crate::tables`], [`crate::tradeoff`]); each result carries the paper's row
+/// for its `s` when the layout is the paper's ([`crate::paper::comparable`]).
 pub fn assemble(config: crate::Config, reports: Vec<TrainReport>) -> SweepReport {
     let rows: Vec<_> = reports.iter().map(|r| r.table.clone()).collect();
+    let scales: Vec<f64> = reports.iter().map(|r| r.config.scale).collect();
     let (normalised, best) = normalise_rows(&rows);
-    let optimum_scale = reports[best].config.scale;
+    let balanced = tradeoff::balanced(&rows, &normalised, &scales, u64::from(config.runs));
+    let paper = crate::paper::comparable(&config);
     let results = reports
         .into_iter()
         .zip(normalised)
         .map(|(r, n)| ScaleResult {
+            paper: paper.and_then(|p| p.row(r.config.scale)).cloned(),
             scale: r.config.scale,
             total_steps: r.total_steps,
             curves: r.curves,
@@ -147,7 +154,14 @@ pub fn assemble(config: crate::Config, reports: Vec<TrainReport>) -> SweepReport
     SweepReport {
         config,
         results,
-        optimum_scale,
+        optimum_scale: scales[best],
+        balanced_scale: scales[balanced],
+        optimum_at_edge: tradeoff::at_edge(&scales, best),
+        balanced_at_edge: tradeoff::at_edge(&scales, balanced),
+        pareto_front: tradeoff::pareto_front(&rows)
+            .into_iter()
+            .map(|i| scales[i])
+            .collect(),
     }
 }
 

@@ -155,30 +155,14 @@ mod tests {
     }
 
     #[test]
-    fn paper_table_v_picks_s_0_10() {
-        // Table V's printed numbers (3×3): the dip is at s = 0.10, index 3.
-        let data = [
-            (15.45, 14.19, 33),
-            (15.41, 14.19, 31),
-            (15.16, 13.87, 31),
-            (15.08, 13.30, 22),
-            (17.07, 12.61, 33),
-            (19.20, 14.03, 38),
-            (21.88, 15.65, 43),
-        ];
-        let rows: Vec<TableRow> = data
-            .iter()
-            .map(|&(t, m, c)| TableRow {
-                max_success_rate: 0.0,
-                success_episode_count: 0,
-                total_distance: t,
-                min_distance: m,
-                distance_episode_count: c,
-            })
-            .collect();
-        let (norm, best) = normalise_rows(&rows);
-        assert_eq!(best, 3);
-        assert_eq!(norm[3].total_distance, 0.0);
+    fn the_papers_tables_v_and_vi_pick_its_s() {
+        // The printed numbers (crate::paper): the dip is at s = 0.10 (3×3) and 0.08 (4×4).
+        for paper in [crate::paper::PAPER_3X3, crate::paper::PAPER_4X4] {
+            let (norm, best) = normalise_rows(paper.rows);
+            assert_eq!(paper.scales[best], paper.chosen_scale, "{}", paper.tables);
+            assert_eq!(norm[best].total_distance, 0.0);
+        }
+        let (norm, _) = normalise_rows(crate::paper::PAPER_3X3.rows);
         assert_eq!(norm[6].total_distance, 1.0);
     }
 }
