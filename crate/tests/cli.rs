@@ -16,7 +16,14 @@ fn train_json_has_every_key_and_the_3x3_defaults() {
     keys_present(
         &v,
         "report",
-        &["config", "total_steps", "curves", "greedy", "table"],
+        &[
+            "config",
+            "total_steps",
+            "curves",
+            "curves_stderr",
+            "greedy",
+            "table",
+        ],
     );
     keys_present(&v["config"], "config", &CONFIG);
     let c = &v["config"];
@@ -137,13 +144,14 @@ fn sweep_json_has_one_result_per_scale_in_order() {
         "--format",
         "json",
     ]);
-    keys_present(&v, "sweep", &["config", "results", "optimum_scale"]);
+    keys_present(&v, "sweep", &SWEEP);
     keys_present(&v["config"], "sweep.config", &CONFIG);
     let results = v["results"].as_array().expect("results array");
     assert_eq!(results.len(), scales.len());
     for (i, (r, &s)) in results.iter().zip(&scales).enumerate() {
         assert_eq!(r["scale"].as_f64(), Some(s), "results[{i}].scale");
         check_result(r, 30, &format!("results[{i}]"));
+        keys_present(r, &format!("results[{i}]"), &SCALE_RESULT);
         keys_present(
             &r["normalised"],
             &format!("results[{i}].normalised"),
@@ -185,8 +193,9 @@ fn sweep_defaults_to_the_papers_scales() {
 
 #[test]
 fn csv_has_the_header_and_one_row_per_episode() {
-    let header =
-        "episode,success_rate,mean_reward,mean_steps,mean_episode_distance,mean_step_distance";
+    let header = "episode,success_rate,mean_reward,mean_steps,mean_episode_distance,\
+mean_step_distance,success_rate_stderr,mean_reward_stderr,mean_steps_stderr,\
+mean_episode_distance_stderr,mean_step_distance_stderr";
     let text = ok(&[
         "train",
         "--runs",
@@ -201,7 +210,7 @@ fn csv_has_the_header_and_one_row_per_episode() {
     assert_eq!(lines.len(), 1 + 25, "{text}");
     for (i, line) in lines[1..].iter().enumerate() {
         let fields: Vec<&str> = line.split(',').collect();
-        assert_eq!(fields.len(), 6, "row {i}: {line}");
+        assert_eq!(fields.len(), 11, "row {i}: {line}");
         assert_eq!(fields[0], (i + 1).to_string(), "episode column");
         for f in &fields[1..] {
             let x: f64 = f.parse().unwrap_or_else(|_| panic!("{f:?} in {line}"));
@@ -230,7 +239,7 @@ fn csv_has_the_header_and_one_row_per_episode() {
 fn table_format_prints_the_row_and_exits_0() {
     let text = ok(&["train", "--runs", "5"]);
     assert!(
-        text.contains("max succ%") && text.contains("greedy policy"),
+        text.contains("max success") && text.contains("greedy policy"),
         "{text}"
     );
     let text = ok(&["sweep", "--runs", "3", "--scales", "0,0.2"]);

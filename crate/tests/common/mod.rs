@@ -90,6 +90,7 @@ pub fn keys_present(v: &Value, what: &str, keys: &[&str]) {
     }
 }
 
+/// The keys of `curves` and, the same, of `curves_stderr`.
 pub const CURVES: [&str; 5] = [
     "success_rate",
     "mean_reward",
@@ -107,6 +108,18 @@ pub const GREEDY: [&str; 8] = [
     "optimal_tour_length",
     "gap",
 ];
+/// The keys of a sweep report.
+pub const SWEEP: [&str; 7] = [
+    "config",
+    "results",
+    "optimum_scale",
+    "balanced_scale",
+    "optimum_at_edge",
+    "balanced_at_edge",
+    "pareto_front",
+];
+/// The keys of one sweep result (a train result's, less `config`, plus these).
+pub const SCALE_RESULT: [&str; 3] = ["scale", "normalised", "paper"];
 pub const TABLE: [&str; 5] = [
     "max_success_rate",
     "success_episode_count",
@@ -136,9 +149,18 @@ pub const CONFIG: [&str; 19] = [
     "reward_repeat",
 ];
 
-/// Checks `curves`, `greedy` and `table` of a train report or a sweep result.
+/// Checks `curves`, `curves_stderr`, `greedy` and `table` of a train report or a sweep result.
 pub fn check_result(r: &Value, episodes: usize, what: &str) {
-    keys_present(r, what, &["total_steps", "curves", "greedy", "table"]);
+    keys_present(
+        r,
+        what,
+        &["total_steps", "curves", "curves_stderr", "greedy", "table"],
+    );
+    check_stderr(
+        &r["curves_stderr"],
+        episodes,
+        &format!("{what}.curves_stderr"),
+    );
     assert!(r["total_steps"].as_u64().is_some_and(|n| n > 0), "{what}");
     keys_present(&r["curves"], &format!("{what}.curves"), &CURVES);
     for k in CURVES {
@@ -159,6 +181,25 @@ pub fn check_result(r: &Value, episodes: usize, what: &str) {
     assert!(r["greedy"]["sequence"].is_array());
     assert!(r["greedy"]["terminated"].is_boolean());
     keys_present(&r["table"], &format!("{what}.table"), &TABLE);
+}
+
+/// Checks a `curves_stderr`: the keys of `curves`, one entry per episode, each a standard error
+/// (a finite number ≥ 0) or `null` (an episode fewer than two runs reached).
+pub fn check_stderr(se: &Value, episodes: usize, what: &str) {
+    keys_present(se, what, &CURVES);
+    assert_eq!(
+        se.as_object().unwrap().len(),
+        CURVES.len(),
+        "{what}: extra keys"
+    );
+    for k in CURVES {
+        let arr = se[k]
+            .as_array()
+            .unwrap_or_else(|| panic!("{what}.{k} is not an array"));
+        assert_eq!(arr.len(), episodes, "{what}.{k} length");
+        let fine = |x: &Value| x.is_null() || x.as_f64().is_some_and(|x| x.is_finite() && x >= 0.0);
+        assert!(arr.iter().all(fine), "{what}.{k}: {arr:?}");
+    }
 }
 
 /// A fresh, unique scratch directory, removed when dropped.

@@ -12,17 +12,32 @@ use qsd::ConfigError;
 /// How the table rows and the episode count are computed (also in the README).
 pub const RULES: &str = "\
 Table rules (the paper's wording is loose; these are exact):
-  max success rate      maximum over episodes of the success-rate curve (Tables III/IV)
-  success episode count first episode from which the success rate stays within a band of
+  max success (%)       maximum over episodes of the success-rate curve (Tables III/IV)
+  success ep.           first episode from which the success rate stays within a band of
                         that maximum for every later episode; the band is 2 points or
                         3 standard errors, 3*sqrt(p(1-p)/runs), whichever is wider
                         (episodes+1: never)
-  total distance        mean over episodes of the mean episode distance (Tables V/VI)
-  minimum distance      minimum over episodes of the mean episode distance
-  distance ep. count    first episode from which the mean episode distance stays below
+  total distance        mean over episodes of the mean episode distance (Tables V/VI), in
+                        the distance model's unit (cells for euclidean and paper-literal)
+  min distance          minimum over episodes of the mean episode distance
+  distance ep.          first episode from which the mean episode distance stays below
                         the total distance for every later episode (episodes+1: never)
   normalised (Fig. 8)   each of the last three, min-max normalised over the swept s
-  optimum s             smallest sum of the three normalised values; ties: smaller s";
+  optimum s             the paper's Fig. 8 rule: smallest sum of the three normalised
+                        values; ties: smaller s (JSON optimum_scale)
+  balanced s            the Fig. 8 rule among the s that keep success: those whose max
+                        success p is at least p0 - max(0.02, 1.96*sqrt((p0(1-p0) +
+                        p(1-p))/runs)), p0 that of the smallest s swept (s = 0 in the
+                        paper's sweeps); ties: smaller s (JSON balanced_scale)
+  at the edge           a pick that is the smallest or largest s swept: the best s may lie
+                        outside the list (JSON optimum_at_edge, balanced_at_edge)
+  Pareto front          the s no other s dominates: none has at least its max success
+                        and at most its total distance, one of them strictly (JSON
+                        pareto_front)
+  paper                 for the paper's layouts in cell units, the published Tables III-VI
+                        row of each s the paper tried, beside ours with ours - paper
+  bands                 every curve's standard error over runs is in JSON curves_stderr
+                        and CSV *_stderr (binomial for success); 95% band = +-1.96 stderr";
 
 /// Q-SD Lab: Q-learning with a scaled distance metric, on the paper's table-cleaning task.
 #[derive(Debug, Parser)]

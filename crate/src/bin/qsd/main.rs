@@ -7,6 +7,7 @@
 mod args;
 mod output;
 mod progress;
+mod sweep_table;
 
 use args::{Cli, Command, ConfigArgs, Format, Scales, Threads};
 use clap::Parser;

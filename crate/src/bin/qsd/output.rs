@@ -7,6 +7,7 @@
 //! piped into `head` do. Any other write failure (a full disk) is [`Failure::Io`].
 
 use crate::args::Format;
+use crate::sweep_table;
 use qsd::compare::CompareReport;
 use qsd::metrics::Curves;
 use qsd::report::{OptimumReport, SweepReport, TrainReport};
@@ -72,7 +73,7 @@ pub fn render(out: &mut impl Write, report: Report, format: Format) -> Result<()
             ));
         }
         (Report::Train(r), Format::Table) => out.write_all(train_table(r).as_bytes())?,
-        (Report::Sweep(r), Format::Table) => out.write_all(sweep_table(r).as_bytes())?,
+        (Report::Sweep(r), Format::Table) => out.write_all(sweep_table::render(r).as_bytes())?,
         (Report::Compare(r), Format::Table) => out.write_all(compare_table(r).as_bytes())?,
         (Report::Optimum(r), Format::Table) => out.write_all(optimum_table(r).as_bytes())?,
         (Report::Train(r), Format::Csv) => train_csv(out, r)?,
@@ -93,19 +94,36 @@ fn json(out: &mut impl Write, report: &impl serde::Serialize) -> io::Result<()> 
 }
 
 const CSV_HEADER: &str =
-    "episode,success_rate,mean_reward,mean_steps,mean_episode_distance,mean_step_distance";
+    "episode,success_rate,mean_reward,mean_steps,mean_episode_distance,mean_step_distance,\
+success_rate_stderr,mean_reward_stderr,mean_steps_stderr,mean_episode_distance_stderr,\
+mean_step_distance_stderr";
 
-fn csv_rows(out: &mut impl Write, prefix: &str, c: &Curves) -> io::Result<()> {
+/// A standard error for CSV: empty when there is none (fewer than two runs).
+fn stderr_cell(v: f64) -> String {
+    if v.is_nan() {
+        String::new()
+    } else {
+        v.to_string()
+    }
+}
+
+/// One row per episode: the curves, then their standard errors (`curves_stderr`).
+fn csv_rows(out: &mut impl Write, prefix: &str, c: &Curves, se: &Curves) -> io::Result<()> {
     for e in 0..c.success_rate.len() {
         writeln!(
             out,
-            "{prefix}{},{},{},{},{},{}",
+            "{prefix}{},{},{},{},{},{},{},{},{},{},{}",
             e + 1,
             c.success_rate[e],
             c.mean_reward[e],
             c.mean_steps[e],
             c.mean_episode_distance[e],
-            c.mean_step_distance[e]
+            c.mean_step_distance[e],
+            stderr_cell(se.success_rate[e]),
+            stderr_cell(se.mean_reward[e]),
+            stderr_cell(se.mean_steps[e]),
+            stderr_cell(se.mean_episode_distance[e]),
+            stderr_cell(se.mean_step_distance[e])
         )?;
     }
     Ok(())
@@ -114,21 +132,26 @@ fn csv_rows(out: &mut impl Write, prefix: &str, c: &Curves) -> io::Result<()> {
 /// `qsd train --format csv`: one row per episode.
 fn train_csv(out: &mut impl Write, r: &TrainReport) -> io::Result<()> {
     writeln!(out, "{CSV_HEADER}")?;
-    csv_rows(out, "", &r.curves)
+    csv_rows(out, "", &r.curves, &r.curves_stderr)
 }
 
 /// `qsd sweep --format csv`: one row per scale factor and episode.
 fn sweep_csv(out: &mut impl Write, r: &SweepReport) -> io::Result<()> {
     writeln!(out, "scale,{CSV_HEADER}")?;
     for res in &r.results {
-        csv_rows(out, &format!("{},", res.scale), &res.curves)?;
+        csv_rows(
+            out,
+            &format!("{},", res.scale),
+            &res.curves,
+            &res.curves_stderr,
+        )?;
     }
     Ok(())
 }
 
 fn row_line(scale: f64, t: &TableRow) -> String {
     format!(
-        "{scale:>6.2} {:>9.1} {:>8} {:>10.2} {:>10.2} {:>8}",
+        "{scale:>6.2} {:>13.1} {:>12} {:>16.2} {:>16.2} {:>13}",
         t.max_success_rate * 100.0,
         t.success_episode_count,
         t.total_distance,
@@ -137,7 +160,26 @@ fn row_line(scale: f64, t: &TableRow) -> String {
     )
 }
 
-const ROW_HEADER: &str = "     s  max succ% episode  total dist   min dist  episode\n                 (III/IV)     (V/VI)                  (V/VI)";
+/// The header of [`row_line`]: the names of `qsd sweep --help`'s rules, each with its unit and
+/// its table in the paper.
+fn row_header(unit: &str) -> String {
+    let line = |a: &str, b: &str, c: &str, d: &str, e: &str, f: &str| {
+        format!("{a:>6} {b:>13} {c:>12} {d:>16} {e:>16} {f:>13}")
+    };
+    let dist = format!("({unit}, V/VI)");
+    [
+        line(
+            "s",
+            "max success",
+            "success ep.",
+            "total distance",
+            "min distance",
+            "distance ep.",
+        ),
+        line("", "(%, III/IV)", "(episode)", &dist, &dist, "(episode)"),
+    ]
+    .join("\n")
+}
 
 /// `qsd train --format table`.
 fn train_table(r: &TrainReport) -> String {
@@ -148,7 +190,8 @@ fn train_table(r: &TrainReport) -> String {
         "grid {} objects {:?}  algorithm {:?}  alpha {} gamma {} epsilon {} max-steps {} episodes {} runs {} scale {} seed {}",
         c.grid, c.objects, c.algorithm, c.alpha, c.gamma, c.epsilon, c.max_steps, c.episodes, c.runs, c.scale, c.seed
     );
-    let _ = writeln!(out, "\n{ROW_HEADER}\n{}", row_line(c.scale, &r.table));
+    let header = row_header(c.distance.unit());
+    let _ = writeln!(out, "\n{header}\n{}", row_line(c.scale, &r.table));
     let _ = writeln!(
         out,
         "\nepisode  success%  mean reward  mean steps  episode dist  avg dist/step"
@@ -187,41 +230,6 @@ fn train_table(r: &TrainReport) -> String {
     out
 }
 
-/// `qsd sweep --format table`: Tables III-VI, Fig. 8's values and the optimum.
-fn sweep_table(r: &SweepReport) -> String {
-    let c = &r.config;
-    let mut out = format!(
-        "grid {} objects {:?}  alpha {} gamma {} epsilon {} max-steps {} episodes {} runs {} seed {}\n\n{ROW_HEADER}\n",
-        c.grid, c.objects, c.alpha, c.gamma, c.epsilon, c.max_steps, c.episodes, c.runs, c.seed
-    );
-    for res in &r.results {
-        let _ = writeln!(out, "{}", row_line(res.scale, &res.table));
-    }
-    let _ = writeln!(
-        out,
-        "\nnormalised (Fig. 8)\n     s  total dist  min dist  episode count     sum"
-    );
-    for res in &r.results {
-        let n = &res.normalised;
-        let _ = writeln!(
-            out,
-            "{:>6.2} {:>11.3} {:>9.3} {:>14.3} {:>7.3}{}",
-            res.scale,
-            n.total_distance,
-            n.min_distance,
-            n.episode_count,
-            n.total_distance + n.min_distance + n.episode_count,
-            if res.scale == r.optimum_scale {
-                "  <- optimum"
-            } else {
-                ""
-            }
-        );
-    }
-    let _ = writeln!(out, "\noptimum s = {}", r.optimum_scale);
-    out
-}
-
 /// `qsd optimum --format table`.
 fn optimum_table(r: &OptimumReport) -> String {
     format!(
@@ -240,7 +248,12 @@ fn optimum_table(r: &OptimumReport) -> String {
 fn compare_csv(out: &mut impl Write, r: &CompareReport) -> io::Result<()> {
     writeln!(out, "algorithm,{CSV_HEADER}")?;
     for res in &r.results {
-        csv_rows(out, &format!("{},", res.algorithm.name()), &res.curves)?;
+        csv_rows(
+            out,
+            &format!("{},", res.algorithm.name()),
+            &res.curves,
+            &res.curves_stderr,
+        )?;
     }
     Ok(())
 }
@@ -252,15 +265,30 @@ fn compare_table(r: &CompareReport) -> String {
         "grid {} objects {:?}  alpha {} gamma {} epsilon {} max-steps {} episodes {} runs {} scale {} seed {}\n\n",
         c.grid, c.objects, c.alpha, c.gamma, c.epsilon, c.max_steps, c.episodes, c.runs, c.scale, c.seed
     );
+    let line = |a: &str, b: &str, c: &str, d: &str, e: &str, f: &str, g: &str, h: &str| {
+        format!("{a:<15} {b:>11} {c:>12} {d:>15} {e:>13} {f:>15} {g:>16} {h:>14}")
+    };
+    let unit = format!("({})", c.distance.unit());
     let _ = writeln!(
         out,
-        "algorithm       max succ% episode  total dist   min dist   greedy succ%  greedy dist  shortest"
+        "{}\n{}",
+        line(
+            "algorithm",
+            "max success",
+            "success ep.",
+            "total distance",
+            "min distance",
+            "greedy success",
+            "greedy distance",
+            "shortest tour"
+        ),
+        line("", "(%)", "(episode)", &unit, &unit, "(%)", &unit, &unit)
     );
     for res in &r.results {
         let (t, g) = (&res.table, &res.greedy);
         let _ = writeln!(
             out,
-            "{:<15} {:>9.1} {:>7} {:>11.2} {:>10.2} {:>14.1} {:>12.3} {:>9.3}",
+            "{:<15} {:>11.1} {:>12} {:>15.2} {:>13.2} {:>15.1} {:>16.3} {:>14.3}",
             res.algorithm.name(),
             t.max_success_rate * 100.0,
             t.success_episode_count,
