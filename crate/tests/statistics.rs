@@ -158,7 +158,7 @@ fn standard_errors_match_the_spread_of_batch_means() {
     let reports: Vec<TrainReport> = batches.iter().map(|b| exp.report(b)).collect();
     for (m, (name, all)) in metrics(&whole.curves).into_iter().enumerate() {
         let (mut ratio_sum, mut covered, mut cases) = (0.0, 0, 0);
-        for e in 10..100 {
+        for (e, &whole_mean) in all.iter().enumerate().skip(10) {
             let means: Vec<f64> = reports.iter().map(|r| metrics(&r.curves)[m].1[e]).collect();
             let errs: Vec<f64> = reports
                 .iter()
@@ -172,7 +172,7 @@ fn standard_errors_match_the_spread_of_batch_means() {
             covered += means
                 .iter()
                 .zip(&errs)
-                .filter(|(x, se)| (*x - all[e]).abs() <= 1.96 * *se)
+                .filter(|(x, se)| (*x - whole_mean).abs() <= 1.96 * *se)
                 .count();
             cases += means.len();
         }
