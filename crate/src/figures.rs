@@ -1,5 +1,6 @@
 //! The paper's figures as SVG (plotters): average reward (Fig. 5), success rate (Fig. 6),
-//! average distance (Fig. 7), one line per scale factor, and the normalised metrics (Fig. 8).
+//! average distance (Fig. 7), one line per scale factor with its 95% band over runs shaded
+//! (±1.96 standard errors, `curves_stderr`), and the normalised metrics (Fig. 8).
 //! Native only: plotters' text measuring needs a DOM on wasm, so the page draws its own charts.
 
 use crate::error::ConfigError;
@@ -25,19 +26,32 @@ const PALETTE: [RGBColor; 8] = [
     RGBColor(23, 190, 207),
 ];
 
-/// One line of a chart.
+/// One line of a chart, with its band (`(x, low, high)`; empty: none).
 struct Series {
     label: String,
     points: Vec<(f64, f64)>,
+    band: Vec<(f64, f64, f64)>,
+}
+
+/// The band's outline: along the top left to right, back along the bottom.
+fn band_outline(band: &[(f64, f64, f64)]) -> Vec<(f64, f64)> {
+    let finite = || band.iter().filter(|b| b.1.is_finite() && b.2.is_finite());
+    finite()
+        .map(|&(x, _, hi)| (x, hi))
+        .chain(finite().rev().map(|&(x, lo, _)| (x, lo)))
+        .collect()
 }
 
 fn bounds(series: &[Series]) -> (f64, f64, f64, f64) {
+    let bands = series.iter().flat_map(|s| band_outline(&s.band));
     let pts = series
         .iter()
-        .flat_map(|s| s.points.iter())
-        .filter(|p| p.1.is_finite());
+        .flat_map(|s| s.points.iter().copied())
+        .chain(bands)
+        .filter(|p| p.1.is_finite())
+        .collect::<Vec<_>>();
     let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
-    for &(x, y) in pts {
+    for (x, y) in pts {
         (x0, x1, y0, y1) = (x0.min(x), x1.max(x), y0.min(y), y1.max(y));
     }
     let pad = ((y1 - y0) * 0.05).max(1e-6);
@@ -80,6 +94,15 @@ fn draw_line_chart(
         .draw()?;
     for (i, s) in series.iter().enumerate() {
         let color = PALETTE[i % PALETTE.len()];
+        if !s.band.is_empty() {
+            chart.draw_series(std::iter::once(Polygon::new(
+                band_outline(&s.band),
+                color.mix(0.15).filled(),
+            )))?;
+        }
+    }
+    for (i, s) in series.iter().enumerate() {
+        let color = PALETTE[i % PALETTE.len()];
         chart
             .draw_series(LineSeries::new(
                 s.points.iter().copied().filter(|p| p.1.is_finite()),
@@ -100,21 +123,34 @@ fn draw_line_chart(
     Ok(())
 }
 
-fn per_episode(
-    report: &SweepReport,
-    pick: fn(&Curves) -> &Vec<f64>,
-    scale_pct: bool,
-) -> Vec<Series> {
+/// One series per scale factor; a success rate (`scale_pct`) is drawn in percent, its band
+/// clipped to 0–100% (the binomial band of a rate near 0 or 1 would leave the range).
+fn per_episode(report: &SweepReport, pick: Pick, scale_pct: bool) -> Vec<Series> {
+    let k = if scale_pct { 100.0 } else { 1.0 };
+    let clip = |v: f64| if scale_pct { v.clamp(0.0, 100.0) } else { v };
     report
         .results
         .iter()
-        .map(|r| Series {
-            label: format!("s = {:.2}", r.scale),
-            points: pick(&r.curves)
-                .iter()
-                .enumerate()
-                .map(|(e, &v)| ((e + 1) as f64, if scale_pct { v * 100.0 } else { v }))
-                .collect(),
+        .map(|r| {
+            let (mean, se) = (pick(&r.curves), pick(&r.curves_stderr));
+            let x = |e: usize| (e + 1) as f64;
+            Series {
+                label: format!("s = {:.2}", r.scale),
+                points: mean
+                    .iter()
+                    .enumerate()
+                    .map(|(e, &v)| (x(e), v * k))
+                    .collect(),
+                band: mean
+                    .iter()
+                    .zip(se)
+                    .enumerate()
+                    .map(|(e, (&v, &se))| {
+                        let (lo, hi) = ((v - 1.96 * se) * k, (v + 1.96 * se) * k);
+                        (x(e), clip(lo), clip(hi))
+                    })
+                    .collect(),
+            }
         })
         .collect()
 }
@@ -206,16 +242,17 @@ pub fn write_all(report: &SweepReport, dir: &Path) -> Result<Vec<PathBuf>, Error
             .iter()
             .map(|r| (r.scale, f(&r.normalised)))
             .collect(),
+        band: Vec::new(),
     };
     let normalised = [
         over_s(|n| n.total_distance, "total distance"),
         over_s(|n| n.min_distance, "minimum distance"),
-        over_s(|n| n.episode_count, "episode count"),
+        over_s(|n| n.episode_count, "distance ep."),
     ];
     let path = dir.join("normalised.svg");
     let title = format!(
-        "Normalised metrics, {grid} (Fig. 8): optimum s = {}",
-        report.optimum_scale
+        "Normalised metrics, {grid} (Fig. 8): optimum s = {}, balanced s = {}",
+        report.optimum_scale, report.balanced_scale
     );
     let labels = (title.as_str(), "scale factor s", "normalised value");
     let svg = line_chart(labels, Legend::LowerLeft, &normalised)?;

@@ -263,3 +263,33 @@ fn bands_are_the_same_bits_on_any_thread_count() {
         );
     }
 }
+
+#[test]
+fn figures_shade_one_band_per_scale_factor() {
+    let dir = Scratch::new("bands");
+    let out = dir.path().join("figs");
+    let out_text = out.to_str().unwrap();
+    let args = [
+        "figures",
+        "--runs",
+        "6",
+        "--episodes",
+        "8",
+        "--scales",
+        "0,0.1,0.2",
+    ];
+    let mut with_out = args.to_vec();
+    with_out.extend(["--out", out_text]);
+    ok(&with_out);
+    for (file, bands) in [
+        ("reward.svg", 3),
+        ("success.svg", 3),
+        ("distance.svg", 3),
+        ("normalised.svg", 0),
+    ] {
+        let svg = std::fs::read_to_string(out.join(file)).unwrap();
+        assert_eq!(svg.matches("<polygon").count(), bands, "{file}");
+    }
+    let normalised = std::fs::read_to_string(out.join("normalised.svg")).unwrap();
+    assert!(normalised.contains("balanced s = "), "{normalised}");
+}
