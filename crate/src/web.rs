@@ -193,6 +193,15 @@ pub fn plan_sweep(config: JsValue, scales: &str) -> Result<Vec<f64>, JsValue> {
     Ok(scales)
 }
 
+/// The paper's published Tables III–VI for a preset (`"paper-3x3"`, `"paper-4x4"`):
+/// `{tables, scales, rows: [{max_success_rate, success_episode_count, total_distance,
+/// min_distance, distance_episode_count}], chosen_scale}`, from [`crate::paper`]; rows in the
+/// order of `scales`, success as a fraction, distances in cell units.
+#[wasm_bindgen]
+pub fn paper_tables(preset: &str) -> Result<JsValue, JsValue> {
+    to_js(&Preset::parse(preset).map_err(config_error)?.published())
+}
+
 /// Panics on purpose: the page's test of worker-crash recovery.
 #[wasm_bindgen]
 pub fn debug_panic() {
@@ -273,6 +282,12 @@ impl Lab {
     /// The curves so far, as fresh `Float64Array`s (transferable to the main thread).
     pub fn curves(&self) -> Result<Object, JsValue> {
         curves_object(&self.trainer.curves())
+    }
+
+    /// The standard errors of [`Lab::curves`], the same keys (the 95% band is ±1.96 of them;
+    /// NaN where fewer than two runs have reached an episode).
+    pub fn curves_stderr(&self) -> Result<Object, JsValue> {
+        curves_object(&self.trainer.curves_stderr())
     }
 
     /// The cells of the latest episode of the block's first run.

@@ -236,3 +236,67 @@ fn every_distance_model_has_the_native_optimum() {
         }
     }
 }
+
+#[wasm_bindgen_test]
+fn live_standard_errors_have_the_curves_keys_and_end_as_the_reports() {
+    let mut lab = Lab::new(config("paper-3x3")).unwrap();
+    lab.advance(1.0);
+    let early = lab.curves_stderr().unwrap();
+    let reward = js_sys::Float64Array::from(prop(&early, "mean_reward"));
+    assert!(
+        reward.get_index(0) >= 0.0,
+        "episode 1 reached by the whole block"
+    );
+    assert!(reward.get_index(1).is_nan(), "episode 2 not reached yet");
+    while !lab.advance(1e9) {}
+    let live = lab.curves_stderr().unwrap();
+    let report = js_sys::JSON::parse(&lab.result_json().unwrap()).unwrap();
+    let saved = prop(&report, "curves_stderr");
+    for key in [
+        "success_rate",
+        "mean_reward",
+        "mean_steps",
+        "mean_episode_distance",
+        "mean_step_distance",
+    ] {
+        let live: Vec<f64> = js_sys::Float64Array::from(prop(&live, key)).to_vec();
+        let saved: Vec<f64> = js_sys::Array::from(&prop(&saved, key))
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
+        assert_eq!(live, saved, "{key}");
+    }
+}
+
+#[wasm_bindgen_test]
+fn the_papers_tables_cross_to_javascript() {
+    let t = qsd::web::paper_tables("paper-4x4").unwrap();
+    assert_eq!(prop(&t, "tables").as_string().unwrap(), "Tables IV and VI");
+    assert_eq!(prop(&t, "chosen_scale").as_f64(), Some(0.08));
+    let rows = js_sys::Array::from(&prop(&t, "rows"));
+    assert_eq!(rows.length(), 6);
+    assert_eq!(prop(&rows.get(5), "total_distance").as_f64(), Some(48.03));
+    assert_eq!(prop(&rows.get(0), "max_success_rate").as_f64(), Some(0.58));
+    let e = qsd::web::paper_tables("paper-5x5").unwrap_err();
+    assert_eq!(prop(&e, "field").as_string().unwrap(), "preset");
+}
+
+#[wasm_bindgen_test]
+fn a_one_run_sweep_assembles_with_null_standard_errors() {
+    let reports: Vec<JsValue> = [0.0, 0.1]
+        .iter()
+        .map(|&s| {
+            let c = config("paper-3x3");
+            Reflect::set(&c, &"scale".into(), &s.into()).unwrap();
+            Reflect::set(&c, &"runs".into(), &1.into()).unwrap();
+            js_sys::JSON::parse(&train(c, 1e9)).unwrap()
+        })
+        .collect();
+    let c = config("paper-3x3");
+    Reflect::set(&c, &"runs".into(), &1.into()).unwrap();
+    let assembled = qsd::web::assemble_sweep(c, reports).unwrap();
+    assert!(
+        assembled.contains("\"mean_reward\": [\n          null,"),
+        "{assembled}"
+    );
+}
