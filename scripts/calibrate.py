@@ -4,28 +4,26 @@ Tables III/IV (maximum success rate per scale factor). The paper omits these par
 
 Usage: scripts/calibrate.py [3x3|4x4] [--runs N]   (needs target/release/qsd: cargo build --release)
 Prints every candidate's score (RMS error in percentage points over the paper's s values), best last.
+The paper's values come from the core (crate/src/paper.rs), as each sweep result's `paper` row.
 """
 import itertools, json, subprocess, sys
 from pathlib import Path
 
 QSD = Path(__file__).resolve().parent.parent / "target" / "release" / "qsd"
-PAPER = {  # Table III and Table IV: scale -> maximum success rate (%)
-    "3x3": {0: 86, 0.04: 86, 0.08: 86, 0.10: 84, 0.15: 79, 0.20: 68, 0.24: 56},
-    "4x4": {0: 58, 0.04: 57, 0.06: 59, 0.08: 56, 0.10: 47, 0.12: 35},
-}
 GRID = {
     "3x3": dict(alpha=[0.1, 0.3, 0.5], gamma=[0.8, 0.9, 0.95], epsilon=[0.1, 0.12, 0.14, 0.15, 0.16, 0.18], max_steps=[10, 11, 12]),
     "4x4": dict(alpha=[0.1, 0.3, 0.5], gamma=[0.8, 0.9, 0.95], epsilon=[0.08, 0.09, 0.1, 0.11, 0.12], max_steps=[12, 13, 14, 15]),
 }
 
 def score(grid, runs, alpha, gamma, epsilon, max_steps):
-    scales = ",".join(str(s) for s in PAPER[grid])
+    # No --scales: the preset's sweep is the paper's list, and every result carries its row.
     out = subprocess.run([str(QSD), "sweep", "--preset", f"paper-{grid}", "--runs", str(runs),
                           "--alpha", str(alpha), "--gamma", str(gamma), "--epsilon", str(epsilon),
-                          "--max-steps", str(max_steps), "--scales", scales, "--format", "json"],
+                          "--max-steps", str(max_steps), "--format", "json"],
                          check=True, capture_output=True, text=True).stdout
-    got = [r["table"]["max_success_rate"] * 100 for r in json.loads(out)["results"]]
-    want = list(PAPER[grid].values())
+    results = json.loads(out)["results"]
+    got = [r["table"]["max_success_rate"] * 100 for r in results]
+    want = [r["paper"]["max_success_rate"] * 100 for r in results]
     return (sum((g - w) ** 2 for g, w in zip(got, want)) / len(want)) ** 0.5, got
 
 def main():
