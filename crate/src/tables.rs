@@ -14,7 +14,10 @@
 //! - **normalised** (Fig. 8): each of total distance, minimum distance and distance episode count,
 //!   min–max normalised over the sweep's scale factors (0 when all are equal).
 //! - **optimum_scale**: the `s` with the smallest sum of the three normalised values (the "dip");
-//!   ties go to the smaller `s`.
+//!   ties go to the smaller `s`. It looks at distance only; [`crate::tradeoff`] adds the
+//!   balanced pick that keeps success, the edge flags and the Pareto front.
+//!
+//! The paper's own rows are in [`crate::paper`].
 
 use crate::math;
 use crate::metrics::Curves;
