@@ -36,6 +36,8 @@ pub struct TrainReport {
     pub total_steps: u64,
     /// The averaged curves (Fig. 5–7).
     pub curves: Curves,
+    /// The standard error of each curve's mean, per episode; the 95% band is ±1.96 of it.
+    pub curves_stderr: Curves,
     /// The greedy evaluation of the learned policies.
     pub greedy: Greedy,
     /// This configuration's row of Tables III–VI.
@@ -51,12 +53,17 @@ pub struct ScaleResult {
     pub total_steps: u64,
     /// The averaged curves.
     pub curves: Curves,
+    /// Their standard errors (see [`TrainReport::curves_stderr`]).
+    pub curves_stderr: Curves,
     /// The greedy evaluation.
     pub greedy: Greedy,
     /// The row of Tables III–VI.
     pub table: TableRow,
     /// Fig. 8's normalised metrics.
     pub normalised: Normalised,
+    /// The paper's published row for this `s` (Tables III–VI, [`crate::paper`]), when the
+    /// layout is the paper's and the paper tried this `s`; else `null`.
+    pub paper: Option<TableRow>,
 }
 
 /// The result of `qsd sweep`.
@@ -66,8 +73,16 @@ pub struct SweepReport {
     pub config: Config,
     /// One result per scale factor, in the order given.
     pub results: Vec<ScaleResult>,
-    /// The chosen scale factor (see [`crate::tables`] for the rule).
+    /// The chosen scale factor by the paper's Fig. 8 rule (see [`crate::tables`]).
     pub optimum_scale: f64,
+    /// The Fig. 8 rule among the `s` that keep success (see [`crate::tradeoff`]).
+    pub balanced_scale: f64,
+    /// `optimum_scale` is the smallest or largest `s` swept: the optimum may lie beyond.
+    pub optimum_at_edge: bool,
+    /// `balanced_scale` is the smallest or largest `s` swept.
+    pub balanced_at_edge: bool,
+    /// The `s` on the Pareto front of (maximum success, total distance), in sweep order.
+    pub pareto_front: Vec<f64>,
 }
 
 /// The result of `qsd optimum`: the layout and its shortest cleaning tour.
