@@ -222,6 +222,14 @@ fn curves_object(c: &crate::metrics::Curves) -> Result<Object, JsValue> {
     Ok(out)
 }
 
+/// The whole training in one call, run after run, as `qsd train --threads 1` does it: exactly
+/// what `qsd train --format json` prints. The page trains through [`Lab`] (its curves grow);
+/// this is the benchmark's and the tests' comparison of wasm with native on the same path.
+#[wasm_bindgen]
+pub fn train(config: JsValue) -> Result<String, JsValue> {
+    Ok(to_json(&Experiment::new(config_from(config)?).train()))
+}
+
 /// The exact optimum of a configuration's layout: `{optimal_tour_length, tour, optimal_steps}`
 /// (Held–Karp, under its distance model and start rule).
 #[wasm_bindgen]

@@ -64,6 +64,12 @@ fn wasm_training_matches_native_bit_for_bit_4x4() {
 }
 
 #[wasm_bindgen_test]
+fn training_in_one_call_equals_the_lab_and_native() {
+    let native = native_reference("train-3x3.json");
+    assert_eq!(qsd::web::train(config("paper-3x3")).unwrap(), native.trim_end());
+}
+
+#[wasm_bindgen_test]
 fn slice_size_does_not_change_the_result() {
     assert_eq!(
         train(config("paper-3x3"), 1.0),
