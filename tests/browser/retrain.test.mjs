@@ -82,3 +82,26 @@ test('a chart reads out the episode and every curve, by pointer and by keyboard'
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('every curve carries its 95% band, ±1.96 of the core’s standard errors, and the toggle hides them', async () => {
+  const { page } = await openLab(env, 'runs=20&episodes=30');
+  await page.getByRole('button', { name: 'Train', exact: true }).click();
+  await waitForStatus(page, 'Finished');
+  const check = await page.evaluate(() => {
+    const stderr = JSON.parse(window.qsdLab.lastResultJson).curves_stderr;
+    const { curves, bands } = window.qsdLab.charts.current;
+    const i = 20;
+    return {
+      upper: bands.mean_reward.upper[i], want: curves.mean_reward[i] + 1.96 * stderr.mean_reward[i],
+      lower: bands.success_rate.lower[i], floor: Math.max(0, curves.success_rate[i] - 1.96 * stderr.success_rate[i]),
+      drawn: window.qsdLab.charts.series({ curve: 'mean_reward' }).at(-1).band !== undefined,
+    };
+  });
+  assert.ok(Math.abs(check.upper - check.want) < 1e-12, `${check.upper} vs ${check.want}`);
+  assert.ok(Math.abs(check.lower - check.floor) < 1e-12);
+  assert.equal(check.drawn, true);
+  await page.getByText('Show 95% bands').click();
+  assert.equal(await page.evaluate(() => window.qsdLab.charts.series({ curve: 'mean_reward' }).at(-1).band), undefined);
+  assert.match(new URL(page.url()).hash, /bands=0/);
+  await page.close();
+});

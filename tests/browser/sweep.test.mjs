@@ -20,7 +20,7 @@ test('a sweep fills the tables, marks the optimum and exports the CLI’s JSON',
   await waitForStatus(page, 'Sweep finished', 60_000);
   assert.equal(await page.locator('#sweep-success tr').count(), 3);
   assert.equal(await page.locator('#sweep-distance tr').count(), 3);
-  assert.equal(await page.locator('#sweep-success tr.optimum').count(), 1);
+  assert.ok(await page.locator('#sweep-success tr.optimum').count() >= 1, 'the picks are marked');
   assert.equal(await page.evaluate(() => document.querySelector('progress').value), 1);
 
   const [download] = await Promise.all([
@@ -30,8 +30,14 @@ test('a sweep fills the tables, marks the optimum and exports the CLI’s JSON',
   const text = await readFile(await download.path(), 'utf8');
   const cli = execFileSync(bin, ['sweep', '--grid', '3x3', '--runs', '20', '--episodes', '40', '--scales', '0,0.1,0.2', '--format', 'json'], { encoding: 'utf8', maxBuffer: 64 << 20 });
   assert.ok(text.trimEnd() === cli.trimEnd(), 'the sweep JSON equals the CLI output');
-  const optimum = JSON.parse(cli).optimum_scale;
-  assert.match(await page.locator('#sweep-summary').textContent(), new RegExp(`s = ${optimum.toFixed(2)}`));
+  const { optimum_scale: optimum, balanced_scale: balanced } = JSON.parse(cli);
+  const summary = await page.locator('#sweep-summary').textContent();
+  assert.match(summary, new RegExp(`Fig\\. 8 rule.*s = ${optimum.toFixed(2)}`));
+  assert.match(summary, new RegExp(`Balanced rule.*s = ${balanced.toFixed(2)}`));
+  // Distinct column names with units; the paper's values beside ours (it tried 0, 0.1 and 0.2).
+  const heads = await page.locator('#sweep-distance-head th').allTextContents();
+  assert.ok(heads.includes('Total distance (cells), ours') && heads.includes('Distance low from (episode), ours'), heads.join(' | '));
+  assert.equal(new Set(heads.filter((h) => h !== 'paper' && h !== 'diff')).size, heads.filter((h) => h !== 'paper' && h !== 'diff').length, 'distinct names');
   assert.deepEqual(errors, []);
   await page.close();
 });

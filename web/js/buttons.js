@@ -26,6 +26,7 @@ export function createButtons(app) {
     setAvailable('keep', Boolean(run.curves));
     setAvailable('clear-kept', kept.length > 0);
     setAvailable('use-optimum', Boolean(sweep.last));
+    setAvailable('use-balanced', Boolean(sweep.last));
     setAvailable('export-sweep', Boolean(sweep.last));
   }
 

@@ -20,6 +20,32 @@ export const CHARTS = [
 
 const ASPECT = 0.72;
 const REFERENCE_COLOR = '#7b5ea7';
+/**
+ * The 95% bands of a run's curves: each curve ± 1.96 standard errors over runs (the core's
+ * `curves_stderr`; NaN, or null in JSON, where fewer than two runs reached an episode).
+ * Computed once per set of curves, so a frame only draws them.
+ * @param {Record<string, ArrayLike<number>>} curves
+ * @param {Record<string, ArrayLike<number|null>>|null|undefined} stderr
+ */
+export function bandsOf(curves, stderr) {
+  if (!stderr) return null;
+  const out = {};
+  for (const [key, values] of Object.entries(curves)) {
+    const se = stderr[key];
+    if (!se) continue;
+    const upper = new Float64Array(values.length);
+    const lower = new Float64Array(values.length);
+    const clip = key === 'success_rate' ? (v) => Math.min(1, Math.max(0, v)) : (v) => v;
+    for (let i = 0; i < values.length; i++) {
+      const e = se[i] === null || se[i] === undefined ? NaN : 1.96 * se[i];
+      upper[i] = clip(values[i] + e);
+      lower[i] = clip(values[i] - e);
+    }
+    out[key] = { upper, lower };
+  }
+  return out;
+}
+
 /** The run before the current one: faint, dotted, behind everything. */
 const GHOST_COLOR = '#a3adb8';
 const EXPORT_SIZE = { width: 720, height: 320 };
@@ -49,6 +75,8 @@ export class ChartPanel {
     this.ghost = null;
     /** Legend labels in plain words (setPlainLabels). */
     this.plain = false;
+    /** Draw the 95% bands (setBands). */
+    this.showBands = true;
     /** Per chart: the last drawn layout (the readout maps the pointer through it). */
     this.layouts = {};
     /** Per chart: the episode the readout points at (a dashed guide is drawn there). */
@@ -71,8 +99,8 @@ export class ChartPanel {
    * Show (or clear, with null) the run before the current one as a faint ghost,
    * so a change of settings reads as before / after.
    */
-  setGhost(curves, label, plain = label) {
-    this.ghost = curves ? { label: `before: ${label}`, plain: `before: ${plain}`, color: GHOST_COLOR, curves, ghost: true } : null;
+  setGhost(curves, label, plain = label, stderr = null) {
+    this.ghost = curves ? { label: `before: ${label}`, plain: `before: ${plain}`, color: GHOST_COLOR, curves, ghost: true, bands: bandsOf(curves, stderr) } : null;
     this.keptVersion += 1;
     this.renderLegend();
     this.redraw();
@@ -84,8 +112,16 @@ export class ChartPanel {
   }
 
   /** Show the current run's curves (label e.g. "s = 0.10 (training)"). */
-  setCurrent(curves, label, plain = label) {
-    this.current = curves ? { label, plain, color: COLORS.current, curves } : null;
+  setCurrent(curves, label, plain = label, stderr = null) {
+    this.current = curves ? { label, plain, color: COLORS.current, curves, bands: bandsOf(curves, stderr) } : null;
+    this.redraw();
+  }
+
+  /** Draw (or hide) every curve's 95% band. */
+  setBands(on) {
+    if (this.showBands === on) return;
+    this.showBands = on;
+    this.keptVersion += 1;
     this.redraw();
   }
 
@@ -132,6 +168,7 @@ export class ChartPanel {
   /** Replace the kept curves (the page owns the list; this only draws it). */
   setKept(kept) {
     this.kept = kept;
+    for (const set of kept) set.bands ??= bandsOf(set.curves, set.stderr);
     this.keptVersion += 1;
     this.renderLegend();
     this.redraw();
@@ -150,6 +187,7 @@ export class ChartPanel {
       dash: set.ghost ? [2, 3] : set === this.current || keptIndex(set) % 2 === 0 ? [] : [6, 3],
       // Kept curves are copies that never change: their decimation is cached.
       frozen: set !== this.current,
+      band: this.showBands ? set.bands?.[chart.curve] : undefined,
     }));
   }
 

@@ -68,8 +68,7 @@ export function createExports(app) {
   $('export-figures').addEventListener('click', async () => {
     const format = $('figure-format').value;
     const files = await views.charts.figures(format);
-    const sweepFigure = await views.sweep.figure(format);
-    if (sweepFigure) files.push(sweepFigure);
+    files.push(...(await views.sweep.figures(format)));
     for (const f of files) download(f.name, f.blob);
     say(`Downloaded ${files.map((f) => f.name).join(', ')}.`, true);
   });

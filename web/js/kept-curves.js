@@ -15,8 +15,8 @@ export function createKeptCurves(app) {
     const { run } = session;
     if (!run.curves) return say('Nothing to keep yet: train first.', true);
     const { label, plain } = runNames(run.config, run.status === 'finished');
-    const clone = Object.fromEntries(Object.entries(run.curves).map(([k, v]) => [k, Float64Array.from(v)]));
-    session.kept.push({ label, plain, color: keptColor(session.keptTotal++), curves: clone });
+    const copy = (curves) => curves && Object.fromEntries(Object.entries(curves).map(([k, v]) => [k, Float64Array.from(v)]));
+    session.kept.push({ label, plain, color: keptColor(session.keptTotal++), curves: copy(run.curves), stderr: copy(run.stderr) });
     views.charts.setKept(session.kept);
     say(`Kept the curve ${label}.`, true);
     app.reload.save();

@@ -54,7 +54,8 @@ app.views = {
     (index) => app.kept.remove(index),
   ),
   sweep: new SweepView({
-    successBody: $('sweep-success'), distanceBody: $('sweep-distance'), canvas: $('chart-normalised'),
+    successBody: $('sweep-success'), distanceBody: $('sweep-distance'), successHead: $('sweep-success-head'),
+    distanceHead: $('sweep-distance-head'), canvas: $('chart-normalised'), tradeoff: $('chart-tradeoff'),
     legend: $('normalised-legend'), summary: $('sweep-summary'),
   }),
   animator: new EpisodeAnimator((frame) => {

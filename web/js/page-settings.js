@@ -15,6 +15,7 @@ export function applyPageSettings({ session, views }) {
   document.body.classList.toggle('classroom', Boolean(state.classroom));
   document.body.classList.toggle('presenter', Boolean(state.presenter));
   views.charts.setPlainLabels(Boolean(state.classroom));
+  views.charts.setBands(state.bands !== false);
   views.animator.setSpeed(state.speed);
   views.charts.setDistanceView(state.distance_view);
   const perEpisode = state.distance_view === 'episode';

@@ -76,6 +76,20 @@ export class CanvasPainter {
       ctx.strokeRect(x, y, w, h);
     }
   }
+  /** A filled band: `nu` points of `upper` forwards, then `nl` of `lower` backwards. */
+  band(upper, nu, lower, nl, { fill, opacity }) {
+    const { ctx } = this;
+    ctx.save();
+    ctx.globalAlpha = opacity;
+    ctx.fillStyle = fill;
+    ctx.beginPath();
+    ctx.moveTo(upper[0], upper[1]);
+    for (let i = 1; i < nu; i++) ctx.lineTo(upper[2 * i], upper[2 * i + 1]);
+    for (let i = nl - 1; i >= 0; i--) ctx.lineTo(lower[2 * i], lower[2 * i + 1]);
+    ctx.closePath();
+    ctx.fill();
+    ctx.restore();
+  }
   circle(x, y, r, { fill, stroke }) {
     const { ctx } = this;
     ctx.beginPath();
@@ -123,6 +137,12 @@ export class SvgPainter {
     for (let i = from; i < to; i++) points.push([xy[2 * i], xy[2 * i + 1]]);
     this.line(points, style);
   }
+  band(upper, nu, lower, nl, { fill, opacity }) {
+    const pts = [];
+    for (let i = 0; i < nu; i++) pts.push(`${num(upper[2 * i])} ${num(upper[2 * i + 1])}`);
+    for (let i = nl - 1; i >= 0; i--) pts.push(`${num(lower[2 * i])} ${num(lower[2 * i + 1])}`);
+    this.parts.push(`<path d="M${pts.join('L')}Z" fill="${fill}" fill-opacity="${opacity}" stroke="none"/>`);
+  }
   rect(x, y, w, h, { fill, stroke }) {
     this.parts.push(`<rect x="${num(x)}" y="${num(y)}" width="${num(w)}" height="${num(h)}" fill="${fill ?? 'none'}"${stroke ? ` stroke="${stroke}"` : ''}/>`);
   }
@@ -161,7 +181,9 @@ function formatTick(v) {
 
 // Buffers reused from frame to frame (drawing is synchronous, one chart at a time).
 const scratch = [];
+const bandScratch = [];
 let screen = new Float64Array(2 * 4096);
+let screenLow = new Float64Array(2 * 4096);
 /** Decimations of frozen series: data array → { xMin, xMax, columns, line }. */
 const frozenCache = new WeakMap();
 
@@ -170,9 +192,9 @@ const frozenCache = new WeakMap();
  * y-value series are decimated to ≤ 4 points per pixel column; [x, y] pairs
  * (a few sweep points) are kept as they are.
  */
-function seriesLine(series, index, xMin, xMax, columns) {
+function seriesLine(series, index, xMin, xMax, columns, pool = scratch, slot = index) {
   const { data } = series;
-  const out = (scratch[index] ??= new Decimated());
+  const out = (pool[slot] ??= new Decimated());
   if (data.length && Array.isArray(data[0])) {
     out.clear();
     for (const [x, y] of data) {
@@ -242,14 +264,28 @@ export function layoutChart(spec) {
   } else {
     [xMin, xMax] = pairExtent(spec.series);
     if (!(xMax >= xMin)) [xMin, xMax] = spec.xRange ?? [1, 10];
+    else if (spec.xPad) {
+      // Room around the outermost points (a scatter's dots and labels).
+      const pad = (xMax - xMin) * spec.xPad || Math.abs(xMax) * spec.xPad || 1;
+      xMin -= pad;
+      xMax += pad;
+    }
   }
   if (xMax === xMin) xMax = xMin + 1;
   const columns = Math.max(1, Math.ceil(plotW * (spec.pixelRatio ?? 1)));
   const lines = spec.series.map((s, i) => seriesLine(s, i, xMin, xMax, columns));
+  // A band (e.g. ±1.96 standard errors) is its upper and lower curve, each decimated in the
+  // same columns; it stays in view like the line.
+  const bands = spec.series.map((s, i) => {
+    if (!s.band) return null;
+    const slot = (bandScratch[i] ??= [null, null]);
+    const side = (data, k) => seriesLine({ data, frozen: s.frozen }, `band${k}`, xMin, xMax, columns, slot, k);
+    return [side(s.band.upper, 0), side(s.band.lower, 1)];
+  });
 
   // y bounds from each line's extremes (cached for frozen series): no pass over every sample.
   let [yLo, yHi, count] = [Infinity, -Infinity, 0];
-  for (const line of lines) {
+  for (const line of [...lines, ...bands.flat().filter(Boolean)]) {
     if (!line.finite) continue;
     count += line.finite;
     yLo = Math.min(yLo, line.lo * yScale, line.hi * yScale);
@@ -268,7 +304,7 @@ export function layoutChart(spec) {
     yMax += pad;
     if (spec.snapY && count) [yMin, yMax] = snapOut(yMin, yMax);
   }
-  return { spec, margin, plotW, plotH, xMin, xMax, yMin, yMax, count, ref, lines };
+  return { spec, margin, plotW, plotH, xMin, xMax, yMin, yMax, count, ref, lines, bands };
 }
 
 /** Round [lo, hi] out to multiples of a fifth of its tick step (2–4 % of the span). */
@@ -280,7 +316,7 @@ function snapOut(lo, hi) {
 }
 
 /** Data → drawing coordinates of a layout. */
-function scales({ margin, plotW, plotH, xMin, xMax, yMin, yMax }) {
+export function scales({ margin, plotW, plotH, xMin, xMax, yMin, yMax }) {
   return {
     xs: (x) => margin.left + ((x - xMin) / (xMax - xMin)) * plotW,
     ys: (y) => margin.top + (1 - (y - yMin) / (yMax - yMin)) * plotH,
@@ -346,6 +382,7 @@ export function drawChartLines(p, layout, from = 0, to = layout.lines.length) {
   for (let i = from; i < to; i++) {
     const s = spec.series[i];
     const line = lines[i];
+    if (layout.bands?.[i]) drawBand(p, layout, layout.bands[i], s.color);
     if (screen.length < 2 * line.length) screen = new Float64Array(2 * line.length);
     const { xy } = line;
     for (let k = 0; k < line.length; k++) {
@@ -357,7 +394,7 @@ export function drawChartLines(p, layout, from = 0, to = layout.lines.length) {
     let start = 0;
     for (let k = 0; k <= line.length; k++) {
       if (k < line.length && !Number.isNaN(screen[2 * k])) continue;
-      if (k - start > 1) p.polyline(screen, start, k, style);
+      if (k - start > 1 && style.width > 0) p.polyline(screen, start, k, style); // width 0: dots only
       else if (k - start === 1) p.circle(screen[2 * start], screen[2 * start + 1], 1.5, { fill: s.color });
       start = k + 1;
     }
@@ -367,6 +404,33 @@ export function drawChartLines(p, layout, from = 0, to = layout.lines.length) {
       }
     }
   }
+}
+
+/**
+ * Fill a series' band: its decimated upper curve forwards, then its lower curve backwards
+ * (each keeps its own points; non-finite ones, episodes no run has reached, are skipped).
+ */
+function drawBand(p, layout, [upper, lower], color) {
+  const { yMin, yMax, spec } = layout;
+  const { yScale = 1 } = spec;
+  const { xs, ys } = scales(layout);
+  const project = (line, out) => {
+    let n = 0;
+    for (let k = 0; k < line.length; k++) {
+      const x = line.xy[2 * k];
+      const y = line.xy[2 * k + 1];
+      if (Number.isNaN(x) || !Number.isFinite(y)) continue;
+      out[2 * n] = xs(x);
+      out[2 * n + 1] = ys(Math.min(yMax, Math.max(yMin, y * yScale)));
+      n += 1;
+    }
+    return n;
+  };
+  if (screen.length < 2 * upper.length) screen = new Float64Array(2 * upper.length);
+  if (screenLow.length < 2 * lower.length) screenLow = new Float64Array(2 * lower.length);
+  const nu = project(upper, screen);
+  const nl = project(lower, screenLow);
+  if (nu > 1 && nl > 1) p.band(screen, nu, screenLow, nl, { fill: color, opacity: 0.16 });
 }
 
 /**

@@ -9,9 +9,9 @@ import { gapText, runLabel } from './labels.js';
 
 const $ = (id) => document.getElementById(id);
 
-/** A report's curves as the typed arrays the charts draw. */
+/** A report's curves as the typed arrays the charts draw (JSON's null, "no value", as NaN). */
 function typed(curves) {
-  return Object.fromEntries(Object.entries(curves).map(([k, v]) => [k, Float64Array.from(v)]));
+  return Object.fromEntries(Object.entries(curves).map(([k, v]) => [k, Float64Array.from(v, (x) => (x === null ? NaN : x))]));
 }
 
 /** @param {object} app the page (main.js) */
@@ -24,9 +24,10 @@ export function createReload(app) {
     const { run } = session;
     const parsed = JSON.parse(json);
     run.id += 1;
-    Object.assign(run, { key: JSON.stringify(config), config, status: 'finished', curves: typed(parsed.curves), progress: null });
+    const stderr = parsed.curves_stderr ? typed(parsed.curves_stderr) : null;
+    Object.assign(run, { key: JSON.stringify(config), config, status: 'finished', curves: typed(parsed.curves), stderr, progress: null });
     session.result = { json, config, parsed, runId: run.id };
-    app.training.showCurrent(run.curves, true);
+    app.training.showCurrent(run.curves, true, run.stderr);
     const gap = gapText(parsed.greedy);
     $('gap-text').textContent = gap;
     $('gap-text').hidden = !gap;

@@ -40,7 +40,7 @@ export function createSession(state) {
     /** Every control's value (state.js); loading a link replaces its fields in place. */
     state,
     /** @type {Run} */
-    run: { id: 0, key: '', config: null, status: 'idle', curves: null, progress: null, stepping: false },
+    run: { id: 0, key: '', config: null, status: 'idle', curves: null, stderr: null, progress: null, stepping: false },
     /** @type {object|null} the config last sent to training (Train or Step episode) */
     trainConfig: null,
     /** @type {Result|null} the last finished training (kept through worker restarts, cleared by Reset) */

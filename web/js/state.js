@@ -69,12 +69,13 @@ const PAGE_FIELDS = {
   classroom: { type: 'bool', url: 'classroom', label: 'Classroom mode' },
   auto: { type: 'bool', url: 'auto', label: 'Retrain when a setting changes' },
   presenter: { type: 'bool', url: 'presenter', label: 'Presenter: large type' },
+  bands: { type: 'bool', url: 'bands', label: 'Show 95% bands' },
   // A lesson from web/lessons/ and its step (lesson-panel.js).
   lesson: { type: 'name', url: 'lesson', label: 'Lesson' },
   step: { type: 'number', url: 'step', label: 'Lesson step', min: 1, max: 50 },
 };
 
-export const PAGE_DEFAULTS = { pace: 'max', speed: 4, classroom: false, presenter: false, distance_view: 'step', auto: true, lesson: '', step: 1 };
+export const PAGE_DEFAULTS = { pace: 'max', speed: 4, classroom: false, presenter: false, distance_view: 'step', auto: true, bands: true, lesson: '', step: 1 };
 
 /**
  * Every field by state key. A null-prototype object, so a link key such as

@@ -101,8 +101,10 @@ export function createSweepController(app) {
     $('sweep-progress').value = 1;
     views.sweep.show(sweep.last.parsed);
     app.reload.save();
-    const opt = sweep.last.parsed.optimum_scale;
-    say(Number.isFinite(opt) ? `Sweep finished: optimum s = ${opt.toFixed(2)}` : 'Sweep finished.', true);
+    const { optimum_scale: fig8, balanced_scale: balanced } = sweep.last.parsed;
+    const pick = (name, s) => (Number.isFinite(s) ? `${name} s = ${s.toFixed(2)}` : null);
+    const picks = [pick('Fig. 8 rule', fig8), pick('balanced rule', balanced)].filter(Boolean);
+    say(picks.length ? `Sweep finished: ${picks.join('; ')}.` : 'Sweep finished.', true);
     app.buttons.update();
   }
 
@@ -115,14 +117,18 @@ export function createSweepController(app) {
     app.buttons.update();
   });
 
-  $('use-optimum').addEventListener('click', () => {
-    const opt = sweep.last?.parsed.optimum_scale;
-    if (!Number.isFinite(opt)) return say('Run a sweep first.', true);
-    session.state.scale = opt;
+  /** Put a pick of the last sweep in the s control (a retrain follows, as for any change). */
+  function usePick(key, name) {
+    const s = sweep.last?.parsed[key];
+    if (!Number.isFinite(s)) return say('Run a sweep first.', true);
+    session.state.scale = s;
     app.settings.showControls();
     app.settings.onFieldChange('scale');
-    say(`Scale factor s set to the optimum, ${opt}.`, true);
-  });
+    say(`Scale factor s set to the ${name}, ${s}.`, true);
+  }
+
+  $('use-optimum').addEventListener('click', () => usePick('optimum_scale', 'Fig. 8 pick'));
+  $('use-balanced').addEventListener('click', () => usePick('balanced_scale', 'balanced pick'));
 
   return { cancelSweep, assembleAgain };
 }

@@ -1,64 +1,118 @@
-// The sweep's results: the paper's tables (success; distance) as HTML
-// tables, and the normalised metrics over s with the chosen optimum marked.
+// The sweep's results: the paper's tables (success; distance) with the
+// published values beside ours for the paper presets, the two picks of s
+// said honestly (the paper's Fig. 8 rule, which ignores success, and the
+// balanced rule), the normalised metrics of Fig. 8 and a success-against-
+// distance scatter with the Pareto front.
 
-import { SERIES_COLORS, fitCanvas } from './canvas-util.js';
-import { CanvasPainter, SvgPainter, drawLineChart } from './plot.js';
+import { COLORS, SERIES_COLORS, fitCanvas } from './canvas-util.js';
+import { CanvasPainter, SvgPainter, drawChartFrame, drawChartLines, drawLineChart, layoutChart, scales } from './plot.js';
+import { DISTANCE_MODELS } from './state.js';
 
 const NORMALISED = [
   { key: 'total_distance', label: 'Total distance (normalised)', color: SERIES_COLORS[0] },
   { key: 'min_distance', label: 'Minimum distance (normalised)', color: SERIES_COLORS[1] },
-  { key: 'episode_count', label: 'Episode count (normalised)', color: SERIES_COLORS[2] },
+  { key: 'episode_count', label: 'Distance low from (normalised)', color: SERIES_COLORS[2] },
 ];
 
 const fmt = (v, digits = 2) => (v === null || v === undefined || !Number.isFinite(v) ? '—' : v.toFixed(digits));
 const fmtCount = (v) => (v === null || v === undefined || !Number.isFinite(v) ? '—' : String(Math.round(v)));
-// The core may report the success rate as a fraction (0..1) or in percent.
-const percent = (v) => (Number.isFinite(v) ? (v <= 1 ? v * 100 : v) : NaN);
+const signed = (v, digits) => (Number.isFinite(v) ? `${v >= 0 ? '+' : '−'}${Math.abs(v).toFixed(digits)}` : '—');
+
+/**
+ * A table column: its header, how to read a row's value (ours or the paper's) and its digits.
+ * @typedef {{ head: string, title: string, value: (table: object) => number, digits: number }} Column
+ */
+
+/** @param {string} unit the distance model's unit */
+function columns(unit) {
+  return {
+    success: [
+      { head: 'Max success (%)', title: 'The highest success rate over the episodes (Tables III/IV)', value: (t) => t.max_success_rate * 100, digits: 1 },
+      { head: 'Success reached (episode)', title: 'First episode from which success stays within its band of the maximum', value: (t) => t.success_episode_count, digits: 0 },
+    ],
+    distance: [
+      { head: `Total distance (${unit})`, title: 'Mean over the episodes of the mean episode distance (Tables V/VI)', value: (t) => t.total_distance, digits: 2 },
+      { head: `Min distance (${unit})`, title: 'Smallest mean episode distance over the episodes', value: (t) => t.min_distance, digits: 2 },
+      { head: 'Distance low from (episode)', title: 'First episode from which the mean episode distance stays below the total distance', value: (t) => t.distance_episode_count, digits: 0 },
+    ],
+  };
+}
+
+/** One table's head: s, then each column (with paper and diff beside it when the paper has values). */
+function head(cols, withPaper) {
+  const tr = document.createElement('tr');
+  const th = (text, title) => {
+    const cell = document.createElement('th');
+    cell.scope = 'col';
+    cell.textContent = text;
+    if (title) cell.title = title;
+    return cell;
+  };
+  tr.append(th('s', 'The scale factor of the distance penalty (Eq. 3)'));
+  for (const c of cols) {
+    tr.append(th(withPaper ? `${c.head}, ours` : c.head, c.title));
+    if (withPaper) tr.append(th('paper', `${c.head} as the paper published it`), th('diff', 'ours − paper'));
+  }
+  return tr;
+}
+
+/** Which picks an s is, as a short note for its row. */
+function picks(result, s) {
+  const notes = [];
+  if (s === result.optimum_scale) notes.push('Fig. 8 pick');
+  if (s === result.balanced_scale) notes.push('balanced pick');
+  return notes.length ? ` (${notes.join(', ')})` : '';
+}
 
 export class SweepView {
   /**
-   * @param {{ successBody: HTMLElement, distanceBody: HTMLElement, canvas: HTMLCanvasElement, legend: HTMLElement, summary: HTMLElement }} els
+   * @param {{ successBody: HTMLElement, distanceBody: HTMLElement, successHead: HTMLElement, distanceHead: HTMLElement, canvas: HTMLCanvasElement, tradeoff: HTMLCanvasElement, legend: HTMLElement, summary: HTMLElement }} els
    */
   constructor(els) {
     this.els = els;
     this.result = null;
-    new ResizeObserver(() => this.drawChart()).observe(els.canvas.parentElement);
+    new ResizeObserver(() => this.drawCharts()).observe(els.canvas.parentElement);
   }
 
   /** @param {object|null} result parsed sweep result_json */
   show(result) {
     this.result = result;
-    const { successBody, distanceBody, legend, summary } = this.els;
+    const { successBody, distanceBody, successHead, distanceHead, legend, summary } = this.els;
     if (!result) {
-      successBody.replaceChildren();
-      distanceBody.replaceChildren();
+      for (const el of [successBody, distanceBody, successHead, distanceHead]) el.replaceChildren();
       summary.textContent = '';
-      this.drawChart();
+      this.drawCharts();
       return;
     }
-    const optimum = result.optimum_scale;
-    const row = (cells, isOptimum) => {
+    const unit = DISTANCE_MODELS[result.config.distance]?.unit ?? 'units';
+    const cols = columns(unit);
+    const withPaper = result.results.some((r) => r.paper);
+    const rows = (list) => result.results.map((r) => {
       const tr = document.createElement('tr');
-      if (isOptimum) tr.className = 'optimum';
-      cells.forEach((text, i) => {
-        const td = document.createElement(i === 0 ? 'th' : 'td');
-        if (i === 0) td.scope = 'row';
-        td.textContent = text;
-        tr.append(td);
-      });
+      if (r.scale === result.optimum_scale || r.scale === result.balanced_scale) tr.className = 'optimum';
+      const th = document.createElement('th');
+      th.scope = 'row';
+      th.textContent = `${fmt(r.scale)}${picks(result, r.scale)}`;
+      tr.append(th);
+      for (const c of list) {
+        const ours = c.value(r.table);
+        const cells = [c.digits ? fmt(ours, c.digits) : fmtCount(ours)];
+        if (withPaper) {
+          const theirs = r.paper ? c.value(r.paper) : NaN;
+          cells.push(c.digits ? fmt(theirs, c.digits) : fmtCount(theirs), signed(ours - theirs, c.digits));
+        }
+        for (const text of cells) {
+          const td = document.createElement('td');
+          td.textContent = text;
+          tr.append(td);
+        }
+      }
       return tr;
-    };
-    successBody.replaceChildren(...result.results.map((r) => row([
-      `${fmt(r.scale)}${r.scale === optimum ? ' (optimum)' : ''}`,
-      fmt(percent(r.table.max_success_rate), 1),
-      fmtCount(r.table.success_episode_count),
-    ], r.scale === optimum)));
-    distanceBody.replaceChildren(...result.results.map((r) => row([
-      `${fmt(r.scale)}${r.scale === optimum ? ' (optimum)' : ''}`,
-      fmt(r.table.total_distance, 2),
-      fmt(r.table.min_distance, 2),
-      fmtCount(r.table.distance_episode_count),
-    ], r.scale === optimum)));
+    });
+    successHead.replaceChildren(head(cols.success, withPaper));
+    distanceHead.replaceChildren(head(cols.distance, withPaper));
+    successBody.replaceChildren(...rows(cols.success));
+    distanceBody.replaceChildren(...rows(cols.distance));
     legend.replaceChildren(...NORMALISED.map((m) => {
       const li = document.createElement('li');
       const swatch = document.createElement('span');
@@ -67,43 +121,112 @@ export class SweepView {
       li.append(swatch, document.createTextNode(m.label));
       return li;
     }));
-    summary.textContent = Number.isFinite(optimum) ? `Chosen optimum: s = ${fmt(optimum)}` : 'No optimum could be chosen.';
-    this.drawChart();
+    summary.replaceChildren(...this.sentences(result));
+    this.drawCharts();
+  }
+
+  /** What the two rules pick, and when a pick sits at the edge of the swept list. */
+  sentences(result) {
+    const at = (s) => result.results.find((r) => r.scale === s);
+    const success = (s) => fmt((at(s)?.table.max_success_rate ?? NaN) * 100, 1);
+    const edge = (flag, s) => {
+      if (!flag) return '';
+      const largest = s === Math.max(...result.results.map((r) => r.scale));
+      return ` It is the ${largest ? 'largest' : 'smallest'} s tried, so the best s may lie ${largest ? 'beyond' : 'below'} the list.`;
+    };
+    const line = (text, warn) => {
+      const p = document.createElement('p');
+      p.textContent = text;
+      if (warn) p.className = 'warning-text';
+      return p;
+    };
+    const out = [];
+    if (Number.isFinite(result.optimum_scale)) {
+      const s = result.optimum_scale;
+      out.push(line(`Fig. 8 rule (the paper’s; distances only): s = ${fmt(s)}, max success ${success(s)}%.${edge(result.optimum_at_edge, s)}`, result.optimum_at_edge));
+    }
+    if (Number.isFinite(result.balanced_scale)) {
+      const s = result.balanced_scale;
+      out.push(line(`Balanced rule (keeps success within 2 points, or the noise, of the smallest s; then Fig. 8): s = ${fmt(s)}, max success ${success(s)}%.${edge(result.balanced_at_edge, s)}`, result.balanced_at_edge));
+    }
+    if (Array.isArray(result.pareto_front) && result.pareto_front.length) {
+      out.push(line(`Pareto front (no other s has both more success and less distance): s = ${result.pareto_front.map((s) => fmt(s)).join(', ')}.`));
+    }
+    return out.length ? out : [line('No s could be picked.')];
   }
 
   spec(width, height) {
     const results = this.result?.results ?? [];
+    const r = this.result;
     return {
       width, height, xLabel: 'Scale factor s', yLabel: 'Normalised value',
-      series: NORMALISED.map((m) => ({ label: m.label, color: m.color, dots: true, data: results.map((r) => [r.scale, r.normalised[m.key]]) })),
-      marker: Number.isFinite(this.result?.optimum_scale) ? { x: this.result.optimum_scale, label: `optimum s = ${fmt(this.result.optimum_scale)}` } : undefined,
+      series: NORMALISED.map((m) => ({ label: m.label, color: m.color, dots: true, data: results.map((x) => [x.scale, x.normalised[m.key]]) })),
+      marker: Number.isFinite(r?.optimum_scale) ? { x: r.optimum_scale, label: `Fig. 8 pick s = ${fmt(r.optimum_scale)}` } : undefined,
       empty: 'Run a sweep to compare scale factors',
       xRange: [0, 0.3],
     };
   }
 
-  drawChart() {
-    const { canvas } = this.els;
-    const { ctx, width, height } = fitCanvas(canvas, 0.42);
-    drawLineChart(new CanvasPainter(ctx), this.spec(width, height));
+  /** Success against total distance, one dot per s (labelled), the Pareto front ringed. */
+  drawTradeoff(p, width, height) {
+    const results = this.result?.results ?? [];
+    const unit = DISTANCE_MODELS[this.result?.config.distance]?.unit ?? 'units';
+    // Dots only (width 0): the points are in the order of s, not a path along the x axis.
+    const layout = layoutChart({
+      width, height, xLabel: `Total distance (${unit})`, yLabel: 'Max success (%)', yScale: 100,
+      series: [{ label: 'one point per s', color: SERIES_COLORS[0], dots: true, width: 0, data: results.map((r) => [r.table.total_distance, r.table.max_success_rate]) }],
+      empty: 'Run a sweep to see the trade-off', xRange: [0, 1], xPad: 0.08,
+    });
+    drawChartFrame(p, layout);
+    drawChartLines(p, layout);
+    const { xs, ys } = scales(layout);
+    const front = new Set(this.result?.pareto_front ?? []);
+    // Points closer than a label's height share one label ("s = 0.00, 0.04").
+    const groups = [];
+    for (const r of results) {
+      const x = xs(r.table.total_distance);
+      const y = ys(r.table.max_success_rate * 100);
+      if (front.has(r.scale)) p.circle(x, y, 6, { stroke: COLORS.current });
+      const near = groups.find((g) => Math.abs(g.x - x) < 40 && Math.abs(g.y - y) < 12);
+      if (near) near.scales.push(r.scale);
+      else groups.push({ x, y, scales: [r.scale] });
+    }
+    const right = layout.margin.left + layout.plotW;
+    for (const g of groups) {
+      const text = `s = ${g.scales.map((s) => fmt(s)).join(', ')}`;
+      const left = g.x > right - 7 * text.length;
+      p.text(text, left ? g.x - 8 : g.x + 8, g.y - 8, { size: 11, color: COLORS.muted, align: left ? 'right' : 'left' });
+    }
   }
 
-  /** The normalised chart as a figure file, or null before a sweep. */
-  async figure(format) {
-    if (!this.result) return null;
-    if (format === 'svg') {
-      const p = new SvgPainter(720, 320);
-      drawLineChart(p, this.spec(720, 320));
-      return { name: 'qsd-normalised.svg', blob: new Blob([p.toString()], { type: 'image/svg+xml' }) };
+  drawCharts() {
+    const { canvas, tradeoff } = this.els;
+    const a = fitCanvas(canvas, 0.55);
+    drawLineChart(new CanvasPainter(a.ctx), this.spec(a.width, a.height));
+    const b = fitCanvas(tradeoff, 0.55);
+    this.drawTradeoff(new CanvasPainter(b.ctx), b.width, b.height);
+  }
+
+  /** The sweep's figures (Fig. 8 and the trade-off) as files, or [] before a sweep. */
+  async figures(format) {
+    if (!this.result) return [];
+    const draws = [['qsd-normalised', (p) => drawLineChart(p, this.spec(720, 320))], ['qsd-tradeoff', (p) => this.drawTradeoff(p, 720, 320)]];
+    const files = [];
+    for (const [name, draw] of draws) {
+      if (format === 'svg') {
+        const p = new SvgPainter(720, 320);
+        draw(p);
+        files.push({ name: `${name}.svg`, blob: new Blob([p.toString()], { type: 'image/svg+xml' }) });
+        continue;
+      }
+      const c = document.createElement('canvas');
+      c.width = 1440;
+      c.height = 640;
+      const ctx = c.getContext('2d');
+      ctx.scale(2, 2);
+      draw(new CanvasPainter(ctx));
+      files.push({ name: `${name}.png`, blob: await new Promise((resolve) => c.toBlob(resolve, 'image/png')) });
     }
-    const canvas = document.createElement('canvas');
-    canvas.width = 1440;
-    canvas.height = 640;
-    const ctx = canvas.getContext('2d');
-    ctx.scale(2, 2);
-    drawLineChart(new CanvasPainter(ctx), this.spec(720, 320));
-    const blob = await new Promise((resolve) => canvas.toBlob(resolve, 'image/png'));
-    return { name: 'qsd-normalised.png', blob };
+    return files;
   }
 }
-

@@ -24,6 +24,7 @@ export function createTraining(app) {
     run.key = config ? JSON.stringify(config) : '';
     run.config = config;
     run.curves = null;
+    run.stderr = null;
     run.progress = null;
     run.status = 'idle';
   }
@@ -51,7 +52,7 @@ export function createTraining(app) {
     const { result } = session;
     if (result && JSON.stringify(result.config) !== key) {
       const { label, plain } = runNames(result.config, true);
-      views.charts.setGhost(result.parsed.curves, label, plain);
+      views.charts.setGhost(result.parsed.curves, label, plain, result.parsed.curves_stderr);
     }
     else views.charts.setGhost(null);
   }
@@ -87,9 +88,9 @@ export function createTraining(app) {
   }
 
   /** The current run's curves, named in the legend and under the charts. */
-  function showCurrent(curves, finished) {
+  function showCurrent(curves, finished, stderr) {
     const { label, plain } = runNames(run.config, finished);
-    views.charts.setCurrent(curves, `${label} (current)`, `${plain} (current)`);
+    views.charts.setCurrent(curves, `${label} (current)`, `${plain} (current)`, stderr);
     $('current-label').textContent = `current run: ${session.state.classroom ? plain : label}`;
     $('current-label').title = label;
   }
@@ -148,11 +149,12 @@ export function createTraining(app) {
   function onProgress(msg) {
     if (msg.run !== run.id) return; // from a run the page has moved on from
     run.curves = msg.curves;
+    run.stderr = msg.stderr;
     run.progress = msg.progress;
     // The page's own speed, for the next estimate of a long run.
     if (msg.steps_per_second > 0 && msg.finished) session.stepsPerSecond = msg.steps_per_second;
     if (!msg.running && run.status === 'running' && !msg.finished) run.status = 'paused';
-    showCurrent(msg.curves, msg.finished);
+    showCurrent(msg.curves, msg.finished, msg.stderr);
     const p = msg.progress;
     if (!msg.finished) say(progressText(p, run.status === 'running' ? 'Training' : 'Paused'), run.status !== 'running');
     if (msg.live && msg.live.length) {

@@ -28,7 +28,7 @@
 // Worker → page, unprompted:
 //   { type: 'ready', schema }                after the wasm has loaded: the core's schema()
 //   { type: 'load-error', message }          the wasm failed to load
-//   { type: 'progress', run, progress, curves, live, running, finished, steps_per_second }
+//   { type: 'progress', run, progress, curves, stderr, live, running, finished, steps_per_second }
 //   { type: 'finished', run, json, progress }     result_json() of the finished training
 //   { type: 'config-error', message, error, source, job? } the core refused a config ('train',
 //                                            'step-episode', or 'sweep' with `job` for a scale-job)
@@ -144,6 +144,13 @@ function postProgress() {
     curves[key] = own(raw instanceof Map ? raw.get(key) : raw[key], Float64Array);
     transfer.push(curves[key].buffer);
   }
+  // The curves' standard errors over runs, for the 95% bands (the same keys).
+  const rawStderr = lab.curves_stderr();
+  const stderr = {};
+  for (const key of Object.keys(curves)) {
+    stderr[key] = own(rawStderr instanceof Map ? rawStderr.get(key) : rawStderr[key], Float64Array);
+    transfer.push(stderr[key].buffer);
+  }
   const live = own(lab.live_episode(), Uint8Array);
   transfer.push(live.buffer);
   const seconds = (performance.now() - train.startedAt) / 1000;
@@ -152,6 +159,7 @@ function postProgress() {
     run: train.run,
     progress: plain(lab.progress()),
     curves,
+    stderr,
     live,
     running: train.running,
     finished: lab.finished,
