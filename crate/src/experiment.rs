@@ -4,11 +4,13 @@
 
 use crate::agent::Agent;
 use crate::config::Checked;
-use crate::learner::{Episode, Model};
+use crate::learner::Model;
 use crate::metrics::Totals;
-use crate::report::{Greedy, TrainReport};
+pub use crate::evaluation::GreedyTotals;
+use crate::report::TrainReport;
 use crate::tables::TableRow;
 use std::ops::Range;
+use std::sync::OnceLock;
 
 /// Memory the page may spend on the Q-tables of runs trained side by side (see [`Trainer`]).
 pub const BLOCK_BYTES: u64 = 64 << 20;
@@ -18,61 +20,8 @@ pub const BLOCK_BYTES: u64 = 64 << 20;
 pub struct Experiment {
     checked: Checked,
     model: Model,
-}
-
-/// The greedy evaluation's sums over runs (mergeable, like [`Totals`]).
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct GreedyTotals {
-    runs: u64,
-    successes: u64,
-    steps: u64,
-    /// Fixed-point (2⁻³²) sum of greedy episode distances.
-    distance: i128,
-    /// The lowest-index run's cleaning sequence, with its run index.
-    first: Option<(u64, Episode, Vec<u8>)>,
-}
-
-impl GreedyTotals {
-    fn add(&mut self, run: u64, ep: Episode, sequence: Vec<u8>) {
-        self.runs += 1;
-        self.successes += u64::from(ep.terminated);
-        self.steps += u64::from(ep.steps);
-        self.distance += crate::metrics::fixed(ep.distance);
-        if self.first.as_ref().is_none_or(|(r, _, _)| run < *r) {
-            self.first = Some((run, ep, sequence));
-        }
-    }
-
-    fn merge(&mut self, other: GreedyTotals) {
-        self.runs += other.runs;
-        self.successes += other.successes;
-        self.steps += other.steps;
-        self.distance += other.distance;
-        if let Some((run, ep, seq)) = other.first {
-            if self.first.as_ref().is_none_or(|(r, _, _)| run < *r) {
-                self.first = Some((run, ep, seq));
-            }
-        }
-    }
-
-    /// The summary, with run 0's gap to the shortest tour `optimal` (issue: reference line).
-    fn summary(&self, optimal: f64) -> Greedy {
-        let n = self.runs as f64;
-        let (ep, sequence) = match &self.first {
-            Some((_, ep, seq)) => (*ep, seq.iter().map(|&g| g as usize).collect()),
-            None => (Episode::default(), Vec::new()),
-        };
-        Greedy {
-            success_rate: self.successes as f64 / n,
-            mean_steps: self.steps as f64 / n,
-            mean_distance: crate::metrics::unfixed(self.distance, n),
-            sequence,
-            sequence_distance: ep.distance,
-            terminated: ep.terminated,
-            optimal_tour_length: optimal,
-            gap: (ep.terminated && optimal > 0.0).then(|| ep.distance / optimal - 1.0),
-        }
-    }
+    /// The shortest tour's length, solved on first use (the greedy tours are binned against it).
+    optimal: OnceLock<f64>,
 }
 
 /// The results of some of an experiment's runs. Merge parts with [`Partial::merge`].
@@ -103,7 +52,11 @@ impl Experiment {
     /// Prepares an experiment.
     pub fn new(checked: Checked) -> Self {
         let model = Model::new(&checked);
-        Experiment { checked, model }
+        Experiment {
+            checked,
+            model,
+            optimal: OnceLock::new(),
+        }
     }
 
     /// The validated configuration.
@@ -132,7 +85,7 @@ impl Experiment {
                 part.totals.add(e, &ep);
             }
             let (ep, seq) = learner.greedy_episode(&self.model);
-            part.greedy.add(run, ep, seq);
+            part.greedy.add(run, ep, seq, self.optimal_tour_length());
         }
         part
     }
@@ -145,7 +98,7 @@ impl Experiment {
             total_steps: all.totals.total_steps(),
             table: TableRow::from_curves(&curves, u64::from(self.checked.config().runs)),
             curves,
-            greedy: all.greedy.summary(self.optimum().optimal_tour_length),
+            greedy: all.greedy.summary(self.optimal_tour_length()),
         }
     }
 
@@ -153,6 +106,13 @@ impl Experiment {
     pub fn optimum(&self) -> crate::optimum::Optimum {
         let c = self.checked.config();
         crate::optimum::shortest_tour(self.checked.layout(), c.distance, c.start)
+    }
+
+    /// The length of [`Self::optimum`]'s tour, solved once.
+    pub fn optimal_tour_length(&self) -> f64 {
+        *self
+            .optimal
+            .get_or_init(|| self.optimum().optimal_tour_length)
     }
 
     /// Trains every run and reports.
@@ -256,7 +216,10 @@ impl Trainer {
         let model = &self.exp.model;
         for (i, learner) in self.block.iter_mut().enumerate() {
             let (ep, seq) = learner.greedy_episode(model);
-            self.done.greedy.add(self.block_start + i as u64, ep, seq);
+            let optimal = self.exp.optimal_tour_length();
+            self.done
+                .greedy
+                .add(self.block_start + i as u64, ep, seq, optimal);
         }
         let episodes = model.episodes();
         self.done

@@ -21,6 +21,7 @@ pub mod config;
 pub mod distance;
 pub mod env;
 pub mod error;
+pub mod evaluation;
 pub mod experiment;
 pub mod fmt;
 pub mod kinematics;

@@ -25,6 +25,28 @@ pub struct Greedy {
     /// How much further run 0's greedy sequence moves than that tour (0.31: 31% further);
     /// `null` when the sequence did not clean every free cell.
     pub gap: Option<f64>,
+    /// The spread of the greedy tours over every run.
+    pub tours: Tours,
+}
+
+/// The greedy tours of the runs whose greedy policy cleans the table (their fraction of all
+/// runs is [`Greedy::success_rate`]): how long they are, and how far from the shortest tour.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Tours {
+    /// How many runs' greedy episodes cleaned every free cell.
+    pub runs: u64,
+    /// Their mean distance; `null` when no run cleaned the table.
+    pub mean_length: Option<f64>,
+    /// The shortest of them; `null` when none.
+    pub min_length: Option<f64>,
+    /// The longest of them; `null` when none.
+    pub max_length: Option<f64>,
+    /// The width of a histogram bin, as a fraction of the shortest tour (0.1).
+    pub gap_bin_width: f64,
+    /// How many of them are how much longer than the shortest tour: bin `k` counts tours with
+    /// `length / optimal_tour_length − 1` in `[k, k + 1) × gap_bin_width`; the last bin counts
+    /// every longer tour (see [`crate::evaluation::gap_bin`]).
+    pub gap_histogram: Vec<u64>,
 }
 
 /// The result of `qsd train`.
