@@ -40,6 +40,15 @@ impl Agent {
         }
     }
 
+    /// The Q-table, dense and row-major by (state, arm position): a copy, since the fast loop
+    /// keeps its table sparse (for tests and the inspector's checks, never the hot loop).
+    pub fn q_table(&self) -> Vec<f32> {
+        match self {
+            Agent::Fast(l) => l.q_table(),
+            Agent::Rival(l) => l.q_table().to_vec(),
+        }
+    }
+
     /// Follows the learned policy greedily for one episode; returns it and its cleaning order.
     pub fn greedy_episode(&mut self, m: &Model) -> (Episode, Vec<u8>) {
         match self {

@@ -154,7 +154,13 @@ mod tests {
 
     #[test]
     fn only_cleaning_tours_are_spread_and_any_split_merges_the_same() {
-        let runs = [(true, 7.0), (false, 3.0), (true, 9.5), (true, 12.0), (false, 20.0)];
+        let runs = [
+            (true, 7.0),
+            (false, 3.0),
+            (true, 9.5),
+            (true, 12.0),
+            (false, 20.0),
+        ];
         let mut whole = GreedyTotals::default();
         for (r, &(t, d)) in runs.iter().enumerate() {
             whole.add(r as u64, ep(t, d), vec![0], 7.0);

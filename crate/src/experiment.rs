@@ -4,9 +4,9 @@
 
 use crate::agent::Agent;
 use crate::config::Checked;
+pub use crate::evaluation::GreedyTotals;
 use crate::learner::Model;
 use crate::metrics::Totals;
-pub use crate::evaluation::GreedyTotals;
 use crate::report::TrainReport;
 use crate::tables::TableRow;
 use std::ops::Range;

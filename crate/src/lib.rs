@@ -24,6 +24,7 @@ pub mod error;
 pub mod evaluation;
 pub mod experiment;
 pub mod fmt;
+pub mod inspect;
 pub mod kinematics;
 pub mod layout;
 pub mod learner;

@@ -11,6 +11,8 @@
 //! * [`rivals`] (`rivals.rs`): the plain dense loop ([`RivalLearner`]) for the rival rules; it runs any rule by
 //!   the book, and the fast loop's results equal its own bit for bit.
 //! * `greedy.rs`: the greedy evaluation walk both loops share.
+//! * `stepper.rs`: the dense loop cut at each move ([`Stepper`]), with every update's numbers,
+//!   for the inspector; batch training never runs it.
 //!
 //! Everything is plain integer and IEEE `f32`/`f64` arithmetic in a fixed order, so native and
 //! wasm builds agree bit for bit.
@@ -19,8 +21,10 @@ mod fast;
 mod greedy;
 mod model;
 pub mod rivals;
+mod stepper;
 mod table;
 
 pub use fast::Learner;
 pub use model::{Episode, Model};
 pub use rivals::RivalLearner;
+pub use stepper::{greedy_table, Choice, Moved, Stepper, Undo};

@@ -1,0 +1,283 @@
+//! The Q-table file: one run's learned table as JSON, written by `qsd train --save-q` and by
+//! the page, read by `qsd play --q` and the page. One serialiser and one parser, here, so the
+//! two front doors write the same bytes and refuse the same files.
+//!
+//! ```text
+//! {"format": "qsd-q-table", "version": 1, "config": {…every parameter…}, "run": 0,
+//!  "episodes_trained": 100, "moves": 912,
+//!  "rows": [{"state": "0000-0000", "q": [0.29, …one value per cell…]}, …]}
+//! ```
+//!
+//! `rows` lists every visited row (one a move has left from), in table order: by state, free
+//! cell `i` being bit `i`, then by arm. `state` is [`super::state`]'s text, G1 first: `1`
+//! clean, `0` not clean, `-` object. For `aware`, each row also has `arm`: the cell the arm is
+//! over, or `"start"` (not moved yet). Unlisted rows are zero, as in a fresh table.
+
+use super::state::{parse_state, state_text};
+use super::GreedyTour;
+use crate::config::{Checked, Config};
+use crate::error::ConfigError;
+use crate::learner::{greedy_table, Model};
+use crate::rng::RunRng;
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+
+/// The `format` of a Q-table file.
+pub const FORMAT: &str = "qsd-q-table";
+/// The `version` this build writes and reads.
+pub const VERSION: u64 = 1;
+
+/// The field every file problem is reported under (the CLI's `--q`).
+const FIELD: &str = "q";
+
+/// A Q-table file, as written.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct QFile {
+    /// Always [`FORMAT`].
+    pub format: String,
+    /// Always [`VERSION`].
+    pub version: u64,
+    /// The experiment the run belongs to, every parameter.
+    pub config: Config,
+    /// The run (0-based), seeded by `(seed, run)`.
+    pub run: u64,
+    /// Episodes learned from when the file was written.
+    pub episodes_trained: usize,
+    /// Moves taken when the file was written.
+    pub moves: u64,
+    /// The visited rows, in table order.
+    pub rows: Vec<QRow>,
+}
+
+/// One visited row of a Q-table file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct QRow {
+    /// The state, G1 first.
+    pub state: String,
+    /// `aware` only: the arm's cell, or `"start"`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub arm: Option<Value>,
+    /// `Q(state, ·)`, one value per cell.
+    pub q: Vec<f32>,
+}
+
+impl QFile {
+    /// The file of a dense table with `positions` arm positions per state.
+    pub(crate) fn from_table(
+        checked: &Checked,
+        run: u64,
+        episodes_trained: usize,
+        moves: u64,
+        q: &[f32],
+        visited: &[bool],
+        positions: usize,
+    ) -> QFile {
+        let layout = checked.layout();
+        let n = layout.cells();
+        let rows = visited
+            .iter()
+            .enumerate()
+            .filter(|(_, &v)| v)
+            .map(|(row, _)| {
+                let (state, pos) = (row / positions, row % positions);
+                QRow {
+                    state: state_text(layout, state as u32),
+                    arm: (positions > 1).then(|| match pos {
+                        p if p == n => Value::from("start"),
+                        p => Value::from(p),
+                    }),
+                    q: q[row * n..][..n].to_vec(),
+                }
+            })
+            .collect();
+        QFile {
+            format: FORMAT.into(),
+            version: VERSION,
+            config: checked.config().clone(),
+            run,
+            episodes_trained,
+            moves,
+            rows,
+        }
+    }
+
+    /// The file's text (pretty JSON, as the reports are written).
+    pub fn to_text(&self) -> String {
+        crate::report::to_json(self)
+    }
+}
+
+/// A learned table loaded from a file: its values and its greedy policy.
+#[derive(Debug, Clone)]
+pub struct LoadedAgent {
+    file: QFile,
+    checked: Checked,
+    model: Model,
+    q: Vec<f32>,
+    positions: usize,
+}
+
+fn refuse(reason: impl Into<String>) -> ConfigError {
+    ConfigError::invalid(FIELD, reason)
+}
+
+/// Reads a Q-table file, refusing (as `q: …`, one line) a text that is not one of ours or
+/// whose rows do not fit its own configuration's layout, saying what differs.
+pub fn parse(text: &str) -> Result<LoadedAgent, ConfigError> {
+    let value: Value = serde_json::from_str(text).map_err(|e| {
+        refuse(format!(
+            "not JSON ({e}); a Q-table file is what qsd train --save-q writes"
+        ))
+    })?;
+    match value.get("format").and_then(Value::as_str) {
+        Some(FORMAT) => {}
+        Some(other) => {
+            return Err(refuse(format!(
+                "format is {other:?}, not {FORMAT:?}: not a Q-SD Lab Q-table file"
+            )))
+        }
+        None => {
+            return Err(refuse(format!(
+                "no \"format\": {FORMAT:?}: not a Q-SD Lab Q-table file"
+            )))
+        }
+    }
+    match value.get("version").and_then(Value::as_u64) {
+        Some(VERSION) => {}
+        v => {
+            return Err(refuse(format!(
+                "version {} is not one this qsd reads (it reads {VERSION})",
+                v.map_or("missing".into(), |v| v.to_string())
+            )))
+        }
+    }
+    let file: QFile = serde_json::from_value(value).map_err(|e| refuse(format!("{e}")))?;
+    let checked = file
+        .config
+        .clone()
+        .check()
+        .map_err(|e| refuse(format!("config: {e}")))?;
+    super::check_run(&checked, file.run).map_err(|e| refuse(format!("{e}")))?;
+    let episodes = checked.config().episodes as usize;
+    if file.episodes_trained > episodes {
+        return Err(refuse(format!(
+            "episodes_trained is {}, more than the config's {episodes} episodes",
+            file.episodes_trained
+        )));
+    }
+    let model = Model::new(&checked);
+    let layout = checked.layout();
+    let n = layout.cells();
+    let positions = crate::learner::rivals::positions(&model);
+    let mut q = vec![0.0f32; layout.states() * positions * n];
+    let mut seen = vec![false; layout.states() * positions];
+    for (i, row) in file.rows.iter().enumerate() {
+        let at = |what: &str| format!("rows[{i}].{what}");
+        let bits = parse_state(layout, &row.state, FIELD)
+            .map_err(|e| refuse(format!("{}: {}", at("state"), reason(&e))))?;
+        let pos = match (&row.arm, positions > 1) {
+            (None, false) => 0,
+            (Some(_), false) => {
+                return Err(refuse(format!(
+                    "{}: only an aware table keeps the arm's cell, this one is {}",
+                    at("arm"),
+                    checked.config().algorithm.name()
+                )))
+            }
+            (None, true) => {
+                return Err(refuse(format!(
+                    "{}: missing; an aware table gives each row's arm cell (0 to {}) or \"start\"",
+                    at("arm"),
+                    n - 1
+                )))
+            }
+            (Some(Value::String(s)), true) if s == "start" => n,
+            (Some(v), true) => match v.as_u64() {
+                Some(g) if (g as usize) < n => g as usize,
+                _ => {
+                    return Err(refuse(format!(
+                        "{}: {v} is not a cell 0 to {} of the {} grid or \"start\"",
+                        at("arm"),
+                        n - 1,
+                        layout.grid_text()
+                    )))
+                }
+            },
+        };
+        if row.q.len() != n {
+            return Err(refuse(format!(
+                "{}: {} values; the {} grid has {n} cells",
+                at("q"),
+                row.q.len(),
+                layout.grid_text()
+            )));
+        }
+        if let Some(v) = row.q.iter().find(|v| !v.is_finite()) {
+            return Err(refuse(format!("{}: {v} is not a finite f32", at("q"))));
+        }
+        let index = bits as usize * positions + pos;
+        if std::mem::replace(&mut seen[index], true) {
+            return Err(refuse(format!("{}: this row is listed twice", at("state"))));
+        }
+        q[index * n..][..n].copy_from_slice(&row.q);
+    }
+    Ok(LoadedAgent {
+        file,
+        checked,
+        model,
+        q,
+        positions,
+    })
+}
+
+/// A state error's reason without its field (the file's own path replaces it).
+fn reason(e: &ConfigError) -> String {
+    let text = e.to_string();
+    text.strip_prefix(&format!("{}: ", e.field()))
+        .unwrap_or(&text)
+        .to_string()
+}
+
+impl LoadedAgent {
+    /// The file as read.
+    pub fn file(&self) -> &QFile {
+        &self.file
+    }
+
+    /// The file's configuration, validated.
+    pub fn checked(&self) -> &Checked {
+        &self.checked
+    }
+
+    /// The dense table, row-major by (state, arm position).
+    pub fn q_table(&self) -> &[f32] {
+        &self.q
+    }
+
+    /// `Q(S, ·)` of `state` with the arm over `arm` (`None`: not moved yet), as
+    /// [`super::Inspector::row`].
+    pub fn row(&self, state: &str, arm: Option<usize>) -> Result<Vec<f32>, ConfigError> {
+        let layout = self.checked.layout();
+        let bits = parse_state(layout, state, "state")?;
+        super::state::check_arm(layout, arm, "arm")?;
+        let n = layout.cells();
+        let pos = if self.positions == 1 {
+            0
+        } else {
+            arm.unwrap_or(n)
+        };
+        let row = bits as usize * self.positions + pos;
+        Ok(self.q[row * n..][..n].to_vec())
+    }
+
+    /// The greedy tour of the loaded table. The file holds no generator state, so ties (every
+    /// unlisted row is all ties) are broken by a fresh generator seeded by `(seed, run)`: a
+    /// file always plays the same tour, which may differ from training's greedy evaluation
+    /// where that met a tie.
+    pub fn greedy_tour(&self) -> GreedyTour {
+        let mut rng = RunRng::for_run(self.checked.config().seed, self.file.run);
+        GreedyTour::new(greedy_table(&self.model, &self.q, self.positions, &mut rng))
+    }
+}

@@ -1,0 +1,145 @@
+//! Q-table files: written, read back bit for bit, and refused when they are not ours.
+
+use super::qfile::{parse, FORMAT};
+use super::*;
+use crate::presets::Preset;
+use crate::rules::Algorithm;
+use serde_json::{json, Value};
+
+fn trained(algorithm: Algorithm) -> Inspector {
+    let mut c = Preset::Paper3x3.config();
+    (c.algorithm, c.scale, c.runs, c.episodes) = (algorithm, 0.1, 3, 60);
+    let mut insp = Inspector::new(c.check().unwrap(), 2).unwrap();
+    insp.finish();
+    insp
+}
+
+#[test]
+fn a_saved_table_loads_bit_for_bit_and_writes_the_same_bytes() {
+    for algorithm in [Algorithm::Qsd, Algorithm::Sarsa, Algorithm::Aware] {
+        let insp = trained(algorithm);
+        let text = insp.q_file().to_text();
+        let loaded = parse(&text).unwrap();
+        let bits = |q: &[f32]| q.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+        assert_eq!(
+            bits(loaded.q_table()),
+            bits(insp.q_table()),
+            "{algorithm:?}"
+        );
+        assert_eq!(loaded.file().to_text(), text);
+        assert_eq!(loaded.file(), &insp.q_file());
+        let (f, c) = (loaded.file(), loaded.checked().config());
+        assert_eq!((f.run, f.episodes_trained, c.algorithm), (2, 60, algorithm));
+        assert_eq!(
+            loaded.row("1000-0000", Some(0)),
+            insp.row("1000-0000", Some(0))
+        );
+        // Ties broken by (seed, run): the same tour every time.
+        assert_eq!(loaded.greedy_tour(), loaded.greedy_tour());
+        assert!(loaded.greedy_tour().terminated, "{algorithm:?}");
+    }
+}
+
+#[test]
+fn rows_are_the_visited_states_g1_first() {
+    let file = trained(Algorithm::Qsd).q_file();
+    assert_eq!(file.format, FORMAT);
+    assert_eq!(file.rows[0].state, "0000-0000");
+    assert!(file.rows.iter().all(|r| r.arm.is_none() && r.q.len() == 9));
+    // The terminal state is never left, so never listed.
+    assert!(file.rows.iter().all(|r| r.state != "1111-1111"));
+    let aware = trained(Algorithm::Aware).q_file();
+    let start = Some(Value::from("start"));
+    assert!(aware
+        .rows
+        .iter()
+        .any(|r| r.state == "0000-0000" && r.arm == start));
+}
+
+/// The saved file of a trained Q-SD run as JSON, edited by `edit`, parsed: the error's text.
+fn refused(edit: impl FnOnce(&mut Value)) -> String {
+    let mut v: Value = serde_json::from_str(&trained(Algorithm::Qsd).q_file().to_text()).unwrap();
+    edit(&mut v);
+    let e = parse(&v.to_string()).unwrap_err();
+    assert_eq!(e.field(), "q");
+    let text = e.to_string();
+    assert!(!text.contains('\n'), "{text}");
+    text
+}
+
+#[test]
+fn files_that_are_not_ours_or_do_not_fit_are_refused_saying_what_differs() {
+    let not_json = parse("{\"format\": ").unwrap_err().to_string();
+    assert!(not_json.starts_with("q: not JSON"), "{not_json}");
+    let report = parse("{\"config\": {}, \"curves\": []}")
+        .unwrap_err()
+        .to_string();
+    assert!(report.contains("not a Q-SD Lab Q-table file"), "{report}");
+    let cases: Vec<(Box<dyn FnOnce(&mut Value)>, &str)> = vec![
+        (
+            Box::new(|v| v["format"] = json!("qsd-report")),
+            "format is \"qsd-report\"",
+        ),
+        (
+            Box::new(|v| v["version"] = json!(2)),
+            "version 2 is not one this qsd reads",
+        ),
+        (
+            Box::new(|v| v["config"]["alpha"] = json!(1.5)),
+            "q: config: alpha: must be in (0, 1], got 1.5",
+        ),
+        (
+            Box::new(|v| v["run"] = json!(3)),
+            "q: run: must be a run 0 to 2 of the 3 runs, got 3",
+        ),
+        (
+            Box::new(|v| v["episodes_trained"] = json!(61)),
+            "more than the config's 60 episodes",
+        ),
+        (Box::new(|v| v["extra"] = json!(1)), "unknown field `extra`"),
+        (
+            Box::new(|v| v["rows"][1]["state"] = json!("0000")),
+            "rows[1].state: \"0000\" has 4 characters",
+        ),
+        (
+            Box::new(|v| v["rows"][1]["state"] = json!("000000000")),
+            "rows[1].state: \"000000000\": G5 holds an object",
+        ),
+        (
+            Box::new(|v| v["rows"][2]["arm"] = json!(3)),
+            "rows[2].arm: only an aware table keeps the arm's cell, this one is qsd",
+        ),
+        (
+            Box::new(|v| v["rows"][0]["q"] = json!([1, 2])),
+            "rows[0].q: 2 values; the 3x3 grid has 9 cells",
+        ),
+        (
+            Box::new(|v| v["rows"][0]["q"][0] = json!(1e39)),
+            "rows[0].q: inf is not a finite f32",
+        ),
+        (
+            Box::new(|v| v["rows"][1] = v["rows"][0].clone()),
+            "rows[1].state: this row is listed twice",
+        ),
+        (
+            Box::new(|v| (v["config"]["grid"], v["config"]["objects"]) = (json!("2x2"), json!([]))),
+            "q: rows[0].state: \"0000-0000\" has 9 characters; the 2x2 grid",
+        ),
+    ];
+    for (edit, want) in cases {
+        let got = refused(edit);
+        assert!(got.contains(want), "{got:?} lacks {want:?}");
+    }
+}
+
+#[test]
+fn an_aware_file_needs_each_rows_arm() {
+    let text = trained(Algorithm::Aware).q_file().to_text();
+    let mut v: Value = serde_json::from_str(&text).unwrap();
+    v["rows"][0].as_object_mut().unwrap().remove("arm");
+    let e = parse(&v.to_string()).unwrap_err().to_string();
+    assert!(e.contains("rows[0].arm: missing"), "{e}");
+    v["rows"][0]["arm"] = json!(9);
+    let e = parse(&v.to_string()).unwrap_err().to_string();
+    assert!(e.contains("rows[0].arm: 9 is not a cell 0 to 8"), "{e}");
+}

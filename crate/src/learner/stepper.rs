@@ -1,0 +1,306 @@
+//! One run of any rule, one move at a time, with the numbers of every update: the loop of
+//! [`super::rivals`] (Algorithm 1 by the book, on a dense table) cut at each move, for the
+//! inspector ([`crate::inspect`]). Batch training never runs it, so the hot loop is untouched;
+//! it draws from the run's generator exactly as both batch loops do, so after every episode its
+//! table equals theirs bit for bit (tested in `crate::inspect`, for every rule).
+
+use super::greedy::greedy_walk;
+use super::rivals::positions;
+use super::{Episode, Model};
+use crate::policy::{greedy_given, row_max};
+use crate::rng::RunRng;
+use crate::rules::{learn, with_rule, Rule};
+
+/// How an action was chosen (Algorithm 1, line 4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Choice {
+    /// A random cell (the ε draw); otherwise a greedy one.
+    pub explored: bool,
+    /// How many actions tied at the row's maximum when it was chosen (a greedy choice picks
+    /// one of them uniformly at random).
+    pub ties: u32,
+}
+
+/// One move and the update it caused, in the order of Eq. 3:
+/// `Q(S,a) ← Q(S,a) + α[target − Q(S,a)] − penalty`, `target = r + γ · bootstrap` (Eq. 1; the
+/// rival rules change the bootstrap or the target, see [`crate::rules`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Moved {
+    /// The episode (0-based) and the move within it (1-based).
+    pub episode: usize,
+    /// The move within the episode, 1-based.
+    pub step: u32,
+    /// `S`: the clean bits of the free cells before the move.
+    pub state: u32,
+    /// The arm's position before the move: a cell, or the start index (not moved yet).
+    pub prev: usize,
+    /// `a`: the cell chosen.
+    pub action: usize,
+    /// How it was chosen.
+    pub choice: Choice,
+    /// `S′`.
+    pub next: u32,
+    /// The reward (Eq. 2) as learned from.
+    pub reward: f32,
+    /// `dmetric`, the distance the arm moved.
+    pub distance: f32,
+    /// `s × dmetric`.
+    pub cost: f32,
+    /// What the rule subtracts outside the bracket (Eq. 3: all of `s × dmetric`).
+    pub penalty: f32,
+    /// `Q(S,a)` before the update.
+    pub q_before: f32,
+    /// The value of `S′` the target bootstraps from (0 at `S_T`).
+    pub bootstrap: f32,
+    /// The target inside the bracket.
+    pub target: f32,
+    /// `α[target − Q(S,a)]`, the learning step.
+    pub learning_step: f32,
+    /// `Q(S,a)` after the update.
+    pub q_after: f32,
+    /// `S′ = S_T`: every free cell is clean, the episode ends.
+    pub terminated: bool,
+    /// The step limit ended the episode first.
+    pub truncated: bool,
+}
+
+/// Where a run is between two moves: everything but the table, so restoring it and one value
+/// of the table undoes a move exactly.
+#[derive(Debug, Clone)]
+struct Cursor {
+    rng: RunRng,
+    /// The episode being learned from (`episodes` once the run is trained).
+    episode: usize,
+    state: u32,
+    prev: usize,
+    /// Moves of this episode so far (0: the episode has not started).
+    steps: u32,
+    reward: f64,
+    distance: f64,
+    /// An on-policy rule's action for this move, chosen before the last update.
+    pending: Option<(usize, Choice)>,
+    /// The latest finished episode.
+    last: Option<Episode>,
+}
+
+/// What undoes one move: the cursor before it and the value it overwrote.
+#[derive(Debug, Clone)]
+pub struct Undo {
+    cursor: Cursor,
+    cell: usize,
+    old: f32,
+    first_visit: bool,
+}
+
+/// One run of any rule on a dense table, stepped one move at a time.
+#[derive(Debug, Clone)]
+pub struct Stepper {
+    q: Vec<f32>,
+    /// Which rows a move has left from (the rows a Q-table file lists).
+    visited: Vec<bool>,
+    positions: usize,
+    cursor: Cursor,
+}
+
+impl Stepper {
+    /// Run `run` of the experiment described by `m`, over `states` states, before its first move.
+    pub fn new(m: &Model, states: usize, run: u64) -> Self {
+        let positions = positions(m);
+        let rows = states * positions;
+        Stepper {
+            q: vec![0.0; rows * m.actions()],
+            visited: vec![false; rows],
+            positions,
+            cursor: Cursor {
+                rng: RunRng::for_run(m.seed, run),
+                episode: 0,
+                state: 0,
+                prev: m.distances.start_index(),
+                steps: 0,
+                reward: 0.0,
+                distance: 0.0,
+                pending: None,
+                last: None,
+            },
+        }
+    }
+
+    /// The row index of `state` with the arm over `prev` (a cell, or the start index).
+    pub fn row_index(&self, state: u32, prev: usize) -> usize {
+        let pos = if self.positions == 1 { 0 } else { prev };
+        state as usize * self.positions + pos
+    }
+
+    /// Arm positions a row distinguishes: `cells + 1` for a positioned rule, else 1.
+    pub fn positions(&self) -> usize {
+        self.positions
+    }
+
+    /// The dense table, row-major by (state, arm position).
+    pub fn q_table(&self) -> &[f32] {
+        &self.q
+    }
+
+    /// For every row, whether a move has left from it.
+    pub fn visited(&self) -> &[bool] {
+        &self.visited
+    }
+
+    /// `(episode, moves into it)`: the episode the next move belongs to (`episodes` when the
+    /// run is trained) and how many of its moves are done.
+    pub fn position(&self) -> (usize, u32) {
+        (self.cursor.episode, self.cursor.steps)
+    }
+
+    /// The state and arm position the next move starts from.
+    pub fn here(&self) -> (u32, usize) {
+        (self.cursor.state, self.cursor.prev)
+    }
+
+    /// The latest finished episode.
+    pub fn last_episode(&self) -> Option<Episode> {
+        self.cursor.last
+    }
+
+    /// The next move and its update, with what undoes it; `None` once every episode is done.
+    pub fn step(&mut self, m: &Model) -> Option<(Moved, Undo)> {
+        (self.cursor.episode < m.episodes())
+            .then(|| with_rule!(m.algorithm, R => self.step_with::<R>(m)))
+    }
+
+    /// ε-greedy over `row` (Algorithm 1, line 4), drawing exactly as the batch loops draw.
+    fn choose(&mut self, m: &Model, row: usize) -> (usize, Choice) {
+        let n = m.actions();
+        let values = &self.q[row * n..][..n];
+        let best = row_max(values);
+        let rng = &mut self.cursor.rng;
+        let explored = m.explore[self.cursor.episode].happens(rng);
+        let action = if explored {
+            rng.below(n as u32) as usize
+        } else {
+            greedy_given(values, best, rng)
+        };
+        let ties = best.ties;
+        (action, Choice { explored, ties })
+    }
+
+    /// [`Self::step`] under the rule `R`: one pass of the loop of [`super::RivalLearner`].
+    fn step_with<R: Rule>(&mut self, m: &Model) -> (Moved, Undo) {
+        let before = self.cursor.clone();
+        let n = m.actions();
+        let e = self.cursor.episode;
+        let (state, prev) = (self.cursor.state, self.cursor.prev);
+        let row = self.row_index(state, prev);
+        let (action, choice) = match self.cursor.pending.take() {
+            Some(pending) => pending,
+            None => self.choose(m, row),
+        };
+        let (next, code) = m.dynamics.transition_code(state, action);
+        let mv = m.moves[prev * n + action];
+        let terminated = next == m.dynamics.all_clean();
+        let next_row = self.row_index(next, action);
+        // An on-policy rule picks its next action before the update, as the batch loop does
+        // (also on the episode's last move, whose choice is then dropped).
+        let next_action = (R::ON_POLICY && !terminated).then(|| self.choose(m, next_row));
+        let bootstrap = if terminated {
+            0.0
+        } else {
+            let values = &self.q[next_row * n..][..n];
+            R::bootstrap(values, next_action.map(|(a, _)| a), m.epsilons[e])
+        };
+        let reward = m.rewards_f32[code];
+        let target = R::target(reward, m.gamma, bootstrap, mv.cost);
+        let penalty = R::penalty(mv.cost);
+        let cell = row * n + action;
+        let old = self.q[cell];
+        let new = learn(old, target, m.alpha, penalty);
+        self.q[cell] = new;
+        let first_visit = !std::mem::replace(&mut self.visited[row], true);
+        let c = &mut self.cursor;
+        c.steps += 1;
+        c.reward += m.rewards[code];
+        c.distance += mv.distance;
+        let step = c.steps;
+        let truncated = !terminated && c.steps >= m.max_steps;
+        if terminated || truncated {
+            c.last = Some(Episode {
+                terminated,
+                steps: c.steps,
+                reward: c.reward,
+                distance: c.distance,
+            });
+            c.episode += 1;
+            c.state = 0;
+            c.prev = m.distances.start_index();
+            (c.steps, c.reward, c.distance) = (0, 0.0, 0.0);
+        } else {
+            c.state = next;
+            c.prev = action;
+            c.pending = next_action;
+        }
+        let moved = Moved {
+            episode: e,
+            step,
+            state,
+            prev,
+            action,
+            choice,
+            next,
+            reward,
+            distance: mv.distance as f32,
+            cost: mv.cost,
+            penalty,
+            q_before: old,
+            bootstrap,
+            target,
+            learning_step: m.alpha * (target - old),
+            q_after: new,
+            terminated,
+            truncated,
+        };
+        let undo = Undo {
+            cursor: before,
+            cell,
+            old,
+            first_visit,
+        };
+        (moved, undo)
+    }
+
+    /// Takes back the move `undo` came from (the latest one not yet undone).
+    pub fn undo(&mut self, m: &Model, undo: Undo) {
+        self.q[undo.cell] = undo.old;
+        if undo.first_visit {
+            self.visited[undo.cell / m.actions()] = false;
+        }
+        self.cursor = undo.cursor;
+    }
+
+    /// Follows the table greedily (ε = 0, no learning) for one episode, breaking ties with a copy
+    /// of the run's generator, so training is not disturbed: at the end of the run this is the
+    /// batch run's greedy evaluation. Returns the episode, its cells and each choice's ties.
+    pub fn greedy_episode(&self, m: &Model) -> (Episode, Vec<u8>, Vec<u32>) {
+        let mut rng = self.cursor.rng.clone();
+        greedy_table(m, &self.q, self.positions, &mut rng)
+    }
+}
+
+/// The greedy walk (ε = 0) over a dense table with `positions` arm positions per state, ties
+/// broken by `rng`: the episode, its cells and how many actions tied at each choice.
+pub fn greedy_table(
+    m: &Model,
+    q: &[f32],
+    positions: usize,
+    rng: &mut RunRng,
+) -> (Episode, Vec<u8>, Vec<u32>) {
+    let n = m.actions();
+    let mut ties = Vec::new();
+    let (ep, seq) = greedy_walk(m, |state, prev| {
+        let pos = if positions == 1 { 0 } else { prev };
+        let values = &q[(state as usize * positions + pos) * n..][..n];
+        let best = row_max(values);
+        ties.push(best.ties);
+        greedy_given(values, best, rng)
+    });
+    (ep, seq, ties)
+}
