@@ -103,9 +103,10 @@ impl QFile {
         }
     }
 
-    /// The file's text (pretty JSON, as the reports are written).
+    /// The file's bytes: pretty JSON, as the reports are written, and a final newline. The CLI
+    /// writes exactly this, and the page saves exactly this.
     pub fn to_text(&self) -> String {
-        crate::report::to_json(self)
+        crate::report::to_json(self) + "\n"
     }
 }
 
@@ -135,12 +136,12 @@ pub fn parse(text: &str) -> Result<LoadedAgent, ConfigError> {
         Some(FORMAT) => {}
         Some(other) => {
             return Err(refuse(format!(
-                "format is {other:?}, not {FORMAT:?}: not a Q-SD Lab Q-table file"
+                "not a Q-SD Lab Q-table file (its \"format\" is {other:?}, not {FORMAT:?})"
             )))
         }
         None => {
             return Err(refuse(format!(
-                "no \"format\": {FORMAT:?}: not a Q-SD Lab Q-table file"
+                "not a Q-SD Lab Q-table file (it has no \"format\": {FORMAT:?})"
             )))
         }
     }
@@ -148,7 +149,7 @@ pub fn parse(text: &str) -> Result<LoadedAgent, ConfigError> {
         Some(VERSION) => {}
         v => {
             return Err(refuse(format!(
-                "version {} is not one this qsd reads (it reads {VERSION})",
+                "version {} of the Q-table format is not one this qsd reads (it reads {VERSION})",
                 v.map_or("missing".into(), |v| v.to_string())
             )))
         }
@@ -270,6 +271,22 @@ impl LoadedAgent {
         };
         let row = bits as usize * self.positions + pos;
         Ok(self.q[row * n..][..n].to_vec())
+    }
+
+    /// What `qsd play` prints: [`Self::greedy_tour`] against the shortest tour.
+    pub fn play(&self) -> crate::report::PlayReport {
+        let c = self.checked.config();
+        let optimal = crate::optimum::shortest_tour(self.checked.layout(), c.distance, c.start)
+            .optimal_tour_length;
+        let tour = self.greedy_tour();
+        crate::report::PlayReport {
+            config: c.clone(),
+            run: self.file.run,
+            episodes_trained: self.file.episodes_trained,
+            gap: (tour.terminated && optimal > 0.0).then(|| tour.distance / optimal - 1.0),
+            tour,
+            optimal_tour_length: optimal,
+        }
     }
 
     /// The greedy tour of the loaded table. The file holds no generator state, so ties (every

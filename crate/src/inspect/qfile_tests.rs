@@ -78,11 +78,11 @@ fn files_that_are_not_ours_or_do_not_fit_are_refused_saying_what_differs() {
     let cases: Vec<(Box<dyn FnOnce(&mut Value)>, &str)> = vec![
         (
             Box::new(|v| v["format"] = json!("qsd-report")),
-            "format is \"qsd-report\"",
+            "(its \"format\" is \"qsd-report\", not \"qsd-q-table\")",
         ),
         (
             Box::new(|v| v["version"] = json!(2)),
-            "version 2 is not one this qsd reads",
+            "version 2 of the Q-table format is not one this qsd reads",
         ),
         (
             Box::new(|v| v["config"]["alpha"] = json!(1.5)),

@@ -97,7 +97,7 @@ pub const CURVES: [&str; 5] = [
     "mean_episode_distance",
     "mean_step_distance",
 ];
-pub const GREEDY: [&str; 8] = [
+pub const GREEDY: [&str; 9] = [
     "success_rate",
     "mean_steps",
     "mean_distance",
@@ -106,6 +106,15 @@ pub const GREEDY: [&str; 8] = [
     "terminated",
     "optimal_tour_length",
     "gap",
+    "tours",
+];
+pub const TOURS: [&str; 6] = [
+    "runs",
+    "mean_length",
+    "min_length",
+    "max_length",
+    "gap_bin_width",
+    "gap_histogram",
 ];
 pub const TABLE: [&str; 5] = [
     "max_success_rate",
@@ -158,6 +167,16 @@ pub fn check_result(r: &Value, episodes: usize, what: &str) {
     keys_present(&r["greedy"], &format!("{what}.greedy"), &GREEDY);
     assert!(r["greedy"]["sequence"].is_array());
     assert!(r["greedy"]["terminated"].is_boolean());
+    let tours = &r["greedy"]["tours"];
+    keys_present(tours, &format!("{what}.greedy.tours"), &TOURS);
+    // The histogram counts exactly the runs whose greedy policy cleans the table.
+    let counted: u64 = tours["gap_histogram"]
+        .as_array()
+        .unwrap_or_else(|| panic!("{what}.greedy.tours.gap_histogram is not an array"))
+        .iter()
+        .map(|n| n.as_u64().unwrap())
+        .sum();
+    assert_eq!(Some(counted), tours["runs"].as_u64(), "{what}.greedy.tours");
     keys_present(&r["table"], &format!("{what}.table"), &TABLE);
 }
 

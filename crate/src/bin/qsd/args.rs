@@ -43,6 +43,8 @@ pub enum Command {
         threads: Threads,
         #[command(flatten)]
         output: Output,
+        #[command(flatten)]
+        save: SaveQ,
     },
     /// Train every scale factor: curves, Tables III-VI, Fig. 8's normalised metrics, the optimum s.
     #[command(after_help = RULES)]
@@ -76,6 +78,15 @@ pub enum Command {
         #[arg(long, default_value = "table", value_parser = table_or_json(), allow_hyphen_values = true)]
         format: Format,
     },
+    /// Load a Q-table saved by `train --save-q` and follow it greedily: its tour and the shortest.
+    Play {
+        /// The Q-table file to load (JSON, as `train --save-q` writes it).
+        #[arg(long = "q", value_name = "FILE", allow_hyphen_values = true)]
+        file: std::path::PathBuf,
+        /// Output format.
+        #[arg(long, default_value = "table", value_parser = table_or_json(), allow_hyphen_values = true)]
+        format: Format,
+    },
     /// Write the sweep's figures as SVG: reward, success, distance (Fig. 5-7) and normalised (Fig. 8).
     Figures {
         #[command(flatten)]
@@ -96,6 +107,41 @@ pub struct Threads {
     /// Threads to train on, 1 to 256 [default: every core]; the output is identical for any count.
     #[arg(long = "threads", allow_hyphen_values = true)]
     pub count: Option<i64>,
+}
+
+/// `train --save-q FILE [--run R]`: a learned agent to keep.
+#[derive(Debug, Args)]
+pub struct SaveQ {
+    /// Also write one run's learned Q-table to FILE (JSON: the config, the run, every visited
+    /// state, G1 first, with its values); `qsd play --q FILE` loads it.
+    #[arg(long = "save-q", value_name = "FILE", allow_hyphen_values = true)]
+    pub file: Option<std::path::PathBuf>,
+    /// The run whose table --save-q writes, 0 to runs - 1 [default: 0].
+    #[arg(long = "run", value_name = "R", allow_hyphen_values = true)]
+    pub run: Option<String>,
+}
+
+impl SaveQ {
+    /// The run to save, checked against the experiment's runs; `None` without `--save-q`
+    /// (and `--run` alone is refused: it would do nothing).
+    pub fn run(&self, checked: &Checked) -> Result<Option<u64>, ConfigError> {
+        let run = match (&self.file, &self.run) {
+            (None, None) => return Ok(None),
+            (None, Some(_)) => {
+                return Err(ConfigError::invalid(
+                    "run",
+                    "chooses the run --save-q writes; give --save-q FILE too",
+                ))
+            }
+            (Some(_), None) => 0,
+            (Some(_), Some(text)) => text.trim().parse::<u64>().map_err(|_| {
+                let last = checked.config().runs - 1;
+                ConfigError::invalid("run", format!("must be a run 0 to {last}, got {text:?}"))
+            })?,
+        };
+        qsd::inspect::check_run(checked, run)?;
+        Ok(Some(run))
+    }
 }
 
 /// `--scales`, shared by the commands that sweep.
@@ -223,7 +269,7 @@ pub fn one_line(e: &clap::Error) -> String {
     let context = |kind| e.get(kind).map(|v| v.to_string());
     let field = context(ContextKind::InvalidArg).map(|a| field_of(&a));
     let value = context(ContextKind::InvalidValue).unwrap_or_default();
-    let commands = "train, sweep, compare, optimum, figures";
+    let commands = "train, sweep, compare, optimum, play, figures";
     match (e.kind(), field) {
         (ErrorKind::InvalidValue | ErrorKind::ValueValidation, Some(field)) => {
             // clap reports an empty list of valid values for a flag given without a value.

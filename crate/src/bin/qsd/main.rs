@@ -124,20 +124,67 @@ fn finish(bar: Mutex<progress::Bar>) {
     }
 }
 
+/// A file to be written after training (`--save-q`), created empty next to its place first,
+/// so that a path that cannot be written is refused before any work; renamed into place once
+/// written, so a reader never sees half a file.
+struct Pending {
+    path: std::path::PathBuf,
+    temp: std::path::PathBuf,
+}
+
+impl Pending {
+    fn prepare(path: &std::path::Path) -> Result<Pending, Failure> {
+        let refuse = |e: &dyn std::fmt::Display| {
+            Failure::Usage(format!("save-q: cannot write {}: {e}", path.display()))
+        };
+        if path.is_dir() {
+            return Err(refuse(&"it is a directory"));
+        }
+        let mut temp = path.as_os_str().to_owned();
+        temp.push(".qsd-partial");
+        let temp = std::path::PathBuf::from(temp);
+        std::fs::File::create(&temp).map_err(|e| refuse(&e))?;
+        Ok(Pending {
+            path: path.to_path_buf(),
+            temp,
+        })
+    }
+
+    fn write(self, text: &str) -> Result<(), Failure> {
+        let written =
+            std::fs::write(&self.temp, text).and_then(|()| std::fs::rename(&self.temp, &self.path));
+        written.map_err(|e| {
+            let _ = std::fs::remove_file(&self.temp);
+            Failure::Io(format!("save-q: cannot write {}: {e}", self.path.display()))
+        })
+    }
+}
+
 fn run(command: Command) -> Result<(), Failure> {
     match command {
         Command::Train {
             config,
             threads,
             output,
+            save,
         } => {
             let exp = Experiment::new(config.checked()?);
+            let keep = match (&save.file, save.run(exp.checked())?) {
+                (Some(path), Some(run)) => Some((Pending::prepare(path)?, run)),
+                _ => None,
+            };
             let threads = args::threads(threads.count)?;
             estimate(exp.checked().config(), 1, threads);
             let bar = Mutex::new(progress::Bar::new("train"));
             let report =
                 parallel::train_with_progress(&exp, threads, |done, total| show(&bar, done, total));
             finish(bar);
+            if let Some((pending, run)) = keep {
+                // The inspector's run equals run `run` of the training above, bit for bit.
+                let mut agent = qsd::inspect::Inspector::new(exp.checked().clone(), run)?;
+                agent.finish();
+                pending.write(&agent.q_file().to_text())?;
+            }
             emit(Report::Train(&report), output.format)?;
         }
         Command::Sweep {
@@ -174,6 +221,12 @@ fn run(command: Command) -> Result<(), Failure> {
                 optimum: exp.optimum(),
             };
             emit(Report::Optimum(&report), format)?;
+        }
+        Command::Play { file, format } => {
+            let text = std::fs::read_to_string(&file)
+                .map_err(|e| Failure::Usage(format!("q: cannot read {}: {e}", file.display())))?;
+            let agent = qsd::inspect::qfile::parse(&text)?;
+            emit(Report::Play(&agent.play()), format)?;
         }
         Command::Figures {
             config,

@@ -9,7 +9,7 @@
 use crate::args::Format;
 use qsd::compare::CompareReport;
 use qsd::metrics::Curves;
-use qsd::report::{OptimumReport, SweepReport, TrainReport};
+use qsd::report::{OptimumReport, PlayReport, SweepReport, TrainReport};
 use qsd::tables::TableRow;
 use std::fmt::Write as _;
 use std::io::{self, BufWriter, Write};
@@ -25,6 +25,8 @@ pub enum Report<'a> {
     Compare(&'a CompareReport),
     /// `qsd optimum` (table or json only).
     Optimum(&'a OptimumReport),
+    /// `qsd play` (table or json only).
+    Play(&'a PlayReport),
     /// The files `qsd figures` wrote, one path a line (whatever the format).
     Written(&'a [PathBuf]),
 }
@@ -71,6 +73,13 @@ pub fn render(out: &mut impl Write, report: Report, format: Format) -> Result<()
                 "format: optimum prints table or json, not csv",
             ));
         }
+        (Report::Play(_), Format::Csv) => {
+            return Err(Failure::Unsupported(
+                "format: play prints table or json, not csv",
+            ));
+        }
+        (Report::Play(r), Format::Table) => out.write_all(play_table(r).as_bytes())?,
+        (Report::Play(r), Format::Json) => json(out, r)?,
         (Report::Train(r), Format::Table) => out.write_all(train_table(r).as_bytes())?,
         (Report::Sweep(r), Format::Table) => out.write_all(sweep_table(r).as_bytes())?,
         (Report::Compare(r), Format::Table) => out.write_all(compare_table(r).as_bytes())?,
@@ -233,6 +242,35 @@ fn optimum_table(r: &OptimumReport) -> String {
         r.optimum.optimal_tour_length,
         r.optimum.optimal_steps,
         r.optimum.tour
+    )
+}
+
+/// `qsd play --format table`: the loaded table's greedy tour against the shortest.
+fn play_table(r: &PlayReport) -> String {
+    let c = &r.config;
+    let t = &r.tour;
+    let ending = match r.gap {
+        Some(gap) => format!(
+            "cleans the table, {:.0}% further than the shortest tour",
+            gap * 100.0
+        ),
+        None if t.terminated => "cleans the table".to_string(),
+        None => format!("stops at the step limit ({}) with cells left", c.max_steps),
+    };
+    format!(
+        "run {} of grid {} objects {:?}  algorithm {}  scale {} seed {}, after {} of {} episodes\ngreedy tour {:?} ({} steps, distance {:.3}; {ending})\nshortest tour {:.3}\n",
+        r.run,
+        c.grid,
+        c.objects,
+        c.algorithm.name(),
+        c.scale,
+        c.seed,
+        r.episodes_trained,
+        c.episodes,
+        t.sequence,
+        t.steps,
+        t.distance,
+        r.optimal_tour_length
     )
 }
 
