@@ -1,5 +1,6 @@
-//! The wasm bindings: the only place that touches JavaScript. Everything here converts JS values
-//! to core types and back; the work is done by [`Trainer`], [`crate::sweep::assemble`] and
+//! The wasm bindings: the only place that touches JavaScript (with its part `web/inspect.rs`,
+//! the inspector's bindings). Everything here converts JS values to core types and back; the
+//! work is done by [`Trainer`], [`crate::sweep::assemble`], [`crate::inspect`] and
 //! [`crate::kinematics`]. Configuration errors cross typed, as `{field, allowed, got, message}`.
 
 use crate::config::Config;
@@ -13,6 +14,9 @@ use crate::{Experiment, Trainer};
 use js_sys::{Float64Array, Object, Reflect, Uint8Array};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
+
+mod inspect;
+pub use inspect::{load_q, Inspector, LoadedQ};
 
 /// Installs the panic hook, so a panic reaches the console with its message.
 #[wasm_bindgen(start)]

@@ -4,7 +4,7 @@
 #![cfg(target_arch = "wasm32")]
 
 use js_sys::Reflect;
-use qsd::web::{arm_poses, plan_sweep, resolve_config, validate_config, Lab};
+use qsd::web::{arm_poses, load_q, plan_sweep, resolve_config, validate_config, Inspector, Lab};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen_test::*;
 
@@ -234,5 +234,104 @@ fn every_distance_model_has_the_native_optimum() {
                 assert_eq!(field(&wasm, key), field(&native, key), "{file}: {key}");
             }
         }
+    }
+}
+
+/// Every rule, for the inspector's references (`q-3x3-<algorithm>-run7.json`).
+const ALGORITHMS: [&str; 6] = ["q", "qsd", "sarsa", "expected-sarsa", "shaped", "aware"];
+
+fn with_algorithm(algorithm: &str) -> JsValue {
+    let c = config("paper-3x3");
+    Reflect::set(&c, &"algorithm".into(), &algorithm.into()).unwrap();
+    c
+}
+
+#[wasm_bindgen_test]
+fn the_inspected_run_saves_the_native_q_table_byte_for_byte_for_every_rule() {
+    // Natively, the inspector's table equals batch training's after every episode (tested in
+    // the core); here, the wasm inspector writes the native `train --save-q` file exactly.
+    for algorithm in ALGORITHMS {
+        let mut insp = Inspector::new(with_algorithm(algorithm), 7.0).unwrap();
+        insp.finish();
+        let native = native_reference(&format!("q-3x3-{algorithm}-run7.json"));
+        assert_eq!(insp.save_q(), native, "{algorithm}");
+    }
+}
+
+#[wasm_bindgen_test]
+fn the_inspected_run_zero_ends_on_the_batch_greedy_sequence() {
+    let mut insp = Inspector::new(config("paper-3x3"), 0.0).unwrap();
+    insp.finish();
+    let tour = insp.greedy_tour().unwrap();
+    let native = js_sys::JSON::parse(&native_reference("train-3x3.json")).unwrap();
+    let greedy = prop(&native, "greedy");
+    assert_eq!(field(&tour, "sequence"), field(&greedy, "sequence"));
+    assert_eq!(
+        field(&tour, "distance"),
+        field(&greedy, "sequence_distance")
+    );
+}
+
+#[wasm_bindgen_test]
+fn moves_step_back_and_forth_as_plain_objects() {
+    let c = config("paper-3x3");
+    Reflect::set(&c, &"episodes".into(), &300.into()).unwrap();
+    let mut insp = Inspector::new(c, 2.0).unwrap();
+    let records: Vec<String> = (0..1200)
+        .map(|_| {
+            js_sys::JSON::stringify(&insp.step_move().unwrap())
+                .unwrap()
+                .into()
+        })
+        .collect();
+    let first = js_sys::JSON::parse(&records[0]).unwrap();
+    assert_eq!(field(&first, "state"), "\"0000-0000\"");
+    assert_eq!(field(&first, "arm"), "null");
+    for key in [
+        "q_before",
+        "bootstrap",
+        "target",
+        "learning_step",
+        "q_after",
+        "ties",
+    ] {
+        assert!(prop(&first, key).as_f64().is_some(), "{key}");
+    }
+    for want in records.iter().rev().take(1100) {
+        let got: String = js_sys::JSON::stringify(&insp.back().unwrap())
+            .unwrap()
+            .into();
+        assert_eq!(&got, want);
+    }
+    for want in &records[100..] {
+        let got: String = js_sys::JSON::stringify(&insp.step_move().unwrap())
+            .unwrap()
+            .into();
+        assert_eq!(&got, want);
+    }
+    let position = insp.position().unwrap();
+    assert_eq!(prop(&position, "moves").as_f64(), Some(1200.0));
+    let row = js_sys::Array::from(&insp.row("0000-0000", None).unwrap());
+    assert_eq!(row.length(), 9);
+    let e = insp.row("0000", None).unwrap_err();
+    assert_eq!(prop(&e, "field").as_string().unwrap(), "state");
+    assert_eq!(js_sys::Array::from(&insp.records(5).unwrap()).length(), 5);
+    let e = Inspector::new(config("paper-3x3"), 50.0).err().unwrap();
+    assert_eq!(prop(&e, "field").as_string().unwrap(), "run");
+}
+
+#[wasm_bindgen_test]
+fn a_native_q_table_file_loads_and_plays_and_a_bad_one_is_refused() {
+    let text = native_reference("q-3x3-aware-run7.json");
+    let loaded = load_q(&text).unwrap();
+    assert_eq!(loaded.save_q(), text);
+    let play = loaded.play().unwrap();
+    assert_eq!(prop(&play, "run").as_f64(), Some(7.0));
+    assert!(prop(&prop(&play, "tour"), "sequence").is_array());
+    let row = js_sys::Array::from(&loaded.row("0000-0000", None).unwrap());
+    assert_eq!(row.length(), 9);
+    for bad in ["{}", "not json", &native_reference("train-3x3.json")] {
+        let e = load_q(bad).err().unwrap();
+        assert_eq!(prop(&e, "field").as_string().unwrap(), "q", "{bad}");
     }
 }

@@ -75,7 +75,8 @@ fn files_that_are_not_ours_or_do_not_fit_are_refused_saying_what_differs() {
         .unwrap_err()
         .to_string();
     assert!(report.contains("not a Q-SD Lab Q-table file"), "{report}");
-    let cases: Vec<(Box<dyn FnOnce(&mut Value)>, &str)> = vec![
+    type Edit = Box<dyn FnOnce(&mut Value)>;
+    let cases: Vec<(Edit, &str)> = vec![
         (
             Box::new(|v| v["format"] = json!("qsd-report")),
             "(its \"format\" is \"qsd-report\", not \"qsd-q-table\")",

@@ -1,0 +1,146 @@
+//! The inspector's bindings ([`crate::inspect`]): one run stepped move by move, and a Q-table
+//! file saved and loaded. Records, rows and tours reach JavaScript as plain objects; the file
+//! is the core's text, byte for byte what `qsd train --save-q` writes.
+
+use super::{config_error, config_from, to_js};
+use crate::error::ConfigError;
+use crate::inspect::{self, LoadedAgent};
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+/// A run index from JavaScript: a whole number from 0, else a typed `run` error.
+fn run_index(run: f64) -> Result<u64, JsValue> {
+    if run.fract() == 0.0 && (0.0..=f64::from(u32::MAX)).contains(&run) {
+        Ok(run as u64)
+    } else {
+        Err(config_error(ConfigError::invalid(
+            "run",
+            format!("must be a whole run number from 0, got {run}"),
+        )))
+    }
+}
+
+/// An arm cell from JavaScript (`null` or `undefined`: not moved yet).
+fn arm_cell(arm: Option<u32>) -> Option<usize> {
+    arm.map(|g| g as usize)
+}
+
+/// A finished episode as JavaScript sees it.
+#[derive(Serialize)]
+struct EpisodeOut {
+    terminated: bool,
+    steps: u32,
+    reward: f64,
+    distance: f64,
+}
+
+/// One run of an experiment trained one move at a time (see [`inspect::Inspector`]).
+#[wasm_bindgen]
+pub struct Inspector {
+    inner: inspect::Inspector,
+}
+
+#[wasm_bindgen]
+impl Inspector {
+    /// Run `run` (0-based) of `config`, before its first move; a bad config or run throws
+    /// `{field, allowed, got, message}`.
+    #[wasm_bindgen(constructor)]
+    pub fn new(config: JsValue, run: f64) -> Result<Inspector, JsValue> {
+        let inner = inspect::Inspector::new(config_from(config)?, run_index(run)?);
+        Ok(Inspector {
+            inner: inner.map_err(config_error)?,
+        })
+    }
+
+    /// The next move's record, or `null` once the run is trained.
+    pub fn step_move(&mut self) -> Result<JsValue, JsValue> {
+        to_js(&self.inner.step_move())
+    }
+
+    /// Takes back the latest move and returns its record, or `null` when none is left.
+    pub fn back(&mut self) -> Result<JsValue, JsValue> {
+        to_js(&self.inner.back())
+    }
+
+    /// Moves to the end of the episode: `{terminated, steps, reward, distance}`, or `null`.
+    pub fn step_episode(&mut self) -> Result<JsValue, JsValue> {
+        let ep = self.inner.step_episode().map(|e| EpisodeOut {
+            terminated: e.terminated,
+            steps: e.steps,
+            reward: e.reward,
+            distance: e.distance,
+        });
+        to_js(&ep)
+    }
+
+    /// Trains the rest of the run.
+    pub fn finish(&mut self) {
+        self.inner.finish();
+    }
+
+    /// The latest `limit` records (at most [`inspect::HISTORY`]), oldest first.
+    pub fn records(&self, limit: usize) -> Result<JsValue, JsValue> {
+        let all: Vec<_> = self.inner.records().collect();
+        to_js(&all[all.len().saturating_sub(limit)..])
+    }
+
+    /// `{run, episode, step, episodes, moves, undoable, finished, state, arm}`.
+    pub fn position(&self) -> Result<JsValue, JsValue> {
+        to_js(&self.inner.position())
+    }
+
+    /// `Q(S, ·)` of `state` (one character per cell, G1 first: `1`, `0`, `-`) with the arm
+    /// over `arm` (`null`: not moved yet; only `aware` tells them apart), as an array.
+    pub fn row(&self, state: &str, arm: Option<u32>) -> Result<JsValue, JsValue> {
+        to_js(&self.inner.row(state, arm_cell(arm)).map_err(config_error)?)
+    }
+
+    /// The greedy tour of the table now: `{sequence, ties, distance, steps, terminated}`.
+    pub fn greedy_tour(&self) -> Result<JsValue, JsValue> {
+        to_js(&self.inner.greedy_tour())
+    }
+
+    /// The Q-table file of the run as it is now: what `qsd train --save-q` writes, byte for
+    /// byte, for a finished run.
+    pub fn save_q(&self) -> String {
+        self.inner.q_file().to_text()
+    }
+}
+
+/// A Q-table loaded from a file (see [`inspect::qfile`]).
+#[wasm_bindgen]
+pub struct LoadedQ {
+    inner: LoadedAgent,
+}
+
+/// Reads a Q-table file's text; one that is not ours or does not fit its layout throws
+/// `{field: "q", message}` saying what differs.
+#[wasm_bindgen]
+pub fn load_q(text: &str) -> Result<LoadedQ, JsValue> {
+    let inner = inspect::qfile::parse(text).map_err(config_error)?;
+    Ok(LoadedQ { inner })
+}
+
+#[wasm_bindgen]
+impl LoadedQ {
+    /// The configuration the table was trained under.
+    pub fn config(&self) -> Result<JsValue, JsValue> {
+        to_js(self.inner.checked().config())
+    }
+
+    /// `Q(S, ·)`, as [`Inspector::row`].
+    pub fn row(&self, state: &str, arm: Option<u32>) -> Result<JsValue, JsValue> {
+        to_js(&self.inner.row(state, arm_cell(arm)).map_err(config_error)?)
+    }
+
+    /// What `qsd play --format json` prints: `{config, run, episodes_trained, tour,
+    /// optimal_tour_length, gap}`.
+    pub fn play(&self) -> Result<JsValue, JsValue> {
+        to_js(&self.inner.play())
+    }
+
+    /// The file's text as this build writes it (equal to the text read, for one of ours).
+    pub fn save_q(&self) -> String {
+        self.inner.file().to_text()
+    }
+}
