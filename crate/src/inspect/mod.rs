@@ -7,6 +7,7 @@
 //! `r`'s inside [`crate::Experiment::train`] bit for bit, for every rule (tested), while the
 //! batch hot loop stays as it is. Moves are undone exactly from a log of the last [`HISTORY`].
 
+mod loose;
 pub mod qfile;
 #[cfg(test)]
 mod qfile_tests;
@@ -21,6 +22,7 @@ use crate::learner::{Episode, Moved, Stepper, Undo};
 use serde::Serialize;
 use std::collections::VecDeque;
 
+pub use loose::Loose;
 pub use qfile::{LoadedAgent, QFile};
 pub use state::{parse_state, state_text};
 

@@ -13,6 +13,7 @@
 //! clean, `0` not clean, `-` object. For `aware`, each row also has `arm`: the cell the arm is
 //! over, or `"start"` (not moved yet). Unlisted rows are zero, as in a fresh table.
 
+use super::loose::Loose;
 use super::state::{parse_state, state_text};
 use super::GreedyTour;
 use crate::config::{Checked, Config};
@@ -20,7 +21,7 @@ use crate::error::ConfigError;
 use crate::learner::{greedy_table, Model};
 use crate::rng::RunRng;
 use serde::{Deserialize, Serialize};
-use serde_json::Value;
+use std::fmt::Display;
 
 /// The `format` of a Q-table file.
 pub const FORMAT: &str = "qsd-q-table";
@@ -58,7 +59,7 @@ pub struct QRow {
     pub state: String,
     /// `aware` only: the arm's cell, or `"start"`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub arm: Option<Value>,
+    pub arm: Option<Loose>,
     /// `Q(state, ·)`, one value per cell.
     pub q: Vec<f32>,
 }
@@ -85,8 +86,8 @@ impl QFile {
                 QRow {
                     state: state_text(layout, state as u32),
                     arm: (positions > 1).then(|| match pos {
-                        p if p == n => Value::from("start"),
-                        p => Value::from(p),
+                        p if p == n => Loose::Text("start".into()),
+                        p => Loose::Whole(p as u64),
                     }),
                     q: q[row * n..][..n].to_vec(),
                 }
@@ -124,19 +125,46 @@ fn refuse(reason: impl Into<String>) -> ConfigError {
     ConfigError::invalid(FIELD, reason)
 }
 
+/// What identifies a Q-table file, read before the rest (any JSON object has one).
+#[derive(Debug, Clone, Deserialize)]
+pub struct Header {
+    #[serde(default)]
+    format: Option<Loose>,
+    #[serde(default)]
+    version: Option<Loose>,
+}
+
+/// The refusal of a text that is not JSON at all (`reason`: the parser's).
+pub fn not_json(reason: impl Display) -> ConfigError {
+    refuse(format!(
+        "not JSON ({reason}); a Q-table file is what qsd train --save-q writes"
+    ))
+}
+
 /// Reads a Q-table file, refusing (as `q: …`, one line) a text that is not one of ours or
 /// whose rows do not fit its own configuration's layout, saying what differs.
 pub fn parse(text: &str) -> Result<LoadedAgent, ConfigError> {
-    let value: Value = serde_json::from_str(text).map_err(|e| {
+    let value: serde_json::Value = serde_json::from_str(text).map_err(not_json)?;
+    load(Header::deserialize(&value), || QFile::deserialize(&value))
+}
+
+/// [`parse`] of a document already parsed (the page's `JSON.parse`, so the wasm build carries no
+/// JSON parser): `header` and `file` are the same document deserialized as a [`Header`] and as
+/// a [`QFile`]; the file is only read once the header says it is one of ours.
+pub fn load<E: Display>(
+    header: Result<Header, E>,
+    file: impl FnOnce() -> Result<QFile, E>,
+) -> Result<LoadedAgent, ConfigError> {
+    let header = header.map_err(|e| {
         refuse(format!(
-            "not JSON ({e}); a Q-table file is what qsd train --save-q writes"
+            "not a Q-SD Lab Q-table file ({e}; expected an object with \"format\": {FORMAT:?})"
         ))
     })?;
-    match value.get("format").and_then(Value::as_str) {
-        Some(FORMAT) => {}
+    match header.format {
+        Some(Loose::Text(f)) if f == FORMAT => {}
         Some(other) => {
             return Err(refuse(format!(
-                "not a Q-SD Lab Q-table file (its \"format\" is {other:?}, not {FORMAT:?})"
+                "not a Q-SD Lab Q-table file (its \"format\" is {other}, not {FORMAT:?})"
             )))
         }
         None => {
@@ -145,8 +173,8 @@ pub fn parse(text: &str) -> Result<LoadedAgent, ConfigError> {
             )))
         }
     }
-    match value.get("version").and_then(Value::as_u64) {
-        Some(VERSION) => {}
+    match header.version {
+        Some(Loose::Whole(VERSION)) => {}
         v => {
             return Err(refuse(format!(
                 "version {} of the Q-table format is not one this qsd reads (it reads {VERSION})",
@@ -154,7 +182,7 @@ pub fn parse(text: &str) -> Result<LoadedAgent, ConfigError> {
             )))
         }
     }
-    let file: QFile = serde_json::from_value(value).map_err(|e| refuse(format!("{e}")))?;
+    let file = file().map_err(|e| refuse(format!("{e}")))?;
     let checked = file
         .config
         .clone()
@@ -194,9 +222,9 @@ pub fn parse(text: &str) -> Result<LoadedAgent, ConfigError> {
                     n - 1
                 )))
             }
-            (Some(Value::String(s)), true) if s == "start" => n,
-            (Some(v), true) => match v.as_u64() {
-                Some(g) if (g as usize) < n => g as usize,
+            (Some(Loose::Text(s)), true) if s == "start" => n,
+            (Some(v), true) => match v {
+                Loose::Whole(g) if (*g as usize) < n => *g as usize,
                 _ => {
                     return Err(refuse(format!(
                         "{}: {v} is not a cell 0 to {} of the {} grid or \"start\"",

@@ -49,7 +49,7 @@ fn rows_are_the_visited_states_g1_first() {
     // The terminal state is never left, so never listed.
     assert!(file.rows.iter().all(|r| r.state != "1111-1111"));
     let aware = trained(Algorithm::Aware).q_file();
-    let start = Some(Value::from("start"));
+    let start = Some(Loose::Text("start".into()));
     assert!(aware
         .rows
         .iter()

@@ -184,13 +184,14 @@ fn rows_of_states_and_arm_cells() {
     let mut insp = Inspector::new(config(|c| c.algorithm = Algorithm::Aware), 0).unwrap();
     insp.finish();
     let visited: Vec<_> = insp.q_file().rows;
-    assert!(visited.iter().any(|r| r.arm == Some("start".into())));
+    assert!(visited
+        .iter()
+        .any(|r| r.arm == Some(Loose::Text("start".into()))));
     for r in &visited {
-        let arm = r
-            .arm
-            .as_ref()
-            .and_then(serde_json::Value::as_u64)
-            .map(|g| g as usize);
+        let arm = match r.arm {
+            Some(Loose::Whole(g)) => Some(g as usize),
+            _ => None,
+        };
         assert_eq!(insp.row(&r.state, arm).unwrap(), r.q);
     }
     assert!(insp.row("0000-000", None).is_err());

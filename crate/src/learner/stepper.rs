@@ -83,6 +83,27 @@ struct Cursor {
     last: Option<Episode>,
 }
 
+/// A [`Rule`] as plain functions: the stepping loop is not hot, so one copy of it serves every
+/// rule (the wasm build stays small), computing exactly what the rule's own code computes.
+#[derive(Clone, Copy)]
+struct RuleFns {
+    on_policy: bool,
+    bootstrap: fn(&[f32], Option<usize>, f32) -> f32,
+    target: fn(f32, f32, f32, f32) -> f32,
+    penalty: fn(f32) -> f32,
+}
+
+impl RuleFns {
+    fn of<R: Rule>() -> Self {
+        RuleFns {
+            on_policy: R::ON_POLICY,
+            bootstrap: R::bootstrap,
+            target: R::target,
+            penalty: R::penalty,
+        }
+    }
+}
+
 /// What undoes one move: the cursor before it and the value it overwrote.
 #[derive(Debug, Clone)]
 pub struct Undo {
@@ -164,8 +185,8 @@ impl Stepper {
 
     /// The next move and its update, with what undoes it; `None` once every episode is done.
     pub fn step(&mut self, m: &Model) -> Option<(Moved, Undo)> {
-        (self.cursor.episode < m.episodes())
-            .then(|| with_rule!(m.algorithm, R => self.step_with::<R>(m)))
+        let rule = with_rule!(m.algorithm, R => RuleFns::of::<R>());
+        (self.cursor.episode < m.episodes()).then(|| self.step_with(m, rule))
     }
 
     /// ε-greedy over `row` (Algorithm 1, line 4), drawing exactly as the batch loops draw.
@@ -184,8 +205,8 @@ impl Stepper {
         (action, Choice { explored, ties })
     }
 
-    /// [`Self::step`] under the rule `R`: one pass of the loop of [`super::RivalLearner`].
-    fn step_with<R: Rule>(&mut self, m: &Model) -> (Moved, Undo) {
+    /// [`Self::step`] under `rule`: one pass of the loop of [`super::RivalLearner`].
+    fn step_with(&mut self, m: &Model, rule: RuleFns) -> (Moved, Undo) {
         let before = self.cursor.clone();
         let n = m.actions();
         let e = self.cursor.episode;
@@ -201,16 +222,16 @@ impl Stepper {
         let next_row = self.row_index(next, action);
         // An on-policy rule picks its next action before the update, as the batch loop does
         // (also on the episode's last move, whose choice is then dropped).
-        let next_action = (R::ON_POLICY && !terminated).then(|| self.choose(m, next_row));
+        let next_action = (rule.on_policy && !terminated).then(|| self.choose(m, next_row));
         let bootstrap = if terminated {
             0.0
         } else {
             let values = &self.q[next_row * n..][..n];
-            R::bootstrap(values, next_action.map(|(a, _)| a), m.epsilons[e])
+            (rule.bootstrap)(values, next_action.map(|(a, _)| a), m.epsilons[e])
         };
         let reward = m.rewards_f32[code];
-        let target = R::target(reward, m.gamma, bootstrap, mv.cost);
-        let penalty = R::penalty(mv.cost);
+        let target = (rule.target)(reward, m.gamma, bootstrap, mv.cost);
+        let penalty = (rule.penalty)(mv.cost);
         let cell = row * n + action;
         let old = self.q[cell];
         let new = learn(old, target, m.alpha, penalty);

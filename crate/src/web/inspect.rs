@@ -117,7 +117,15 @@ pub struct LoadedQ {
 /// `{field: "q", message}` saying what differs.
 #[wasm_bindgen]
 pub fn load_q(text: &str) -> Result<LoadedQ, JsValue> {
-    let inner = inspect::qfile::parse(text).map_err(config_error)?;
+    // JavaScript's own JSON.parse (correctly rounded, as serde_json's) reads the text, so the
+    // wasm build carries no JSON parser; the core judges the document.
+    let doc = js_sys::JSON::parse(text).map_err(|e| {
+        let reason = js_sys::Error::from(e).message();
+        config_error(inspect::qfile::not_json(String::from(reason)))
+    })?;
+    let header = serde_wasm_bindgen::from_value(doc.clone());
+    let inner = inspect::qfile::load(header, || serde_wasm_bindgen::from_value(doc));
+    let inner = inner.map_err(config_error)?;
     Ok(LoadedQ { inner })
 }
 
