@@ -26,7 +26,7 @@ pub struct Choice {
 /// rival rules change the bootstrap or the target, see [`crate::rules`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Moved {
-    /// The episode (0-based) and the move within it (1-based).
+    /// The episode, 0-based.
     pub episode: usize,
     /// The move within the episode, 1-based.
     pub step: u32,
