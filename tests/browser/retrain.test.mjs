@@ -105,3 +105,22 @@ test('every curve carries its 95% band, ±1.96 of the core’s standard errors, 
   assert.match(new URL(page.url()).hash, /bands=0/);
   await page.close();
 });
+
+test('lines are named at their ends in plain words', async () => {
+  const { page } = await openLab(env, 'runs=30&episodes=30');
+  // Record the text drawn on the charts (the canvas keeps no text of its own).
+  await page.evaluate(() => {
+    window.__drawn = [];
+    const fill = CanvasRenderingContext2D.prototype.fillText;
+    CanvasRenderingContext2D.prototype.fillText = function (text, ...rest) {
+      window.__drawn.push(String(text));
+      return fill.call(this, text, ...rest);
+    };
+  });
+  await page.getByRole('button', { name: 'Train', exact: true }).click();
+  await waitForStatus(page, 'Finished');
+  await page.getByLabel('Scale factor s (exact)').fill('0.2');
+  await page.waitForFunction(() => window.qsdLab.run.config?.scale === 0.2 && window.qsdLab.run.status === 'finished');
+  await page.waitForFunction(() => window.__drawn.includes('s = 0.20') && window.__drawn.includes('before: s = 0.00'));
+  await page.close();
+});

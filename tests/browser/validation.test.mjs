@@ -14,7 +14,8 @@ test('a bad value is flagged next to its control and Train is refused', async ()
   const { page } = await openLab(env, 'runs=20');
   const alpha = page.getByLabel('Learning rate α');
   await alpha.fill('1.5');
-  assert.equal(await alpha.getAttribute('aria-invalid'), 'true');
+  // The core reads the value (through the worker), so the verdict takes a round trip.
+  await page.waitForFunction(() => document.getElementById('f-alpha').getAttribute('aria-invalid') === 'true');
   const describedBy = (await alpha.getAttribute('aria-describedby')).split(' ');
   const message = page.locator('#e-alpha');
   assert.ok(describedBy.includes('e-alpha'), 'the message describes the control');
@@ -29,7 +30,7 @@ test('a bad value is flagged next to its control and Train is refused', async ()
   assert.equal(await page.evaluate(() => document.activeElement.id), 'f-alpha', 'focus goes to the bad control');
 
   await alpha.fill('0.4');
-  assert.equal(await alpha.getAttribute('aria-invalid'), null);
+  await page.waitForFunction(() => document.getElementById('f-alpha').getAttribute('aria-invalid') === null);
   assert.equal(await message.isVisible(), false);
   await page.getByRole('button', { name: 'Train', exact: true }).click();
   await waitForStatus(page, 'Finished');

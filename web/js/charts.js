@@ -229,6 +229,7 @@ export class ChartPanel {
       ctx.restore();
       const p = new CanvasPainter(ctx);
       drawChartLines(p, layout, this.frozen().length);
+      this.endLabels(p, layout, this.frozen().length, layout.lines.length);
       this.layouts[chart.id] = layout;
       const at = this.cursor[chart.id];
       if (Number.isFinite(at) && layout.count) {
@@ -264,7 +265,33 @@ export class ChartPanel {
     const p = new CanvasPainter(ctx);
     drawChartFrame(p, layout);
     drawChartLines(p, layout, 0, this.frozen().length);
+    this.endLabels(p, layout, 0, this.frozen().length);
     return layer.canvas;
+  }
+
+  /**
+   * Name lines `from`..`to` at their right ends, in plain words ("s = 0.20"), just above
+   * the last point; a label that would overlap one already placed on this chart is left
+   * out (the legend and the readout name every line).
+   */
+  endLabels(p, layout, from, to) {
+    const { margin, plotW, xMin, xMax, yMin, yMax, spec } = layout;
+    const yScale = spec.yScale ?? 1;
+    const placed = from === 0 ? (layout.placed = []) : (layout.placed ??= []);
+    for (let i = from; i < to; i++) {
+      const line = layout.lines[i];
+      const s = spec.series[i];
+      let k = line.length - 1;
+      while (k >= 0 && (Number.isNaN(line.xy[2 * k]) || !Number.isFinite(line.xy[2 * k + 1]))) k -= 1;
+      if (k < 0) continue;
+      const x = margin.left + ((line.xy[2 * k] - xMin) / (xMax - xMin)) * plotW;
+      const v = Math.min(yMax, Math.max(yMin, line.xy[2 * k + 1] * yScale));
+      const y = margin.top + (1 - (v - yMin) / (yMax - yMin)) * layout.plotH - 6;
+      if (placed.some((q) => Math.abs(q - y) < 12)) continue;
+      placed.push(y);
+      const text = (s.plain ?? s.label).replace(/ \((current|partial)\)/g, '');
+      p.text(text, x - 2, y, { align: 'right', baseline: 'bottom', size: 11, color: s.color, weight: 'bold' });
+    }
   }
 
   /** A sentence for screen readers: the last value of each line. */

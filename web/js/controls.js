@@ -24,8 +24,16 @@ export class Controls {
     this.reads = new Map();
     /** @type {Map<string, string>} field name → message shown next to its control */
     this.invalid = new Map();
+    /** Reads still waiting for the core's answer (see settled). */
+    this.pending = new Set();
     this.inputs = [...document.querySelectorAll('[data-field]')];
-    for (const input of this.inputs) input.addEventListener('input', () => this.read(input));
+    for (const input of this.inputs) {
+      input.addEventListener('input', () => {
+        const read = this.read(input);
+        this.pending.add(read);
+        read.finally(() => this.pending.delete(read));
+      });
+    }
   }
 
   /**
@@ -129,6 +137,14 @@ export class Controls {
     }
     if (message) this.invalid.set(name, message);
     else this.invalid.delete(name);
+  }
+
+  /**
+   * Resolves once every value typed so far has been read by the core, so a button pressed
+   * right after typing acts on what was typed, not on the value before it.
+   */
+  async settled() {
+    while (this.pending.size) await Promise.allSettled([...this.pending]);
   }
 
   /** The first field with a bad value, as { name, message }, or null. */

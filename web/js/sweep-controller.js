@@ -19,6 +19,7 @@ export function createSweepController(app) {
 
   async function runSweep() {
     const { controls } = views;
+    await controls.settled();
     if (controls.invalid.has('scales')) return app.validation.refuse({ message: `Fix Scales first: ${controls.invalid.get('scales')}`, field: 'scales' });
     if (!app.validation.canStart()) return;
     // The core checks the plan (its limits, its field names) before any work starts.

@@ -104,7 +104,8 @@ export function createTraining(app) {
     }
   }
 
-  $('train').addEventListener('click', () => {
+  $('train').addEventListener('click', async () => {
+    await views.controls.settled();
     if (run.status === 'running') return say('Already training.', true);
     if (!app.validation.canStart()) return;
     const config = toConfig(session.state);
@@ -119,7 +120,8 @@ export function createTraining(app) {
     app.buttons.update();
   });
 
-  $('step').addEventListener('click', () => {
+  $('step').addEventListener('click', async () => {
+    await views.controls.settled();
     if (!app.validation.canStart()) return;
     const config = toConfig(session.state);
     const key = JSON.stringify(config);
