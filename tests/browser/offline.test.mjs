@@ -42,6 +42,10 @@ test('offline after the first visit: it loads, trains, opens a lesson and export
     const text = await readFile(await download.path(), 'utf8');
     const cli = execFileSync(bin, ['train', '--runs', '30', '--scale', '0.1', '--format', 'json'], { encoding: 'utf8' });
     assert.equal(text.trimEnd(), cli.trimEnd());
+    // A sweep's pool workers load the core from the copy too.
+    await page.getByLabel('Scales', { exact: true }).fill('0,0.2');
+    await page.getByRole('button', { name: 'Run sweep', exact: true }).click();
+    await waitForStatus(page, 'Sweep finished');
     // A lesson file comes from the copy too.
     await page.evaluate(() => { location.hash = 'lesson=what-does-s-do'; });
     await page.getByRole('region', { name: /What does s do\?/ }).waitFor();
