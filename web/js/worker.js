@@ -25,6 +25,21 @@
 //                                            → { type: 'job-progress', job, fraction } … { type: 'job-done', job, json }
 //   { type: 'export', id }                   → { type: 'export-result', id, json } or { type: 'error', id, message }
 //   { type: 'crash' }                        calls debug_panic() (for the crash-recovery test)
+// The inspector (worker-inspect.js): one run of a config, move by move, beside the Lab. `run` is
+// the core's 0-based run (the page's "run 1" is run 0). Every `inspected` answer is
+// `{ position, record, row, next, greedy, op?, done?, error }`: the latest move's record (or null),
+// Q(S,·) of its state and arm after the update, Q at the next move's state, the greedy tour now;
+// `error` is a typed error (or null) and the rest is then absent.
+//   { type: 'inspect', id, config, run }     → { type: 'inspected', id, … }  a new inspector, before its first move
+//   { type: 'inspect-step', id, op }         → { type: 'inspected', id, op, done, … }  op: 'move' | 'back' |
+//                                            'episode' | 'finish'; done: the record moved or taken back,
+//                                            the episode `{terminated, steps, reward, distance}`, or null
+//   { type: 'inspect-row', id, state, arm, loaded } → { type: 'row', id, row, error }  Q(state,·) of the
+//                                            inspected run, or of the loaded table with `loaded: true`
+//   { type: 'save-q', id }                   → { type: 'saved-q', id, text }  the run's Q-table file (qsd train --save-q)
+//   { type: 'load-q', id, text }             → { type: 'loaded-q', id, config, play, start, row, text, error }
+//                                            play: what qsd play --format json prints; row: Q at `start`
+//   { type: 'inspect-close' }                frees the inspector and the loaded table
 // Worker → page, unprompted:
 //   { type: 'ready', schema }                after the wasm has loaded: the core's schema()
 //   { type: 'load-error', message }          the wasm failed to load
@@ -36,12 +51,15 @@
 //   { type: 'crashed', message }             the core panicked; the worker closes itself
 
 import init, * as qsd from '../pkg/qsd.js';
+import { createInspectHandler } from './worker-inspect.js';
 
 const SLICE_MS = 16;      // target duration of one advance() at full pace
 const REPORT_MS = 100;    // how often progress goes to the page
 const SWEEP_STEP_BUDGET = 200_000;
 
 let wasmMemory = null;
+/** The inspector's messages (created once plain, typedError and isFatal exist). */
+let inspectMessage = null;
 
 /** Current training: one at a time. */
 const train = {
@@ -376,7 +394,10 @@ function handle(msg) {
       qsd.debug_panic();
       break;
     default:
-      self.postMessage({ type: 'error', id: msg.id, message: `Unknown message type ${msg.type}` });
+      inspectMessage ??= createInspectHandler(qsd, plain, typedError, isFatal);
+      if (!inspectMessage(msg, (m) => self.postMessage(m))) {
+        self.postMessage({ type: 'error', id: msg.id, message: `Unknown message type ${msg.type}` });
+      }
   }
 }
 

@@ -1,0 +1,78 @@
+// One inspected move written out as its rule's update with the numbers in it
+// (Eq. 1, Eq. 3 or a rival's), and how the cell was chosen. Pure: a record of
+// the core's inspector (crate/src/inspect/mod.rs, MoveRecord) and the config
+// in, text out, so it is unit-tested in Node (tests/unit/update-text.test.mjs).
+
+const MINUS = '−';
+
+/** `x` to 3 decimals, with a true minus sign (−0.000 is written 0.000). */
+export function q3(x) {
+  const t = Number(x).toFixed(3);
+  return Number(t) === 0 ? (0).toFixed(3) : t.replace('-', MINUS);
+}
+
+/** A parameter or reward as a person writes it: up to 3 decimals, no trailing zeros. */
+export function short(x) {
+  const t = String(Number(Number(x).toFixed(3)));
+  return t.replace('-', MINUS);
+}
+
+/** A cell's name: G1 is cell 0. */
+export const cellName = (g) => `G${g + 1}`;
+
+/** What the bootstrap term is called for each algorithm (the rules in crate/src/rules/). */
+const BOOTSTRAP = {
+  q: 'max Q(S′,·)',
+  qsd: 'max Q(S′,·)',
+  aware: 'max Q(S′,·)',
+  shaped: 'max Q(S′,·)',
+  sarsa: 'Q(S′,a′)',
+  'expected-sarsa': 'E_π Q(S′,·)',
+};
+
+/**
+ * How the move's cell was chosen.
+ * @param {{explored: boolean, ties: number}} record
+ */
+export function choiceText(record) {
+  if (record.explored) return 'random move (ε)';
+  if (record.ties > 1) return `greedy (${record.ties} tied, one picked at random)`;
+  return 'greedy (the one highest value)';
+}
+
+/**
+ * The update of one move, written out.
+ * @param {object} r a MoveRecord (q_before, reward, bootstrap, target, learning_step, penalty,
+ *   distance, scaled_distance, q_after, terminated, truncated, explored, ties, action, arm, …)
+ * @param {{algorithm: string, alpha: number, gamma: number, scale: number}} config
+ * @returns {{ equation: string, learning: string, penalty: string, bootstrap: string,
+ *   choice: string, move: string, outcome: string }}
+ */
+export function updateText(r, config) {
+  const { algorithm, alpha, gamma, scale } = config;
+  const qb = q3(r.q_before);
+  const boot = r.terminated ? '0' : q3(r.bootstrap);
+  const a = short(alpha);
+  const g = short(gamma);
+  const s = short(scale);
+  const d = q3(r.distance);
+  const reward = short(r.reward);
+  // Shaped Q-SD puts the distance inside the target; Eq. 1 has none; the rest subtract it outside.
+  const inside = algorithm === 'shaped' ? ` ${MINUS} ${s} × ${d}` : '';
+  const outside = algorithm === 'q' || algorithm === 'shaped' ? '' : ` ${MINUS} ${s} × ${d}`;
+  const equation = `Q(S,a) ← ${qb} + ${a} × [${reward}${inside} + ${g} × ${boot} ${MINUS} ${qb}]${outside} = ${q3(r.q_after)}`;
+  const learning = `learning step α × [target ${MINUS} Q(S,a)] = ${a} × [${q3(r.target)} ${MINUS} ${qb}] = ${q3(r.learning_step)}`;
+  let penalty;
+  if (algorithm === 'q') penalty = 'distance penalty: none (Eq. 1 ignores s)';
+  else if (algorithm === 'shaped') penalty = `distance penalty s × d = ${s} × ${d} = ${q3(r.scaled_distance)}, inside the target`;
+  else penalty = `distance penalty s × d = ${s} × ${d} = ${q3(r.penalty)}`;
+  const bootstrap = r.terminated
+    ? 'S′ is the clean table S_T: nothing to bootstrap (0)'
+    : `${BOOTSTRAP[algorithm] ?? 'bootstrap'} = ${boot}`;
+  const from = r.arm === null || r.arm === undefined ? 'the start (not moved yet)' : cellName(r.arm);
+  const move = `Episode ${r.episode}, move ${r.step}: from ${from} to ${cellName(r.action)}, d = ${d}, reward r = ${reward}`;
+  let outcome = '';
+  if (r.terminated) outcome = 'The table is clean: the episode ends.';
+  else if (r.truncated) outcome = 'The step limit ends the episode.';
+  return { equation, learning, penalty, bootstrap, choice: choiceText(r), move, outcome };
+}
