@@ -75,6 +75,8 @@ export function engineEvents(app) {
     // Whatever was training is gone with the worker; everything the page
     // holds (settings, kept curves, the last result, the shown curves) stays.
     app.training.onEngineLost();
+    // The inspected run went with the worker: the next inspector action starts it afresh.
+    app.session.inspect.key = '';
     if (loaded) app.session.engine.restarts += 1;
     // A sweep runs in its own workers and carries on.
     if (loaded) {

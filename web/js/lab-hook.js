@@ -27,6 +27,12 @@ export function installLabHook(app) {
     get sweepJson() { return session.sweep.last?.json ?? null; },
     /** Sweep workers alive now (0 after Cancel or the end of a sweep). */
     get sweepRunningWorkers() { return session.sweep.pool?.workers.length ?? 0; },
+    /** The inspector's latest answer (record, rows, position, greedy tour), or null. */
+    get inspect() { return session.inspect.answer; },
+    get inspectRun() { return session.inspect.run; },
+    get savedQ() { return session.inspect.savedText; },
+    get loadedQ() { return session.inspect.loaded; },
+    get tableInspect() { return views.table.inspect; },
     get armPoseCount() { return session.geometry.get(session.state.grid)?.poses?.length ?? 0; },
   };
 }

@@ -32,6 +32,9 @@ import { createSweepController } from './sweep-controller.js';
 import { createTours } from './tours.js';
 import { createTraining } from './training.js';
 import { createValidation } from './validation.js';
+import { createInspector } from './inspector.js';
+import { createGreedySummary } from './greedy-summary.js';
+import { createQFile } from './q-file.js';
 
 const $ = (id) => document.getElementById(id);
 const WORKER_URL = new URL('./worker.js', import.meta.url);
@@ -59,6 +62,8 @@ app.views = {
     legend: $('normalised-legend'), summary: $('sweep-summary'),
   }),
   animator: new EpisodeAnimator((frame) => {
+    // An episode being played takes the picture back from the inspector.
+    if (frame.playing) app.inspector.release();
     table.setFrame(frame);
     arm.setFrame(frame);
     $('anim-caption').textContent = frame.label || 'No episode yet.';
@@ -92,6 +97,9 @@ Object.assign(app, {
   sweeps: createSweepController(app),
   exports: createExports(app),
   lessons: createLessonPanel(app),
+  inspector: createInspector(app),
+  greedySummary: createGreedySummary(app),
+  qFile: createQFile(app),
 });
 app.engine = new Engine(WORKER_URL, engineEvents(app));
 

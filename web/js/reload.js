@@ -31,6 +31,7 @@ export function createReload(app) {
     const gap = gapText(parsed.greedy);
     $('gap-text').textContent = gap;
     $('gap-text').hidden = !gap;
+    app.greedySummary.update();
   }
 
   return {

@@ -81,6 +81,24 @@ export function createSession(state) {
       /** restarts after a crash of a loaded engine */
       restarts: 0,
     },
+    /** The inspector (inspector.js): one run stepped move by move in the engine worker. */
+    inspect: {
+      /** config JSON + '#' + run of the worker's inspector ('' when none) */
+      key: '',
+      /** @type {object|null} its config, and `run` its core run (0-based; the page's run 1 is 0) */
+      config: null,
+      run: 0,
+      /** @type {object|null} the worker's latest `inspected` answer */
+      answer: null,
+      /** the table picture shows the inspector (not an animated episode) */
+      active: false,
+      /** @type {Promise<void>} the requests in flight, one after another */
+      queue: Promise.resolve(),
+      /** @type {object|null} the loaded Q-table's `loaded-q` answer */
+      loaded: null,
+      /** @type {string|null} the text last saved (for the tests) */
+      savedText: null,
+    },
     /** @type {string|null} the hash the page last wrote (its own hashchange is ignored) */
     writtenHash: null,
   };

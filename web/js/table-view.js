@@ -1,8 +1,11 @@
 // The table seen from above: unclean, clean and object cells, and the path
-// the sponge takes through the episode being animated.
+// the sponge takes through the episode being animated; or, for the inspector,
+// one state S with the move chosen from it and Q(S,·) on the cells (q-values.js).
 
 import { COLORS, ease, fitCanvas } from './canvas-util.js';
 import { cellPlaces } from './layout.js';
+import { drawQValues } from './q-values.js';
+import { q3 } from './update-text.js';
 
 export class TableView {
   /** @param {HTMLCanvasElement} canvas */
@@ -13,6 +16,8 @@ export class TableView {
     this.objects = new Set([4]);
     this.places = cellPlaces(3, 3, null);
     this.frame = null;
+    /** @type {{state: string, arm: number|null, chosen: number|null, values: number[]|null, after: number|null}|null} */
+    this.inspect = null;
     new ResizeObserver(() => this.draw()).observe(canvas.parentElement);
   }
 
@@ -52,6 +57,15 @@ export class TableView {
     this.draw();
   }
 
+  /**
+   * Show one state of the inspector instead of the animated episode (null: back to episodes).
+   * `values` (null: hidden) is Q(S,·) before the move; `after` the chosen cell's new value.
+   */
+  setInspect(view) {
+    this.inspect = view;
+    this.draw();
+  }
+
   draw() {
     const { ctx, width, height } = fitCanvas(this.canvas, 0.84);
     ctx.clearRect(0, 0, width, height);
@@ -68,7 +82,10 @@ export class TableView {
 
     const frame = this.frame ?? { sequence: [], reached: 0, from: null, to: null, t: 1 };
     const visited = frame.sequence.slice(0, frame.reached);
-    const cleaned = new Set(visited.filter((c) => !this.objects.has(c)));
+    const ins = this.inspect;
+    const cleaned = ins
+      ? new Set([...ins.state].flatMap((c, g) => (c === '1' ? [g] : [])))
+      : new Set(visited.filter((c) => !this.objects.has(c)));
 
     // Table top, then each cell.
     ctx.fillStyle = COLORS.table;
@@ -119,7 +136,51 @@ export class TableView {
     ctx.textBaseline = 'middle';
     ctx.fillText('robot base', width / 2 + 18, top - 12);
 
-    this.drawPath(ctx, frame, visited, centre, size);
+    if (ins) this.drawInspect(ctx, ins, centre, size);
+    else this.drawPath(ctx, frame, visited, centre, size);
+  }
+
+  /** The inspector's state: Q-values, the move from the arm's cell to the chosen one, the sponge. */
+  drawInspect(ctx, ins, centre, size) {
+    if (ins.values) {
+      drawQValues(ctx, { places: this.places, box: this.box, values: ins.values, chosen: ins.chosen, after: ins.after, format: q3 });
+      ctx.fillStyle = COLORS.ink;
+      ctx.font = `600 ${Math.max(10, size * 0.13)}px system-ui, sans-serif`;
+      ctx.textAlign = 'left';
+      ctx.textBaseline = 'top';
+      for (const p of this.places) ctx.fillText(`G${p.cell + 1}`, this.box.left + p.col * size + 9, this.box.top + p.row * size + 8);
+    }
+    if (ins.chosen === null) return;
+    const [tx, ty] = centre(ins.chosen);
+    if (ins.arm !== null && ins.arm !== ins.chosen) {
+      // An arrow from the arm's cell to the chosen one.
+      const [fx, fy] = centre(ins.arm);
+      const ang = Math.atan2(ty - fy, tx - fx);
+      const ex = tx - Math.cos(ang) * size * 0.3;
+      const ey = ty - Math.sin(ang) * size * 0.3;
+      ctx.strokeStyle = COLORS.path;
+      ctx.fillStyle = COLORS.path;
+      ctx.lineWidth = 3;
+      ctx.beginPath();
+      ctx.moveTo(fx, fy);
+      ctx.lineTo(ex, ey);
+      ctx.stroke();
+      const h = Math.max(8, size * 0.12);
+      ctx.beginPath();
+      ctx.moveTo(ex + Math.cos(ang) * h * 0.4, ey + Math.sin(ang) * h * 0.4);
+      ctx.lineTo(ex - Math.cos(ang - 0.5) * h, ey - Math.sin(ang - 0.5) * h);
+      ctx.lineTo(ex - Math.cos(ang + 0.5) * h, ey - Math.sin(ang + 0.5) * h);
+      ctx.fill();
+    }
+    // The sponge, low in the chosen cell so its number stays readable.
+    const s = size * 0.2;
+    ctx.fillStyle = COLORS.sponge;
+    ctx.strokeStyle = '#8d6708';
+    ctx.lineWidth = 1.5;
+    ctx.beginPath();
+    ctx.roundRect(tx - s / 2, ty + size * 0.5 - s * 0.75 - 6, s, s / 2, 3);
+    ctx.fill();
+    ctx.stroke();
   }
 
   drawPath(ctx, frame, visited, centre, size) {

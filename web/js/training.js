@@ -137,6 +137,7 @@ export function createTraining(app) {
     $('gap-text').hidden = true;
     newRun(null);
     session.result = null;
+    app.greedySummary.update();
     app.reload.save();
     views.charts.setCurrent(null, '');
     views.animator.clear();
@@ -180,6 +181,7 @@ export function createTraining(app) {
     $('gap-text').textContent = gap;
     $('gap-text').hidden = !gap;
     say(`Finished: ${run.config.runs} runs × ${run.config.episodes} episodes.${greedy}${gap ? ` ${gap}` : ''}`, true);
+    app.greedySummary.update();
     app.reload.save();
     app.buttons.update();
   }

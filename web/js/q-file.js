@@ -1,0 +1,85 @@
+// A learned agent to keep: "Save this run's Q-table" downloads the inspected
+// run's file (the core's text, byte for byte what `qsd train --save-q FILE
+// --run R` writes for a finished run), and "Load a Q-table" reads one back
+// (the core judges it: a file not ours, or not fitting its own layout, is
+// refused with the core's message), shows its values and plays its greedy tour.
+
+import { download } from './export.js';
+import { say } from './notices.js';
+import { drawShown } from './inspector-view.js';
+import { cellName } from './update-text.js';
+
+const $ = (id) => document.getElementById(id);
+
+/** @param {object} app the page (main.js) */
+export function createQFile(app) {
+  const { session, views } = app;
+
+  function fail(message) {
+    $('q-file-error').textContent = message;
+    $('q-file-error').hidden = false;
+  }
+
+  $('save-q').addEventListener('click', () => {
+    if (!app.validation.canStart()) return;
+    app.inspector.queue(async () => {
+      if (!(await app.inspector.ensure())) return;
+      const ins = session.inspect;
+      if (!ins.answer.position.finished) {
+        // The CLI saves a trained run: train the rest of this one first.
+        await app.inspector.stepNow('finish');
+      }
+      const { text } = await app.engine.request({ type: 'save-q' });
+      const name = `qsd-q-table-run${ins.run + 1}.json`;
+      session.inspect.savedText = text;
+      download(name, text, 'application/json');
+      say(`Saved run ${ins.run + 1}’s Q-table as ${name} (qsd train --save-q ${name} --run ${ins.run}).`, true);
+    });
+  });
+
+  $('load-q').addEventListener('change', async () => {
+    const file = $('load-q').files?.[0];
+    if (!file) return;
+    $('q-file-error').hidden = true;
+    const text = await file.text();
+    const answer = await app.engine.request({ type: 'load-q', text }).catch((e) => ({ error: { message: e.message } }));
+    if (answer.error) {
+      session.inspect.loaded = null;
+      $('play-loaded').hidden = true;
+      $('q-file-text').hidden = true;
+      fail(`${file.name} was refused: ${answer.error.message}`);
+      say(`Could not load ${file.name}: ${answer.error.message}`, true);
+      return;
+    }
+    session.inspect.loaded = answer;
+    const { config, play } = answer;
+    const tour = play.tour;
+    const words = `${file.name}: run ${play.run + 1} (--run ${play.run}) of ${config.preset ?? 'a custom table'}, ${config.grid}, ${config.algorithm}, s = ${config.scale}, trained ${play.episodes_trained} episodes. `
+      + `Its greedy tour ${tour.terminated ? 'cleans the table' : 'does not clean the table'}: ${tour.sequence.map(cellName).join(' → ')}, distance ${tour.distance.toFixed(2)}`
+      + `${play.gap === null || play.gap === undefined ? '' : ` (${(100 * play.gap).toFixed(1)}% over the shortest, ${play.optimal_tour_length.toFixed(2)})`}.`;
+    $('q-file-text').textContent = words;
+    $('q-file-text').hidden = false;
+    $('play-loaded').hidden = false;
+    if (config.grid === session.state.grid) {
+      // Its values at the start state, on the picture (the inspector lets go of it).
+      app.inspector.release();
+      $('update-panel').hidden = true;
+      const shown = { state: answer.start, arm: null, chosen: null, values: answer.row, after: null };
+      $('show-q').checked = true;
+      drawShown(views, shown, { showQ: true, cols: Number(config.grid.split('x')[1]), title: `Loaded Q-table ${file.name}: Q at the start state` });
+      session.inspect.active = true;
+    } else {
+      say(`Loaded ${file.name}; it is for the ${config.grid} grid, so choose that grid to see its values on the picture.`, true);
+    }
+  });
+
+  $('play-loaded').addEventListener('click', () => {
+    const loaded = session.inspect.loaded;
+    if (!loaded) return say('Load a Q-table first.', true);
+    if (loaded.config.grid !== session.state.grid) return say(`The loaded table is for the ${loaded.config.grid} grid; choose that grid first.`, true);
+    const { tour } = loaded.play;
+    views.animator.play(tour.sequence, { kind: 'greedy', label: `Loaded Q-table’s greedy tour: ${tour.sequence.length} moves, distance ${tour.distance.toFixed(2)}` });
+  });
+
+  return {};
+}

@@ -1,0 +1,93 @@
+// Q(S,·) drawn on the table's cells: a colour-blind-safe diverging scale
+// (blue below 0, white at 0, orange above; Okabe–Ito's blue and orange ends),
+// the number in each cell, the greedy cells (every tied maximum) starred and
+// outlined, and the chosen cell's new value after an arrow. Pure drawing:
+// TableView calls drawQValues with its geometry.
+
+const NEGATIVE = [33, 102, 172];  // #2166ac
+const ZERO = [247, 247, 247];     // #f7f7f7
+const POSITIVE = [230, 97, 1];    // #e66101
+
+/** The scale's half-width: the largest |value| of the row (1 for an all-zero row). */
+export function scaleOf(values) {
+  const m = Math.max(0, ...values.map((v) => Math.abs(v)));
+  return m > 0 ? m : 1;
+}
+
+/** The colour of `v` on the scale ±`max`, as [r, g, b]. */
+export function divergingRgb(v, max) {
+  const k = Math.max(-1, Math.min(1, v / max));
+  const end = k < 0 ? NEGATIVE : POSITIVE;
+  const t = Math.abs(k);
+  return ZERO.map((z, i) => Math.round(z + (end[i] - z) * t));
+}
+
+const css = ([r, g, b]) => `rgb(${r}, ${g}, ${b})`;
+
+/** The legend's CSS gradient, −max to +max. */
+export const LEGEND_GRADIENT = `linear-gradient(to right, ${css(NEGATIVE)}, ${css(ZERO)}, ${css(POSITIVE)})`;
+
+/** The cells at the row's maximum (the greedy choices; more than one is a tie). */
+export function greedyCells(values) {
+  const max = Math.max(...values);
+  return values.flatMap((v, g) => (v === max ? [g] : []));
+}
+
+/**
+ * Draw the values on the cells.
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {object} o
+ * @param {{cell: number, row: number, col: number}[]} o.places
+ * @param {{left: number, top: number, size: number}} o.box
+ * @param {number[]} o.values Q(S,·), one per cell (the row the choice was made from)
+ * @param {number|null} o.chosen the cell chosen (null: none yet)
+ * @param {number|null} o.after the chosen cell's value after the update
+ * @param {(x: number) => string} o.format a value as text
+ */
+export function drawQValues(ctx, { places, box, values, chosen, after, format }) {
+  const { left, top, size } = box;
+  const max = scaleOf(values);
+  const greedy = new Set(greedyCells(values));
+  const pad = 3;
+  for (const p of places) {
+    const v = values[p.cell];
+    const x = left + p.col * size;
+    const y = top + p.row * size;
+    const rgb = divergingRgb(v, max);
+    ctx.globalAlpha = 0.88;
+    ctx.fillStyle = css(rgb);
+    ctx.fillRect(x + pad + 4, y + pad + 4, size - 2 * pad - 8, size - 2 * pad - 8);
+    ctx.globalAlpha = 1;
+    // Dark text on light cells, white on strong ones (contrast either way).
+    const strong = Math.abs(v) / max > 0.62;
+    ctx.fillStyle = strong ? '#fff' : '#1f2933';
+    const font = Math.max(10, Math.min(22, size * 0.21));
+    ctx.font = `700 ${font}px system-ui, sans-serif`;
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'middle';
+    const two = p.cell === chosen && after !== null && size >= 54;
+    ctx.fillText(format(v), x + size / 2, y + size / 2 - (two ? font * 0.45 : 0));
+    if (two) {
+      ctx.font = `600 ${Math.max(10, font * 0.8)}px system-ui, sans-serif`;
+      ctx.fillText(`→ ${format(after)}`, x + size / 2, y + size / 2 + font * 0.6);
+    }
+    if (greedy.has(p.cell)) {
+      // The greedy choice: a dashed outline and a star (every tied cell gets both).
+      ctx.strokeStyle = '#1f2933';
+      ctx.lineWidth = 2;
+      ctx.setLineDash([5, 3]);
+      ctx.strokeRect(x + pad + 5, y + pad + 5, size - 2 * pad - 10, size - 2 * pad - 10);
+      ctx.setLineDash([]);
+      ctx.fillStyle = '#1f2933';
+      ctx.font = `700 ${Math.max(11, size * 0.16)}px system-ui, sans-serif`;
+      ctx.textAlign = 'right';
+      ctx.textBaseline = 'top';
+      ctx.fillText('★', x + size - pad - 5, y + pad + 4);
+    }
+    if (p.cell === chosen) {
+      ctx.strokeStyle = '#2563eb';
+      ctx.lineWidth = 4;
+      ctx.strokeRect(x + pad + 1, y + pad + 1, size - 2 * pad - 2, size - 2 * pad - 2);
+    }
+  }
+}
