@@ -74,6 +74,7 @@ export function drawShown(views, shown, { showQ, cols, title }) {
   $('anim-caption').textContent = title;
   const max = scaleOf(shown.values);
   $('q-legend').hidden = !showQ;
+  $('q-legend-small').hidden = views.table.canvas.dataset.qDigits !== '2';
   $('q-legend-low').textContent = q3(-max);
   $('q-legend-high').textContent = q3(max);
   $('q-bar').style.backgroundImage = LEGEND_GRADIENT;

@@ -42,10 +42,14 @@ export function greedyCells(values) {
  * @param {number[]} o.values Q(S,·), one per cell (the row the choice was made from)
  * @param {number|null} o.chosen the cell chosen (null: none yet)
  * @param {number|null} o.after the chosen cell's value after the update
- * @param {(x: number) => string} o.format a value as text
+ * @param {(x: number, digits: number) => string} o.format a value as text
+ * @returns {boolean} the cells were small: 2 decimals and no cell names (the caller says so)
  */
 export function drawQValues(ctx, { places, box, values, chosen, after, format }) {
   const { left, top, size } = box;
+  // Small cells (a 6×6 table on a phone): 2 decimals, larger type, the name left out.
+  const compact = size < 64;
+  const digits = compact ? 2 : 3;
   const max = scaleOf(values);
   const greedy = new Set(greedyCells(values));
   const pad = 3;
@@ -61,28 +65,31 @@ export function drawQValues(ctx, { places, box, values, chosen, after, format })
     // Dark text on light cells, white on strong ones (contrast either way).
     const strong = Math.abs(v) / max > 0.62;
     ctx.fillStyle = strong ? '#fff' : '#1f2933';
-    const font = Math.max(10, Math.min(22, size * 0.21));
+    const font = compact ? Math.max(9, size * 0.25) : Math.min(22, size * 0.21);
     ctx.font = `700 ${font}px system-ui, sans-serif`;
     ctx.textAlign = 'center';
     ctx.textBaseline = 'middle';
-    const two = p.cell === chosen && after !== null && size >= 54;
-    ctx.fillText(format(v), x + size / 2, y + size / 2 - (two ? font * 0.45 : 0));
+    const two = p.cell === chosen && after !== null;
+    const cy = y + size / 2 + (compact ? font * 0.25 : 0);
+    ctx.fillText(format(v, digits), x + size / 2, cy - (two ? font * 0.55 : 0));
     if (two) {
-      ctx.font = `600 ${Math.max(10, font * 0.8)}px system-ui, sans-serif`;
-      ctx.fillText(`→ ${format(after)}`, x + size / 2, y + size / 2 + font * 0.6);
+      ctx.font = `600 ${compact ? font : font * 0.8}px system-ui, sans-serif`;
+      ctx.fillText(`→${format(after, digits)}`, x + size / 2, cy + font * 0.6);
     }
     if (greedy.has(p.cell)) {
-      // The greedy choice: a dashed outline and a star (every tied cell gets both).
-      ctx.strokeStyle = '#1f2933';
-      ctx.lineWidth = 2;
-      ctx.setLineDash([5, 3]);
-      ctx.strokeRect(x + pad + 5, y + pad + 5, size - 2 * pad - 10, size - 2 * pad - 10);
-      ctx.setLineDash([]);
+      // The greedy choice: a star and (room permitting) a dashed outline; every tied cell gets both.
+      if (!compact) {
+        ctx.strokeStyle = '#1f2933';
+        ctx.lineWidth = 2;
+        ctx.setLineDash([5, 3]);
+        ctx.strokeRect(x + pad + 5, y + pad + 5, size - 2 * pad - 10, size - 2 * pad - 10);
+        ctx.setLineDash([]);
+      }
       ctx.fillStyle = '#1f2933';
-      ctx.font = `700 ${Math.max(11, size * 0.16)}px system-ui, sans-serif`;
+      ctx.font = `700 ${Math.max(9, size * 0.16)}px system-ui, sans-serif`;
       ctx.textAlign = 'right';
       ctx.textBaseline = 'top';
-      ctx.fillText('★', x + size - pad - 5, y + pad + 4);
+      ctx.fillText('★', x + size - pad - (compact ? 3 : 5), y + pad + (compact ? 2 : 4));
     }
     if (p.cell === chosen) {
       ctx.strokeStyle = '#2563eb';
@@ -90,4 +97,5 @@ export function drawQValues(ctx, { places, box, values, chosen, after, format })
       ctx.strokeRect(x + pad + 1, y + pad + 1, size - 2 * pad - 2, size - 2 * pad - 2);
     }
   }
+  return compact;
 }

@@ -5,7 +5,7 @@
 import { COLORS, ease, fitCanvas } from './canvas-util.js';
 import { cellPlaces } from './layout.js';
 import { drawQValues } from './q-values.js';
-import { q3 } from './update-text.js';
+import { qn } from './update-text.js';
 
 export class TableView {
   /** @param {HTMLCanvasElement} canvas */
@@ -143,13 +143,20 @@ export class TableView {
   /** The inspector's state: Q-values, the move from the arm's cell to the chosen one, the sponge. */
   drawInspect(ctx, ins, centre, size) {
     if (ins.values) {
-      drawQValues(ctx, { places: this.places, box: this.box, values: ins.values, chosen: ins.chosen, after: ins.after, format: q3 });
+      const compact = drawQValues(ctx, { places: this.places, box: this.box, values: ins.values, chosen: ins.chosen, after: ins.after, format: qn });
+      this.canvas.dataset.qDigits = compact ? '2' : '3';
+      if (compact) return this.drawMove(ctx, ins, centre, size);
       ctx.fillStyle = COLORS.ink;
       ctx.font = `600 ${Math.max(10, size * 0.13)}px system-ui, sans-serif`;
       ctx.textAlign = 'left';
       ctx.textBaseline = 'top';
       for (const p of this.places) ctx.fillText(`G${p.cell + 1}`, this.box.left + p.col * size + 9, this.box.top + p.row * size + 8);
     }
+    this.drawMove(ctx, ins, centre, size);
+  }
+
+  /** The move: an arrow from the arm's cell to the chosen one, and the sponge there. */
+  drawMove(ctx, ins, centre, size) {
     if (ins.chosen === null) return;
     const [tx, ty] = centre(ins.chosen);
     if (ins.arm !== null && ins.arm !== ins.chosen) {

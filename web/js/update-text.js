@@ -5,11 +5,14 @@
 
 const MINUS = '−';
 
-/** `x` to 3 decimals, with a true minus sign (−0.000 is written 0.000). */
-export function q3(x) {
-  const t = Number(x).toFixed(3);
-  return Number(t) === 0 ? (0).toFixed(3) : t.replace('-', MINUS);
+/** `x` to `digits` decimals, with a true minus sign (−0.000 is written 0.000). */
+export function qn(x, digits) {
+  const t = Number(x).toFixed(digits);
+  return Number(t) === 0 ? (0).toFixed(digits) : t.replace('-', MINUS);
 }
+
+/** `x` to 3 decimals (the inspector's numbers). */
+export const q3 = (x) => qn(x, 3);
 
 /** A parameter or reward as a person writes it: up to 3 decimals, no trailing zeros. */
 export function short(x) {
