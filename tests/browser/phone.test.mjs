@@ -116,6 +116,15 @@ test('axe-core finds no WCAG 2.2 AA violation in the main states, on a desktop a
       await waitForStatus(page, 'Sweep finished');
     }],
     ['classroom mode', 'classroom=1&runs=20', async () => {}],
+    ['Q-values shown, the inspector open after three moves, a refused Q-table file', 'runs=20', async (page) => {
+      await page.getByLabel('Show Q-values').check();
+      for (let m = 1; m <= 3; m++) {
+        await page.getByRole('button', { name: 'Step move', exact: true }).click();
+        await page.waitForFunction((n) => window.qsdLab.inspect?.position.moves === n, m);
+      }
+      await page.locator('#load-q').setInputFiles({ name: 'bad.json', mimeType: 'application/json', buffer: Buffer.from('{"format": "other"}') });
+      await page.waitForFunction(() => !document.getElementById('q-file-error').hidden);
+    }],
   ];
   const found = [];
   for (const [width, height] of [[1280, 800], [390, 844]]) {
