@@ -53,7 +53,7 @@ test('Step move and Back show the core’s records for the same seed, run 1 = co
     assert.equal(await panel(page), updateText(out[i], config).equation);
   }
   assert.match(await page.locator('#u-choice').textContent(), /greedy|random move \(ε\)/);
-  await press(page, 'Back', 4);
+  await press(page, 'Back one move', 4);
   assert.deepEqual(await page.evaluate(() => window.qsdLab.inspect.record), out[3], 'Back shows the move before');
   assert.equal(await panel(page), updateText(out[3], config).equation);
   await press(page, 'Step move', 5);
@@ -115,6 +115,14 @@ test('the run picker inspects another run; the greedy summary covers all runs', 
   await page.waitForFunction(() => window.qsdLab.inspect.position.finished);
   await page.waitForFunction(() => /run 3: |run 3 does not/.test(document.getElementById('greedy-summary').textContent));
   assert.ok(await page.locator('#gap-histogram').isVisible());
+  // The trained run's last update, with learned values on the table.
+  await page.getByLabel('Show Q-values').check();
+  await page.waitForFunction(() => window.qsdLab.tableInspect?.values);
+  await page.locator('.scene').screenshot({ path: `${SHOTS}/q-values-trained-1280.png` });
+  await page.locator('.inspector').screenshot({ path: `${SHOTS}/inspector-trained-1280.png` });
+  await page.setViewportSize({ width: 390, height: 844 });
+  await page.waitForTimeout(300);
+  await page.locator('.inspector').screenshot({ path: `${SHOTS}/inspector-trained-390.png` });
   assert.deepEqual(errors, []);
   await page.close();
 });
