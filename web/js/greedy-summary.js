@@ -74,7 +74,9 @@ function drawHistogram(canvas, greedy, mine) {
   const step = Math.ceil(shown.length / 6);
   for (let i = 0; i <= shown.length; i += step) {
     const label = i === counts.length - 1 ? `≥${Math.round(i * t.gap_bin_width * 100)}%` : `+${Math.round(i * t.gap_bin_width * 100)}%`;
-    ctx.fillText(i === 0 ? '0%' : label, m.l + i * w, m.t + h + 4);
+    const text = i === 0 ? '0%' : label;
+    // A label that would run off the right edge is left out.
+    if (m.l + i * w + ctx.measureText(text).width / 2 <= width) ctx.fillText(text, m.l + i * w, m.t + h + 4);
   }
   ctx.fillText('runs by greedy tour length over the shortest', m.l + (width - m.l - m.r) / 2, m.t + h + 15);
   const words = shown.map((c, i) => `${c} from +${Math.round(i * t.gap_bin_width * 100)}%`).join(', ');
