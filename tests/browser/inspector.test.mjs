@@ -91,6 +91,10 @@ test('Show Q-values draws the row the choice was made from, with the new value, 
   await page.screenshot({ path: `${SHOTS}/q-values-1280.png`, fullPage: false });
   await page.locator('.scene').screenshot({ path: `${SHOTS}/q-values-scene-1280.png` });
   await page.locator('.inspector').screenshot({ path: `${SHOTS}/inspector-panel-1280.png` });
+  // New settings: a new inspected run, from its start (the old one's moves are not theirs).
+  await page.getByLabel('Scale factor s (exact)').fill('0.2');
+  await page.waitForFunction(() => window.qsdLab.inspect?.position.moves === 0 && window.qsdLab.tableInspect?.values);
+  assert.equal(await page.locator('#update-panel').isHidden(), true);
   // Unchecked: the picture keeps the state, without the numbers.
   await page.getByLabel('Show Q-values').uncheck();
   await page.waitForFunction(() => window.qsdLab.tableInspect && window.qsdLab.tableInspect.values === null);

@@ -128,5 +128,16 @@ export function createInspector(app) {
     $('q-legend').hidden = true;
   }
 
-  return { step, stepNow, showNow, release, ensure, pickedRun, queue, render };
+  /** The settings changed: the inspected run is another one now (drawn afresh if Q-values are shown). */
+  function settingsChanged() {
+    const key = `${JSON.stringify(toConfig(session.state))}#${pickedRun()}`;
+    if (!ins.answer || ins.key === key) return;
+    ins.answer = null;
+    ins.key = '';
+    release();
+    $('update-panel').hidden = true;
+    if ($('show-q').checked && !app.validation.configProblem()) showNow();
+  }
+
+  return { step, stepNow, settingsChanged, showNow, release, ensure, pickedRun, queue, render };
 }

@@ -64,6 +64,7 @@ export function createTraining(app) {
    */
   function settingsChanged() {
     clearTimeout(session.retrainTimer);
+    app.inspector.settingsChanged();
     const config = toConfig(session.state);
     if (JSON.stringify(config) === run.key) return;
     const auto = session.state.auto || run.status === 'running';
