@@ -63,10 +63,18 @@ test('Step move and Back show the core’s records for the same seed, run 1 = co
   await page.waitForFunction(() => window.qsdLab.inspect.position.moves === 6);
   await page.locator('body').press('b');
   await page.waitForFunction(() => window.qsdLab.inspect.position.moves === 5);
+  // E: to the end of the episode; Q: Show Q-values.
+  await page.locator('body').press('e');
+  await page.waitForFunction(() => window.qsdLab.inspect.position.step === 0 && window.qsdLab.inspect.position.episode === 2);
+  await page.locator('body').press('q');
+  await page.waitForFunction(() => document.getElementById('show-q').checked && window.qsdLab.tableInspect?.values);
+  await page.locator('body').press('b');
+  await page.waitForFunction(() => window.qsdLab.inspect.position.episode === 1);
+  const atEnd = await moves(page);
   await page.locator('#f-seed').focus();
   await page.keyboard.press('m');
   await page.waitForTimeout(200);
-  assert.equal(await moves(page), 5, 'a key in a text box does not step');
+  assert.equal(await moves(page), atEnd, 'a key in a text box does not step');
   assert.deepEqual(errors, []);
   await page.close();
 });
@@ -91,13 +99,14 @@ test('Show Q-values draws the row the choice was made from, with the new value, 
   await page.screenshot({ path: `${SHOTS}/q-values-1280.png`, fullPage: false });
   await page.locator('.scene').screenshot({ path: `${SHOTS}/q-values-scene-1280.png` });
   await page.locator('.inspector').screenshot({ path: `${SHOTS}/inspector-panel-1280.png` });
-  // New settings: a new inspected run, from its start (the old one's moves are not theirs).
-  await page.getByLabel('Scale factor s (exact)').fill('0.2');
-  await page.waitForFunction(() => window.qsdLab.inspect?.position.moves === 0 && window.qsdLab.tableInspect?.values);
-  assert.equal(await page.locator('#update-panel').isHidden(), true);
   // Unchecked: the picture keeps the state, without the numbers.
   await page.getByLabel('Show Q-values').uncheck();
   await page.waitForFunction(() => window.qsdLab.tableInspect && window.qsdLab.tableInspect.values === null);
+  await page.getByLabel('Show Q-values').check();
+  // New settings (the page retrains by itself, whose live episodes then take the picture): a new inspected run, from its start (the old one's moves are not theirs).
+  await page.getByLabel('Scale factor s (exact)').fill('0.2');
+  await page.waitForFunction(() => window.qsdLab.inspect?.position.moves === 0 && window.qsdLab.inspect.record === null);
+  assert.equal(await page.locator('#update-panel').isHidden(), true);
   assert.deepEqual(errors, []);
   await page.close();
 });
@@ -155,6 +164,7 @@ test('Save is byte for byte qsd train --save-q --run R; it loads back; a bad fil
   const play = JSON.parse(execFileSync(bin, ['play', '--q', cliFile, '--format', 'json'], { encoding: 'utf8' }));
   assert.deepEqual(loaded.play.tour, play.tour, 'its greedy tour is qsd play’s');
   assert.match(await page.locator('#q-file-text').textContent(), /run 2 \(--run 1\)/);
+  await page.locator('.inspector').screenshot({ path: `${SHOTS}/loaded-q-1280.png` });
   await page.getByRole('button', { name: 'Play the loaded table’s greedy tour' }).click();
   await page.waitForFunction(() => document.getElementById('arm-canvas').dataset.kind === 'greedy');
 
@@ -166,6 +176,7 @@ test('Save is byte for byte qsd train --save-q --run R; it loads back; a bad fil
   await page.locator('#load-q').setInputFiles(bad);
   await page.waitForFunction(() => !document.getElementById('q-file-error').hidden);
   assert.equal(await page.getByRole('alert').filter({ hasText: 'bad.json' }).textContent(), `bad.json was refused: ${expected}`);
+  await page.locator('#q-file-error').screenshot({ path: `${SHOTS}/refused-q-1280.png` });
   assert.deepEqual(errors, []);
   await page.close();
 });

@@ -32,7 +32,7 @@ export function createInspector(app) {
   }
 
   /** An inspector for the settings and the picked run (a new one when either changed). */
-  async function ensure() {
+  async function ensure(quiet = false) {
     const config = toConfig(session.state);
     const run = pickedRun();
     const key = `${JSON.stringify(config)}#${run}`;
@@ -40,7 +40,8 @@ export function createInspector(app) {
     const answer = await app.engine.request({ type: 'inspect', config, run });
     if (answer.error) {
       ins.key = '';
-      say(`The inspector could not start: ${answer.error.message}`, true);
+      // Quiet after a settings change: the settings' own messages say what is wrong.
+      if (!quiet) say(`The inspector could not start: ${answer.error.message}`, true);
       return false;
     }
     Object.assign(ins, { key, config, run, answer });
@@ -136,7 +137,11 @@ export function createInspector(app) {
     ins.key = '';
     release();
     $('update-panel').hidden = true;
-    if ($('show-q').checked && !app.validation.configProblem()) showNow();
+    if ($('show-q').checked) {
+      queue(async () => {
+        if (await ensure(true)) render();
+      });
+    }
   }
 
   return { step, stepNow, settingsChanged, showNow, release, ensure, pickedRun, queue, render };
