@@ -64,6 +64,7 @@ export function createTraining(app) {
    */
   function settingsChanged() {
     clearTimeout(session.retrainTimer);
+    app.inspector.settingsChanged();
     const config = toConfig(session.state);
     if (JSON.stringify(config) === run.key) return;
     const auto = session.state.auto || run.status === 'running';
@@ -139,6 +140,7 @@ export function createTraining(app) {
     $('gap-text').hidden = true;
     newRun(null);
     session.result = null;
+    app.greedySummary.update();
     app.reload.save();
     views.charts.setCurrent(null, '');
     views.animator.clear();
@@ -182,6 +184,7 @@ export function createTraining(app) {
     $('gap-text').textContent = gap;
     $('gap-text').hidden = !gap;
     say(`Finished: ${run.config.runs} runs × ${run.config.episodes} episodes.${greedy}${gap ? ` ${gap}` : ''}`, true);
+    app.greedySummary.update();
     app.reload.save();
     app.buttons.update();
   }
