@@ -26,6 +26,16 @@ export const COLORS = {
 /** Distinct, colour-blind-friendly colours for kept curves (Okabe–Ito). */
 export const SERIES_COLORS = ['#0072b2', '#e69f00', '#009e73', '#cc79a7', '#56b4e9', '#d55e00', '#8c6d1f', '#999999'];
 
+/** Each drawn canvas's CSS width, kept by one observer (made on first use: Node has none). */
+const widths = new WeakMap();
+let resizes = null;
+function observe(canvas) {
+  resizes ??= new ResizeObserver((entries) => {
+    for (const e of entries) if (e.contentRect.width > 0) widths.set(e.target, e.contentRect.width);
+  });
+  resizes.observe(canvas);
+}
+
 /**
  * Size a canvas's backing store to its CSS box times devicePixelRatio and
  * return a context whose units are CSS pixels.
@@ -35,7 +45,13 @@ export const SERIES_COLORS = ['#0072b2', '#e69f00', '#009e73', '#cc79a7', '#56b4
  */
 export function fitCanvas(canvas, aspect) {
   const dpr = window.devicePixelRatio || 1;
-  const width = Math.max(100, Math.round(canvas.clientWidth || canvas.parentElement.clientWidth || 400));
+  // The box's width comes from a ResizeObserver after the first frame: reading clientWidth
+  // in every animation frame would force a layout of the whole page each time.
+  if (!widths.has(canvas)) {
+    widths.set(canvas, canvas.clientWidth || canvas.parentElement.clientWidth || 400);
+    observe(canvas);
+  }
+  const width = Math.max(100, Math.round(widths.get(canvas)));
   const height = Math.round(width * aspect);
   if (canvas.width !== Math.round(width * dpr) || canvas.height !== Math.round(height * dpr)) {
     canvas.width = Math.round(width * dpr);

@@ -117,6 +117,15 @@ export class ChartPanel {
     this.redraw();
   }
 
+  /**
+   * The episodes of the run being trained: the x axis spans them from the start, so it
+   * stays still (and the cached layer with it) while the curve grows.
+   */
+  setEpisodes(n) {
+    this.episodes = n;
+    this.redraw();
+  }
+
   /** Draw (or hide) every curve's 95% band. */
   setBands(on) {
     if (this.showBands === on) return;
@@ -193,7 +202,7 @@ export class ChartPanel {
 
   spec(chart, width, height, forExport = false, pixelRatio = 1) {
     return {
-      width, height, pixelRatio, snapY: true, xLabel: 'Episode', yLabel: forExport ? chart.exportLabel : chart.yLabel, series: this.series(chart),
+      width, height, pixelRatio, snapY: true, xLabel: 'Episode', episodes: this.episodes, yLabel: forExport ? chart.exportLabel : chart.yLabel, series: this.series(chart),
       yScale: chart.yScale, yRange: chart.yRange, empty: 'Press Train to draw the learning curve',
       title: forExport ? chart.title : undefined,
       reference: chart.reference && Number.isFinite(this.reference?.[chart.reference])
@@ -229,7 +238,9 @@ export class ChartPanel {
       ctx.restore();
       const p = new CanvasPainter(ctx);
       drawChartLines(p, layout, this.frozen().length);
-      this.endLabels(p, layout, this.frozen().length, layout.lines.length);
+      // The current line is named only beside others (alone, the legend names it): its label
+      // moves every frame, and text is the dearest thing a frame draws.
+      if (this.frozen().length) this.endLabels(p, layout, this.frozen().length, layout.lines.length);
       this.layouts[chart.id] = layout;
       const at = this.cursor[chart.id];
       if (Number.isFinite(at) && layout.count) {

@@ -136,6 +136,8 @@ export function layoutChart(spec) {
   let [xMin, xMax] = [1, 2];
   if (episodes) {
     // Episode axes start at 1 and run to the longest series, even before data arrives.
+    // A known length (the run's episodes) fixes the axis while the curve grows along it.
+    xMax = Math.max(xMax, spec.episodes ?? 0);
     for (const s of spec.series) xMax = Math.max(xMax, s.data.length);
   } else {
     [xMin, xMax] = pairExtent(spec.series);
@@ -151,7 +153,8 @@ export function layoutChart(spec) {
   const columns = Math.max(1, Math.ceil(plotW * (spec.pixelRatio ?? 1)));
   const lines = spec.series.map((s, i) => seriesLine(s, i, xMin, xMax, columns));
   // A band (e.g. ±1.96 standard errors) is its upper and lower curve, each decimated in the
-  // same columns; it stays in view like the line.
+  // same columns. The axes fit the lines, not the bands (clipped to the plot), so a band that
+  // narrows as runs finish never moves them.
   const bands = spec.series.map((s, i) => {
     if (!s.band) return null;
     const slot = (bandScratch[i] ??= [null, null]);
@@ -161,7 +164,7 @@ export function layoutChart(spec) {
 
   // y bounds from each line's extremes (cached for frozen series): no pass over every sample.
   let [yLo, yHi, count] = [Infinity, -Infinity, 0];
-  for (const line of [...lines, ...bands.flat().filter(Boolean)]) {
+  for (const line of lines) {
     if (!line.finite) continue;
     count += line.finite;
     yLo = Math.min(yLo, line.lo * yScale, line.hi * yScale);

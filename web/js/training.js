@@ -36,6 +36,7 @@ export function createTraining(app) {
     // last finished run drawn behind it as the "before" ghost.
     if (!(run.key === key && run.status === 'paused')) {
       newRun(config);
+      views.charts.setEpisodes(config.episodes);
       showGhost(key);
       $('gap-text').hidden = true; // it described the run before
     }
