@@ -11,20 +11,20 @@ use crate::tradeoff;
 /// Most scale factors one sweep takes.
 pub const MAX_SCALES: usize = 64;
 
-/// Parses a comma-separated list of scale factors, e.g. `0,0.04,0.08`.
-pub fn parse_scales(text: &str) -> Result<Vec<f64>, ConfigError> {
-    let scales = text
-        .split(',')
-        .map(|s| {
-            s.trim().parse::<f64>().map_err(|_| {
-                ConfigError::invalid(
-                    "scales",
-                    format!("{s:?} is not a number; expected e.g. 0,0.04,0.08"),
-                )
-            })
-        })
-        .collect::<Result<Vec<_>, _>>()?;
-    Ok(scales)
+/// A sweep's scale factors: `text` (read by [`crate::schema::parse_scales`]) when given, else
+/// the paper's for the configuration's preset (paper-3x3's when it names none), as `qsd sweep`
+/// and the page's Scales box both mean it.
+pub fn scales_for(config: &crate::Config, text: Option<&str>) -> Result<Vec<f64>, ConfigError> {
+    match text {
+        Some(text) => crate::schema::parse_scales(text),
+        None => {
+            let preset = config.preset.as_deref().map(crate::presets::Preset::parse);
+            let preset = preset
+                .transpose()?
+                .unwrap_or(crate::presets::Preset::Paper3x3);
+            Ok(preset.paper_scales().to_vec())
+        }
+    }
 }
 
 /// The experiments of a sweep of `base` over `scales`, one per scale factor, each validated
@@ -194,7 +194,20 @@ mod tests {
         assert_eq!(Sweep::new(&base, &[]).unwrap_err().field(), "scales");
         let e = Sweep::new(&base, &[0.1, -1.0]).unwrap_err();
         assert_eq!(e.to_string(), "scales: must be in [0, 1000] (each), got -1");
-        assert_eq!(parse_scales("0,x").unwrap_err().field(), "scales");
+        assert_eq!(
+            scales_for(base.config(), Some("0,x")).unwrap_err().field(),
+            "scales"
+        );
+        let mut c = Preset::Paper4x4.config();
+        assert_eq!(
+            scales_for(&c, None).unwrap(),
+            Preset::Paper4x4.paper_scales()
+        );
+        c.preset = None;
+        assert_eq!(
+            scales_for(&c, None).unwrap(),
+            Preset::Paper3x3.paper_scales()
+        );
         let e = Sweep::new(&base, &[1e308]).unwrap_err();
         assert_eq!(
             e.to_string(),

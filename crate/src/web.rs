@@ -186,13 +186,8 @@ pub fn validate_config(config: JsValue) -> Result<JsValue, JsValue> {
 #[wasm_bindgen]
 pub fn plan_sweep(config: JsValue, scales: &str) -> Result<Vec<f64>, JsValue> {
     let checked = config_from(config)?;
-    let scales = if scales.trim().is_empty() {
-        let preset = checked.config().preset.as_deref().map(Preset::parse);
-        let preset = preset.transpose().map_err(config_error)?;
-        preset.unwrap_or(Preset::Paper3x3).paper_scales().to_vec()
-    } else {
-        schema::parse_scales(scales).map_err(config_error)?
-    };
+    let text = Some(scales).filter(|t| !t.trim().is_empty());
+    let scales = crate::sweep::scales_for(checked.config(), text).map_err(config_error)?;
     crate::sweep::experiments(&checked, &scales).map_err(config_error)?;
     Ok(scales)
 }

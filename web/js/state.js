@@ -116,11 +116,6 @@ export function installSchema(schema) {
   for (const [name, spec] of Object.entries(FIELDS)) BY_URL.set(spec.url, name);
 }
 
-/** `true` once the core's schema is installed. */
-export function schemaReady() {
-  return Object.keys(PRESETS).length > 0;
-}
-
 /** The state key of a URL key, or undefined (never an `Object.prototype` member). */
 export function fieldOfUrl(key) {
   return BY_URL.get(key);

@@ -4,7 +4,6 @@ use clap::builder::TypedValueParser;
 use clap::error::{ContextKind, ErrorKind};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use qsd::config::Config;
-use qsd::presets::Preset;
 use qsd::schema;
 use qsd::Checked;
 use qsd::ConfigError;
@@ -254,14 +253,7 @@ impl ConfigArgs {
 
     /// The sweep's scale factors: `--scales`, else the paper's for the preset of the rule.
     pub fn scales(&self, scales: &Scales) -> Result<Vec<f64>, ConfigError> {
-        match &scales.text {
-            Some(text) => schema::parse_scales(text),
-            None => {
-                let config = self.resolve()?;
-                let preset = config.preset.as_deref().map(Preset::parse).transpose()?;
-                Ok(preset.unwrap_or(Preset::Paper3x3).paper_scales().to_vec())
-            }
-        }
+        qsd::sweep::scales_for(&self.resolve()?, scales.text.as_deref())
     }
 }
 
