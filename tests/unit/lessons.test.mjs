@@ -4,15 +4,15 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readdir, readFile } from 'node:fs/promises';
-import { checkLesson, NAME } from '../../web/js/lesson.js';
+import { checkLesson, NAME, settingsKey } from '../../web/js/lesson.js';
+import { fieldOfUrl } from '../../web/js/state.js';
+import { loadCore } from '../browser/core-node.mjs';
 
 const LESSONS = new URL('../../web/lessons/', import.meta.url);
-// The page's link keys (state.js builds them from the core's schema; these are the core's flags
-// and the page's own settings, as the browser test of the lesson panel checks in the page).
-const KEYS = new Set(['preset', 'grid', 'objects', 'algorithm', 'distance', 'start', 'alpha', 'gamma', 'epsilon', 'epsilon-decay',
-  'epsilon-min', 'max-steps', 'episodes', 'runs', 'scale', 'seed', 'reward-clean', 'reward-object', 'reward-repeat', 'scales',
-  'pace', 'speed', 'distance-view', 'classroom', 'auto', 'presenter']);
-const known = (key) => KEYS.has(key);
+// The page's link keys, as the page knows them: the core's schema (its wasm under Node) and
+// the page's own settings.
+await loadCore();
+const known = (key) => settingsKey(key, fieldOfUrl);
 
 test('every lesson file is valid and named for its link', async () => {
   const files = (await readdir(LESSONS)).filter((f) => f.endsWith('.json'));

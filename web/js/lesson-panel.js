@@ -6,7 +6,7 @@
 
 import { say } from './notices.js';
 import { fieldOfUrl, serialiseHash } from './state.js';
-import { checkLesson, NAME } from './lesson.js';
+import { checkLesson, NAME, settingsKey } from './lesson.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -44,7 +44,7 @@ export function createLessonPanel(app) {
     } catch (e) {
       return { error: `web/lessons/${name}.json is not valid JSON (${e.message})` };
     }
-    return checkLesson(data, (key) => fieldOfUrl(key) !== undefined && key !== 'lesson' && key !== 'step');
+    return checkLesson(data, (key) => settingsKey(key, fieldOfUrl));
   }
 
   /** Show the lesson and step the settings name (after the link is read, and on every change of it). */

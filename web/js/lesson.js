@@ -6,6 +6,14 @@
 /** What a step may ask the page to do, in order ("train" waits until it has finished). */
 export const ACTIONS = ['keep', 'train', 'sweep', 'show-greedy', 'show-optimum'];
 
+/**
+ * Whether a step's settings may name `key`: any link key of the page but the lesson's own.
+ * @param {(key: string) => string|undefined} fieldOfUrl state.js's lookup
+ */
+export function settingsKey(key, fieldOfUrl) {
+  return fieldOfUrl(key) !== undefined && key !== 'lesson' && key !== 'step';
+}
+
 /** A lesson's name in a link: lowercase words joined by hyphens. */
 export const NAME = /^[a-z0-9]+(-[a-z0-9]+)*$/;
 
