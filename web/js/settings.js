@@ -21,7 +21,7 @@ export function createSettings(app) {
   function onFieldChange(name) {
     const { state } = session;
     if (name === 'preset') {
-      applyPreset(state, state.preset ?? undefined);
+      applyPreset(state, state.preset);
       showControls();
       showGrid(app);
     }

@@ -237,7 +237,9 @@ export async function parseHash(hash, resolve) {
     else page[name] = raw;
   }
   const { config, problems } = await resolve(pairs);
-  const state = { ...defaultsFor(config.preset ?? undefined), ...config };
+  // The preset's page defaults, once (a preset of null is the first preset's, as in the core).
+  const defaults = defaultsFor(config.preset);
+  const state = { ...defaults, ...config };
   const given = new Map(pairs);
   for (const p of problems) {
     const name = fieldOfUrl(p.field);
@@ -248,16 +250,14 @@ export async function parseHash(hash, resolve) {
   }
   const [rows, cols] = state.grid.split('x').map(Number);
   if ([rows, cols].some((n) => n < GRID_MIN || n > GRID_MAX)) {
-    const fallback = defaultsFor(state.preset ?? undefined);
-    warnings.push(`URL value grid=${state.grid} has rows or columns the page does not show (${GRID_MIN} to ${GRID_MAX} each; the qsd command line allows ${FIELDS.grid.allowed.replace(/^ROWSxCOLS, each /, '').replace(/ \(.*$/, '')}); using ${fallback.grid}`);
-    Object.assign(state, { grid: fallback.grid, objects: fallback.objects });
+    warnings.push(`URL value grid=${state.grid} has rows or columns the page does not show (${GRID_MIN} to ${GRID_MAX} each; the qsd command line allows ${FIELDS.grid.allowed.replace(/^ROWSxCOLS, each /, '').replace(/ \(.*$/, '')}); using ${defaults.grid}`);
+    Object.assign(state, { grid: defaults.grid, objects: defaults.objects });
   }
   for (const [name, value] of Object.entries(PAGE_LIMITS)) {
     const problem = pageLimitProblem(name, state[name]);
     if (!problem) continue;
-    const fallback = defaultsFor(state.preset ?? undefined)[name];
-    warnings.push(`URL value ${FIELDS[name].url}=${state[name]} ${problem}; using ${Math.min(fallback, value)}`);
-    state[name] = Math.min(fallback, value);
+    warnings.push(`URL value ${FIELDS[name].url}=${state[name]} ${problem}; using ${Math.min(defaults[name], value)}`);
+    state[name] = Math.min(defaults[name], value);
   }
   for (const [name, raw] of Object.entries(page)) {
     if (name === 'scales') {
@@ -278,7 +278,7 @@ export async function parseHash(hash, resolve) {
  * @param {Record<string, any>} state
  */
 export function serialiseHash(state) {
-  const defaults = defaultsFor(state.preset ?? undefined);
+  const defaults = defaultsFor(state.preset);
   const parts = [];
   const enc = (v) => encodeURIComponent(v).replace(/%2C/gi, ',');
   if (state.preset) parts.push(`preset=${enc(state.preset)}`);
