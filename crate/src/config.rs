@@ -6,6 +6,8 @@ use crate::error::ConfigError;
 use crate::layout::Layout;
 use crate::rules::Algorithm;
 use crate::schema;
+use crate::start::Start;
+use crate::success::Success;
 use serde::{Deserialize, Serialize};
 
 /// Every parameter of one training experiment, in the paper's vocabulary. JSON keys are these
@@ -24,8 +26,13 @@ pub struct Config {
     pub algorithm: Algorithm,
     /// The distance model for `dmetric` (Algorithm 2).
     pub distance: DistanceModel,
-    /// The cell the arm starts over; `None`: the first move of an episode costs nothing.
-    pub start: Option<usize>,
+    /// Where the arm is before an episode's first move ([`Start`]): free (JSON `null`, the
+    /// default), over a cell, or where the last episode ended (`"stay"`).
+    #[serde(default)]
+    pub start: Start,
+    /// Which episodes count as successes in Tables III/IV and the success chart ([`Success`]).
+    #[serde(default)]
+    pub success: Success,
     /// Learning rate α, in (0, 1].
     pub alpha: f64,
     /// Discount γ, in [0, 1].
@@ -96,12 +103,12 @@ impl Config {
         }
         let (rows, cols) = Layout::parse_grid(&self.grid)?;
         let layout = Layout::new(rows, cols, &self.objects)?;
-        if let Some(start) = self.start {
+        if let Some(start) = self.start.cell() {
             if start >= layout.cells() {
                 return Err(ConfigError::invalid(
                     "start",
                     format!(
-                        "must be a cell 0 to {} of the {} grid, or none; got {start}",
+                        "must be a cell 0 to {} of the {} grid, none or stay; got {start}",
                         layout.cells() - 1,
                         self.grid
                     ),
@@ -172,8 +179,8 @@ mod tests {
                 "seed: must be in [0, 9007199254740991]",
             ),
             (
-                |c| c.start = Some(9),
-                "start: must be a cell 0 to 8 of the 3x3 grid, or none; got 9",
+                |c| c.start = crate::start::Start::Cell(9),
+                "start: must be a cell 0 to 8 of the 3x3 grid, none or stay; got 9",
             ),
             (
                 |c| {

@@ -137,6 +137,7 @@ mod tests {
             steps: 8,
             reward: 0.0,
             distance,
+            touched_object: false,
         }
     }
 

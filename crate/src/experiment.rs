@@ -93,10 +93,11 @@ impl Experiment {
     /// Turns the merged results of all runs into the report that `qsd train` prints.
     pub fn report(&self, all: &Partial) -> TrainReport {
         let curves = all.totals.curves();
+        let c = self.checked.config();
         TrainReport {
             config: self.checked.config().clone(),
             total_steps: all.totals.total_steps(),
-            table: TableRow::from_curves(&curves, u64::from(self.checked.config().runs)),
+            table: TableRow::from_curves(&curves, c.success, u64::from(c.runs)),
             curves,
             curves_stderr: all.totals.stderr(),
             greedy: all.greedy.summary(self.optimal_tour_length()),
@@ -106,7 +107,7 @@ impl Experiment {
     /// The shortest cleaning tour of this layout, distance model and start rule.
     pub fn optimum(&self) -> crate::optimum::Optimum {
         let c = self.checked.config();
-        crate::optimum::shortest_tour(self.checked.layout(), c.distance, c.start)
+        crate::optimum::shortest_tour(self.checked.layout(), c.distance, c.start.cell())
     }
 
     /// The length of [`Self::optimum`]'s tour, solved once.

@@ -202,6 +202,11 @@ pub fn write_all(report: &SweepReport, dir: &Path) -> Result<Vec<PathBuf>, Error
     let mut written = Vec::new();
     let distance = serde_json::to_value(report.config.distance).unwrap_or_default();
     let distance = distance.as_str().unwrap_or("euclidean");
+    let success = report.config.success;
+    let success_pick: Pick = match success {
+        crate::success::Success::Terminated => |c| &c.success_rate,
+        crate::success::Success::Clean => |c| &c.clean_success_rate,
+    };
     let figures: [(&str, String, String, Pick, bool, Legend); 3] = [
         (
             "reward.svg",
@@ -213,9 +218,9 @@ pub fn write_all(report: &SweepReport, dir: &Path) -> Result<Vec<PathBuf>, Error
         ),
         (
             "success.svg",
-            format!("Success rate, {grid} (Fig. 6)"),
+            format!("Success rate ({}), {grid} (Fig. 6)", success.name()),
             "success (%)".into(),
-            |c| &c.success_rate,
+            success_pick,
             true,
             Legend::LowerRight,
         ),

@@ -42,6 +42,8 @@ pub mod resolve;
 pub mod rng;
 pub mod rules;
 pub mod schema;
+pub mod start;
+pub mod success;
 pub mod sweep;
 pub mod tables;
 pub mod tradeoff;

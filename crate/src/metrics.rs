@@ -23,6 +23,7 @@
 
 use crate::learner::Episode;
 use crate::math;
+use crate::success::Success;
 use serde::{Deserialize, Deserializer, Serialize};
 
 const FIXED: f64 = 4_294_967_296.0; // 2^32
@@ -57,6 +58,7 @@ pub(crate) fn unfixed(sum: i128, n: f64) -> f64 {
 struct Sums {
     runs: u64,
     successes: u64,
+    clean_successes: u64,
     steps: u64,
     steps_sq: u64,
     reward: i128,
@@ -71,6 +73,7 @@ impl Sums {
     fn merge(&mut self, o: &Sums) {
         self.runs += o.runs;
         self.successes += o.successes;
+        self.clean_successes += o.clean_successes;
         self.steps += o.steps;
         self.steps_sq += o.steps_sq;
         self.reward += o.reward;
@@ -134,6 +137,7 @@ impl Totals {
         let step_distance = fixed64(ep.distance / f64::from(ep.steps));
         s.runs += 1;
         s.successes += u64::from(ep.terminated);
+        s.clean_successes += u64::from(ep.clean());
         s.steps += u64::from(ep.steps);
         s.steps_sq += u64::from(ep.steps) * u64::from(ep.steps);
         s.reward += i128::from(reward);
@@ -166,6 +170,7 @@ impl Totals {
         let n = |s: &Sums| s.runs as f64;
         Curves {
             success_rate: self.each(|s| s.successes as f64 / n(s)),
+            clean_success_rate: self.each(|s| s.clean_successes as f64 / n(s)),
             mean_reward: self.each(|s| unfixed(s.reward, n(s))),
             mean_steps: self.each(|s| s.steps as f64 / n(s)),
             mean_episode_distance: self.each(|s| unfixed(s.distance, n(s))),
@@ -178,6 +183,7 @@ impl Totals {
     pub fn stderr(&self) -> Curves {
         Curves {
             success_rate: self.each(|s| stderr_binomial(s.successes, s.runs)),
+            clean_success_rate: self.each(|s| stderr_binomial(s.clean_successes, s.runs)),
             mean_reward: self.each(|s| stderr_fixed(s.reward, s.reward_sq, s.runs)),
             mean_steps: self.each(|s| stderr_count(s.steps, s.steps_sq, s.runs)),
             mean_episode_distance: self.each(|s| stderr_fixed(s.distance, s.distance_sq, s.runs)),
@@ -193,14 +199,28 @@ fn nullable<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
     Ok(values.into_iter().map(|v| v.unwrap_or(f64::NAN)).collect())
 }
 
+/// The curves' names in reports, in the order of the JSON and the CSV columns.
+pub const CURVE_NAMES: [&str; 6] = [
+    "success_rate",
+    "clean_success_rate",
+    "mean_reward",
+    "mean_steps",
+    "mean_episode_distance",
+    "mean_step_distance",
+];
+
 /// The averaged curves of an experiment: one number per episode, averaged over runs. The same
 /// type holds their standard errors (`curves_stderr` in the reports). Two are equal when every
 /// number has the same bits (so a NaN, an episode without a value, equals itself).
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Curves {
-    /// Fraction of runs whose episode terminated (Fig. 6).
+    /// Fraction of runs whose episode terminated (Fig. 6; [`Success::Terminated`]).
     #[serde(deserialize_with = "nullable")]
     pub success_rate: Vec<f64>,
+    /// Fraction of runs whose episode terminated without ever trying an object cell
+    /// ([`Success::Clean`]).
+    #[serde(deserialize_with = "nullable")]
+    pub clean_success_rate: Vec<f64>,
     /// Mean summed reward of the episode (Fig. 5).
     #[serde(deserialize_with = "nullable")]
     pub mean_reward: Vec<f64>,
@@ -216,13 +236,24 @@ pub struct Curves {
 }
 
 impl Curves {
-    fn all(&self) -> [&Vec<f64>; 5] {
+    /// The success curve of `success`: `success_rate` or `clean_success_rate`.
+    pub fn success(&self, success: Success) -> &[f64] {
+        match success {
+            Success::Terminated => &self.success_rate,
+            Success::Clean => &self.clean_success_rate,
+        }
+    }
+
+    /// Every curve with its name ([`CURVE_NAMES`]).
+    pub fn named(&self) -> [(&'static str, &Vec<f64>); 6] {
+        let [a, b, c, d, e, f] = CURVE_NAMES;
         [
-            &self.success_rate,
-            &self.mean_reward,
-            &self.mean_steps,
-            &self.mean_episode_distance,
-            &self.mean_step_distance,
+            (a, &self.success_rate),
+            (b, &self.clean_success_rate),
+            (c, &self.mean_reward),
+            (d, &self.mean_steps),
+            (e, &self.mean_episode_distance),
+            (f, &self.mean_step_distance),
         ]
     }
 }
@@ -232,10 +263,10 @@ impl PartialEq for Curves {
         let same = |a: &Vec<f64>, b: &Vec<f64>| {
             a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
         };
-        self.all()
+        self.named()
             .into_iter()
-            .zip(other.all())
-            .all(|(a, b)| same(a, b))
+            .zip(other.named())
+            .all(|((_, a), (_, b))| same(a, b))
     }
 }
 
@@ -249,6 +280,8 @@ mod tests {
             steps,
             reward,
             distance,
+            // Every third episode touched an object: the clean count differs from the other.
+            touched_object: steps.is_multiple_of(3),
         }
     }
 

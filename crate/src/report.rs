@@ -116,8 +116,8 @@ pub struct OptimumReport {
     pub objects: Vec<usize>,
     /// The distance model.
     pub distance: crate::distance::DistanceModel,
-    /// The arm's start cell, if any.
-    pub start: Option<usize>,
+    /// Where the arm starts ([`crate::start::Start`]); under `stay` the tour starts free.
+    pub start: crate::start::Start,
     /// The tour (its fields are flattened into this object).
     #[serde(flatten)]
     pub optimum: crate::optimum::Optimum,

@@ -34,6 +34,7 @@ use crate::layout::Layout;
 use crate::presets::Preset;
 use crate::rules::Algorithm;
 use crate::schema::{self, Kind};
+use crate::success::Success;
 
 /// A resolved configuration and every problem met on the way.
 #[derive(Debug, Clone)]
@@ -104,10 +105,11 @@ fn set(c: &mut Config, f: &schema::Field, text: &str) -> Result<(), ConfigError>
         Kind::Choice(_) => match f.flag {
             "algorithm" => c.algorithm = choice(f, text, Algorithm::parse)?,
             "distance" => c.distance = choice(f, text, DistanceModel::parse)?,
+            "success" => c.success = choice(f, text, Success::parse)?,
             _ => unreachable!("schema: choice {}", f.flag),
         },
         Kind::Cells => c.objects = f.parse_cells(text)?,
-        Kind::Cell => c.start = f.parse_cell(text)?,
+        Kind::Start => c.start = f.parse_start(text)?,
         Kind::Integer => match f.flag {
             "max-steps" => c.max_steps = count(text)?,
             "episodes" => c.episodes = count(text)?,

@@ -62,7 +62,7 @@ fn every_field_reads_its_text() {
     assert_eq!(c.distance, DistanceModel::Joint);
     assert_eq!(
         (c.start, c.alpha, c.max_steps, c.seed),
-        (Some(0), 0.5, 20, 9)
+        (crate::start::Start::Cell(0), 0.5, 20, 9)
     );
     assert_eq!((c.reward_repeat, c.objects.len()), (-0.5, 0));
 }

@@ -1,7 +1,9 @@
 //! Tables III–VI and Fig. 8: summaries of the averaged curves, and the choice of `s`.
 //!
 //! The paper's wording is loose; these are the exact rules (also in the README and `--help`):
-//! - **max_success_rate**: the maximum over episodes of the success-rate curve (Table III/IV).
+//! - **max_success_rate**: the maximum over episodes of the success-rate curve (Table III/IV),
+//!   under the configuration's success definition ([`crate::success`]: `terminated` reads
+//!   `success_rate`, `clean` reads `clean_success_rate`).
 //! - **success_episode_count**: the first episode (1-based) from which the success rate stays
 //!   within a band of that maximum for every later episode ("reached consistently"). The band is
 //!   [`CONSISTENT_BAND`] (2 points) or three standard errors of a success rate estimated from
@@ -21,6 +23,7 @@
 
 use crate::math;
 use crate::metrics::Curves;
+use crate::success::Success;
 use serde::{Deserialize, Serialize};
 
 /// The least the success rate may dip below its maximum and still count as "reached consistently".
@@ -65,9 +68,10 @@ fn settles_from(values: &[f64], holds: impl Fn(f64) -> bool) -> usize {
 }
 
 impl TableRow {
-    /// Summarises one scale factor's curves, averaged over `runs` runs.
-    pub fn from_curves(c: &Curves, runs: u64) -> Self {
-        let success = &c.success_rate;
+    /// Summarises one scale factor's curves, averaged over `runs` runs, with successes counted
+    /// as `definition` says.
+    pub fn from_curves(c: &Curves, definition: Success, runs: u64) -> Self {
+        let success = c.success(definition);
         let max_success_rate = success.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         let dist = &c.mean_episode_distance;
         let total_distance = dist.iter().sum::<f64>() / dist.len() as f64;
@@ -122,6 +126,7 @@ mod tests {
     fn curves(success: &[f64], dist: &[f64]) -> Curves {
         Curves {
             success_rate: success.to_vec(),
+            clean_success_rate: success.iter().map(|v| v / 2.0).collect(),
             mean_reward: vec![0.0; success.len()],
             mean_steps: vec![0.0; success.len()],
             mean_episode_distance: dist.to_vec(),
@@ -133,6 +138,7 @@ mod tests {
     fn consistent_maximum_ignores_an_early_spike() {
         let r = TableRow::from_curves(
             &curves(&[0.1, 0.9, 0.5, 0.89, 0.9, 0.88], &[1.0; 6]),
+            Success::Terminated,
             1_000_000,
         );
         assert_eq!(r.max_success_rate, 0.9);
@@ -143,18 +149,40 @@ mod tests {
     fn the_band_widens_for_few_runs() {
         assert_eq!(consistency_band(0.9, 1_000_000), CONSISTENT_BAND);
         // 100 runs: 3 × √(0.09 / 100) = 0.09, so a dip to 0.82 still holds a maximum of 0.9.
-        let r = TableRow::from_curves(&curves(&[0.1, 0.9, 0.82, 0.85], &[1.0; 4]), 100);
+        let r = TableRow::from_curves(
+            &curves(&[0.1, 0.9, 0.82, 0.85], &[1.0; 4]),
+            Success::Terminated,
+            100,
+        );
         assert_eq!(r.success_episode_count, 2);
     }
 
     #[test]
     fn distance_count_is_where_it_stays_below_the_mean() {
-        let r = TableRow::from_curves(&curves(&[0.0; 5], &[20.0, 10.0, 16.0, 12.0, 11.0]), 100);
+        let r = TableRow::from_curves(
+            &curves(&[0.0; 5], &[20.0, 10.0, 16.0, 12.0, 11.0]),
+            Success::Terminated,
+            100,
+        );
         assert_eq!(r.total_distance, 13.8);
         assert_eq!(r.min_distance, 10.0);
         assert_eq!(r.distance_episode_count, 4);
-        let never = TableRow::from_curves(&curves(&[0.0; 3], &[1.0, 1.0, 5.0]), 100);
+        let never = TableRow::from_curves(
+            &curves(&[0.0; 3], &[1.0, 1.0, 5.0]),
+            Success::Terminated,
+            100,
+        );
         assert_eq!(never.distance_episode_count, 4);
+    }
+
+    #[test]
+    fn the_success_definition_picks_the_curve() {
+        let c = curves(&[0.2, 0.8, 0.8], &[1.0; 3]);
+        let terminated = TableRow::from_curves(&c, Success::Terminated, 1000);
+        let clean = TableRow::from_curves(&c, Success::Clean, 1000);
+        assert_eq!(terminated.max_success_rate, 0.8);
+        assert_eq!(clean.max_success_rate, 0.4);
+        assert_eq!(clean.total_distance, terminated.total_distance);
     }
 
     #[test]

@@ -209,13 +209,7 @@ pub fn debug_panic() {
 
 fn curves_object(c: &crate::metrics::Curves) -> Result<Object, JsValue> {
     let out = Object::new();
-    for (name, values) in [
-        ("success_rate", &c.success_rate),
-        ("mean_reward", &c.mean_reward),
-        ("mean_steps", &c.mean_steps),
-        ("mean_episode_distance", &c.mean_episode_distance),
-        ("mean_step_distance", &c.mean_step_distance),
-    ] {
+    for (name, values) in c.named() {
         Reflect::set(&out, &name.into(), &Float64Array::from(values.as_slice()))?;
     }
     Ok(out)

@@ -193,9 +193,9 @@ fn sweep_defaults_to_the_papers_scales() {
 
 #[test]
 fn csv_has_the_header_and_one_row_per_episode() {
-    let header = "episode,success_rate,mean_reward,mean_steps,mean_episode_distance,\
-mean_step_distance,success_rate_stderr,mean_reward_stderr,mean_steps_stderr,\
-mean_episode_distance_stderr,mean_step_distance_stderr";
+    let header = "episode,success_rate,clean_success_rate,mean_reward,mean_steps,\
+mean_episode_distance,mean_step_distance,success_rate_stderr,clean_success_rate_stderr,\
+mean_reward_stderr,mean_steps_stderr,mean_episode_distance_stderr,mean_step_distance_stderr";
     let text = ok(&[
         "train",
         "--runs",
@@ -210,7 +210,7 @@ mean_episode_distance_stderr,mean_step_distance_stderr";
     assert_eq!(lines.len(), 1 + 25, "{text}");
     for (i, line) in lines[1..].iter().enumerate() {
         let fields: Vec<&str> = line.split(',').collect();
-        assert_eq!(fields.len(), 11, "row {i}: {line}");
+        assert_eq!(fields.len(), 13, "row {i}: {line}");
         assert_eq!(fields[0], (i + 1).to_string(), "episode column");
         for f in &fields[1..] {
             let x: f64 = f.parse().unwrap_or_else(|_| panic!("{f:?} in {line}"));

@@ -217,7 +217,7 @@ fn csv_standard_errors_are_the_jsons() {
             let cells: Vec<&str> = line.split(',').collect();
             for (k, key) in CURVES.iter().enumerate() {
                 let want = &v["curves_stderr"][key][e];
-                let cell = cells[6 + k];
+                let cell = cells[1 + CURVES.len() + k];
                 if runs == "1" {
                     assert!(
                         want.is_null() && cell.is_empty(),

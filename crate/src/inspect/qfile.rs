@@ -304,8 +304,9 @@ impl LoadedAgent {
     /// What `qsd play` prints: [`Self::greedy_tour`] against the shortest tour.
     pub fn play(&self) -> crate::report::PlayReport {
         let c = self.checked.config();
-        let optimal = crate::optimum::shortest_tour(self.checked.layout(), c.distance, c.start)
-            .optimal_tour_length;
+        let optimal =
+            crate::optimum::shortest_tour(self.checked.layout(), c.distance, c.start.cell())
+                .optimal_tour_length;
         let tour = self.greedy_tour();
         crate::report::PlayReport {
             config: c.clone(),

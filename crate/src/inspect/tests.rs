@@ -62,12 +62,19 @@ fn every_rule_steps_as_batch_training_bit_for_bit() {
         // The arm starting over a cell, a decaying ε and a large s (many falling maxima).
         let varied = config(|c| {
             c.algorithm = algorithm;
-            c.start = Some(2);
+            c.start = crate::start::Start::Cell(2);
             c.epsilon = 0.6;
             c.epsilon_decay = 0.93;
             c.scale = 0.3;
         });
         same_as_batch(&varied, 4);
+        // The arm staying where the last episode ended.
+        let stay = config(|c| {
+            c.algorithm = algorithm;
+            c.start = crate::start::Start::Stay;
+            c.scale = 0.2;
+        });
+        same_as_batch(&stay, 3);
     }
     let four = |c: &mut Config| {
         let p = Preset::Paper4x4.config();
@@ -98,7 +105,7 @@ fn run_zero_ends_on_the_reports_greedy_sequence() {
 fn the_first_updates_of_a_seeded_run_by_hand() {
     // Q-SD, α = 0.3, γ = 0.9, s = 0.1, the arm starting over G1 (so the first move costs its
     // distance), seed 1, run 0. Eq. 3 on a zero table: Q ← 0 + 0.3 [r + 0.9 · 0 − 0] − 0.1 d.
-    let checked = config(|c| c.start = Some(0));
+    let checked = config(|c| c.start = crate::start::Start::Cell(0));
     let mut insp = Inspector::new(checked, 0).unwrap();
     let first = insp.step_move().unwrap();
     assert_eq!(

@@ -19,6 +19,8 @@ pub struct Learner {
     table: QTable,
     rng: RunRng,
     next_episode: usize,
+    /// The arm's position before the next episode (a cell, or the start index).
+    rest: usize,
 }
 
 impl Learner {
@@ -34,6 +36,7 @@ impl Learner {
             table: QTable::new(states, model.actions()),
             rng: RunRng::for_run(model.seed, run),
             next_episode: 0,
+            rest: model.first_start(),
         }
     }
 
@@ -129,8 +132,11 @@ impl Learner {
         let mut rng = self.rng.clone();
         let goal = m.dynamics.all_clean();
         let mut state = 0u32;
-        let mut prev = m.distances.start_index();
+        let mut prev = self.rest;
         let mut out = Episode::default();
+        // Bit 0 of an outcome code is "object cell": or-ing the codes keeps, without a branch,
+        // whether the episode ever tried one.
+        let mut codes = 0usize;
         out.terminated = loop {
             // Loaded afresh rather than carried over from last step's look at `next`: when the
             // state changed (most steps) this load does not wait for last step's update, which
@@ -170,16 +176,19 @@ impl Learner {
             out.steps += 1;
             out.reward += m.rewards[code];
             out.distance += mv.distance;
+            codes |= code;
             if TRACE {
                 trace.push(action as u8);
             }
+            prev = action;
             if terminated || out.steps >= m.max_steps {
                 break terminated;
             }
             state = next;
-            prev = action;
         };
+        out.touched_object = codes & 1 != 0;
         self.rng = rng;
+        self.rest = m.next_start(prev);
         out
     }
 
@@ -325,15 +334,20 @@ mod tests {
     fn the_fast_loop_is_the_dense_loop_bit_for_bit() {
         // The dense loop runs any rule by the book (a pass over the row for every max and tie);
         // the fast loop must give the same episodes, tables and greedy walks.
-        for (preset, alg, scale) in [
-            (Preset::Paper3x3, Algorithm::Qsd, 0.1),
-            (Preset::Paper3x3, Algorithm::Qsd, 0.0),
-            (Preset::Paper3x3, Algorithm::Q, 0.3),
-            (Preset::Paper4x4, Algorithm::Qsd, 0.05),
+        use crate::start::Start;
+        for (preset, alg, scale, start) in [
+            (Preset::Paper3x3, Algorithm::Qsd, 0.1, Start::Free),
+            (Preset::Paper3x3, Algorithm::Qsd, 0.0, Start::Free),
+            (Preset::Paper3x3, Algorithm::Q, 0.3, Start::Free),
+            (Preset::Paper4x4, Algorithm::Qsd, 0.05, Start::Free),
+            (Preset::Paper3x3, Algorithm::Qsd, 0.1, Start::Stay),
+            (Preset::Paper4x4, Algorithm::Qsd, 0.05, Start::Stay),
+            (Preset::Paper3x3, Algorithm::Qsd, 0.2, Start::Cell(0)),
         ] {
             let mut c = preset.config();
             c.algorithm = alg;
             c.scale = scale;
+            c.start = start;
             c.episodes = 60;
             let checked = c.check().unwrap();
             let m = Model::new(&checked);
@@ -356,6 +370,55 @@ mod tests {
                 assert_eq!(fast.greedy_episode(&m), dense.greedy_episode(&m));
             }
         }
+    }
+
+    /// The distance of `cells` visited in order, the arm starting over `from`.
+    fn path(m: &Model, from: usize, cells: &[u8]) -> f64 {
+        let n = m.actions();
+        let mut prev = from;
+        let mut sum = 0.0;
+        for &g in cells {
+            sum += m.moves[prev * n + g as usize].distance;
+            prev = g as usize;
+        }
+        sum
+    }
+
+    #[test]
+    fn under_stay_an_episode_starts_where_the_last_one_ended() {
+        let (m, states) = model(|c| c.start = crate::start::Start::Stay);
+        let mut l = Learner::new(&m, states, 3);
+        let (mut first, mut second) = (Vec::new(), Vec::new());
+        let a = l.episode(&m, Some(&mut first));
+        assert_eq!(
+            a.distance,
+            path(&m, m.first_start(), &first),
+            "the first is free"
+        );
+        let b = l.episode(&m, Some(&mut second));
+        let last = *first.last().unwrap() as usize;
+        assert_eq!(b.distance, path(&m, last, &second));
+        // The free start would have cost less whenever the second episode begins elsewhere.
+        let free = path(&m, m.first_start(), &second);
+        assert!(last == second[0] as usize || b.distance > free);
+    }
+
+    #[test]
+    fn touching_an_object_is_recorded_and_does_not_count_as_clean() {
+        // ε = 1: every move random, so early episodes try G5 (cell 4) now and then.
+        let (m, states) = model(|c| c.epsilon = 1.0);
+        let mut l = Learner::new(&m, states, 0);
+        let mut trace = Vec::new();
+        let (mut touched, mut clean) = (0, 0);
+        for _ in 0..m.episodes() {
+            let e = l.episode(&m, Some(&mut trace));
+            assert_eq!(e.touched_object, trace.contains(&4));
+            assert_eq!(e.clean(), e.terminated && !trace.contains(&4));
+            touched += usize::from(e.touched_object);
+            clean += usize::from(e.clean());
+        }
+        assert!(touched > 0 && touched < m.episodes(), "{touched}");
+        assert!(clean <= m.episodes() - touched);
     }
 
     #[test]

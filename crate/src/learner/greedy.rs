@@ -21,6 +21,7 @@ pub(crate) fn greedy_walk(
         out.steps += 1;
         out.reward += m.rewards[code];
         out.distance += m.moves[prev * n + action].distance;
+        out.touched_object |= code & 1 != 0;
         sequence.push(action as u8);
         if next == goal {
             out.terminated = true;
@@ -66,5 +67,19 @@ mod tests {
         assert_eq!(&prevs[1..], &[0, 1, 2, 5, 8, 7, 6]);
         // The first move is free (the arm starts over its first cell), then seven unit steps.
         assert_eq!(e.distance, 7.0);
+        assert!(e.clean() && !e.touched_object);
+    }
+
+    #[test]
+    fn an_object_tried_on_the_way_ends_terminated_but_not_clean() {
+        // By hand: G1, then the object G5 (−1, the state stays), then every other free cell.
+        let m = model();
+        let mut order = [0usize, 4, 1, 2, 5, 8, 7, 6, 3].into_iter();
+        let (e, _) = greedy_walk(&m, |_, _| order.next().unwrap());
+        assert!(e.terminated && e.touched_object && !e.clean());
+        assert_eq!(e.steps, 9);
+        assert_eq!(e.reward, 8.0 - 1.0);
+        use crate::success::Success;
+        assert!(e.succeeded(Success::Terminated) && !e.succeeded(Success::Clean));
     }
 }

@@ -6,6 +6,7 @@ use crate::env::{Dynamics, Rewards};
 use crate::policy::schedule;
 use crate::rng::Chance;
 use crate::rules::Algorithm;
+use crate::success::Success;
 
 /// The cost of one move, precomputed for every (previous cell, chosen cell) pair.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -35,6 +36,8 @@ pub struct Model {
     pub(super) algorithm: Algorithm,
     /// ε per episode, for the rules whose bootstrap depends on it (Expected SARSA).
     pub(super) epsilons: Vec<f32>,
+    /// [`crate::start::Start::Stay`]: an episode starts where the previous one ended.
+    pub(super) stay: bool,
 }
 
 impl Model {
@@ -45,7 +48,7 @@ impl Model {
         let rewards = Rewards {
             by_outcome: [c.reward_clean, c.reward_object, c.reward_repeat],
         };
-        let distances = DistanceTable::new(layout, c.distance, c.start);
+        let distances = DistanceTable::new(layout, c.distance, c.start.cell());
         let scale = c.scale as f32;
         let moves = (0..=layout.cells())
             .flat_map(|from| distances.row(from).iter())
@@ -75,6 +78,7 @@ impl Model {
             .into_iter()
             .map(|e| e as f32)
             .collect(),
+            stay: c.start.stays(),
         }
     }
 
@@ -92,6 +96,23 @@ impl Model {
     pub fn episodes(&self) -> usize {
         self.explore.len()
     }
+
+    /// Where the arm is before a run's first episode: the start index (a free first move, or
+    /// the start cell's costs).
+    pub(super) fn first_start(&self) -> usize {
+        self.distances.start_index()
+    }
+
+    /// Where the arm is before the next episode, the last having ended over cell `last`: still
+    /// there under `stay`, else back at the start index.
+    #[inline]
+    pub(super) fn next_start(&self, last: usize) -> usize {
+        if self.stay {
+            last
+        } else {
+            self.distances.start_index()
+        }
+    }
 }
 
 /// What one episode did: the per-episode quantities that the metrics average.
@@ -105,4 +126,21 @@ pub struct Episode {
     pub reward: f64,
     /// Summed `dmetric`: the distance the arm moved.
     pub distance: f64,
+    /// Tried to clean an object cell at least once (the paper's "failed state").
+    pub touched_object: bool,
+}
+
+impl Episode {
+    /// A success under [`Success::Clean`]: terminated without ever trying an object cell.
+    pub fn clean(&self) -> bool {
+        self.terminated && !self.touched_object
+    }
+
+    /// A success under `success` ([`crate::success`]).
+    pub fn succeeded(&self, success: Success) -> bool {
+        match success {
+            Success::Terminated => self.terminated,
+            Success::Clean => self.clean(),
+        }
+    }
 }

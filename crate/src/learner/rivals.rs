@@ -27,6 +27,8 @@ pub struct RivalLearner {
     positions: usize,
     rng: RunRng,
     next_episode: usize,
+    /// The arm's position before the next episode (a cell, or the start index).
+    rest: usize,
 }
 
 impl RivalLearner {
@@ -38,6 +40,7 @@ impl RivalLearner {
             positions,
             rng: RunRng::for_run(m.seed, run),
             next_episode: 0,
+            rest: m.first_start(),
         }
     }
 
@@ -83,7 +86,7 @@ impl RivalLearner {
         let n = m.actions();
         let goal = m.dynamics.all_clean();
         let mut state = 0u32;
-        let mut prev = m.distances.start_index();
+        let mut prev = self.rest;
         let mut out = Episode::default();
         let mut action = self.epsilon_greedy(m, self.row(m, state, prev), e);
         loop {
@@ -113,11 +116,13 @@ impl RivalLearner {
             out.steps += 1;
             out.reward += m.rewards[code];
             out.distance += mv.distance;
+            out.touched_object |= code & 1 != 0;
             if let Some(t) = trace.as_deref_mut() {
                 t.push(action as u8);
             }
             if terminated || out.steps >= m.max_steps {
                 out.terminated = terminated;
+                self.rest = m.next_start(action);
                 return out;
             }
             state = next;
@@ -157,7 +162,7 @@ mod tests {
         c.scale = scale;
         c.alpha = 0.5;
         c.max_steps = 1;
-        c.start = Some(0);
+        c.start = crate::start::Start::Cell(0);
         let checked = c.check().unwrap();
         let m = Model::new(&checked);
         let mut l = RivalLearner::new(&m, checked.layout().states(), 11);

@@ -77,6 +77,8 @@ struct Cursor {
     steps: u32,
     reward: f64,
     distance: f64,
+    /// This episode has tried an object cell.
+    touched_object: bool,
     /// An on-policy rule's action for this move, chosen before the last update.
     pending: Option<(usize, Choice)>,
     /// The latest finished episode.
@@ -136,10 +138,11 @@ impl Stepper {
                 rng: RunRng::for_run(m.seed, run),
                 episode: 0,
                 state: 0,
-                prev: m.distances.start_index(),
+                prev: m.first_start(),
                 steps: 0,
                 reward: 0.0,
                 distance: 0.0,
+                touched_object: false,
                 pending: None,
                 last: None,
             },
@@ -241,6 +244,7 @@ impl Stepper {
         c.steps += 1;
         c.reward += m.rewards[code];
         c.distance += mv.distance;
+        c.touched_object |= code & 1 != 0;
         let step = c.steps;
         let truncated = !terminated && c.steps >= m.max_steps;
         if terminated || truncated {
@@ -249,11 +253,13 @@ impl Stepper {
                 steps: c.steps,
                 reward: c.reward,
                 distance: c.distance,
+                touched_object: c.touched_object,
             });
             c.episode += 1;
             c.state = 0;
-            c.prev = m.distances.start_index();
+            c.prev = m.next_start(action);
             (c.steps, c.reward, c.distance) = (0, 0.0, 0.0);
+            c.touched_object = false;
         } else {
             c.state = next;
             c.prev = action;

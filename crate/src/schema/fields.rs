@@ -4,6 +4,7 @@
 use super::{Choice, Field, Kind, Range};
 use crate::distance::DistanceModel;
 use crate::rules::Algorithm;
+use crate::success::Success;
 
 /// Largest seed: 2^53 − 1, so a seed survives a round trip through JavaScript numbers and JSON.
 pub const MAX_SEED: u64 = (1 << 53) - 1;
@@ -16,7 +17,7 @@ const REWARD: Option<Range> = real(Range::closed(-1000.0, 1000.0));
 const UNIT: Option<Range> = real(Range::closed(0.0, 1.0));
 
 /// Every field, in the order the CLI's help and the page's settings list them.
-pub const FIELDS: [Field; 20] = [
+pub const FIELDS: [Field; 21] = [
     Field {
         key: "preset",
         flag: "preset",
@@ -75,11 +76,22 @@ pub const FIELDS: [Field; 20] = [
     Field {
         key: "start",
         flag: "start",
-        kind: Kind::Cell,
+        kind: Kind::Start,
         label: "Start cell",
-        help: "Cell the arm starts each episode over (0-based); none: the first move is free",
+        help: "Cell the arm starts each episode over (0-based); none: the first move is free; stay: where the last episode ended",
         unit: "",
-        allowed: "a cell of the grid, 0-based, or none",
+        allowed: "a cell of the grid, 0-based, none or stay",
+        range: None,
+        config: true,
+    },
+    Field {
+        key: "success",
+        flag: "success",
+        kind: Kind::Choice(Choice::Success),
+        label: "Success means",
+        help: "What Tables III/IV and the success chart count: terminated (every free cell cleaned) or clean (cleaned without touching an object)",
+        unit: "",
+        allowed: Success::NAMES,
         range: None,
         config: true,
     },

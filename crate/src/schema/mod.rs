@@ -9,6 +9,7 @@
 use crate::distance::DistanceModel;
 use crate::presets::Preset;
 use crate::rules::Algorithm;
+use crate::success::Success;
 use serde::Serialize;
 
 /// What kind of value a field holds, and so how its text is read. In JSON a kind is its name
@@ -25,8 +26,8 @@ pub enum Kind {
     Grid,
     /// A comma-separated list of 0-based cells, or `none`.
     Cells,
-    /// One 0-based cell, or `none`.
-    Cell,
+    /// Where the arm starts ([`crate::start::Start`]): one 0-based cell, `none` or `stay`.
+    Start,
     /// A comma-separated list of scale factors (a sweep's, not part of [`crate::Config`]).
     Scales,
 }
@@ -40,7 +41,7 @@ impl Kind {
             Kind::Choice(_) => "choice",
             Kind::Grid => "grid",
             Kind::Cells => "cells",
-            Kind::Cell => "cell",
+            Kind::Start => "start",
             Kind::Scales => "scales",
         }
     }
@@ -62,6 +63,8 @@ pub enum Choice {
     Algorithm,
     /// [`DistanceModel`].
     Distance,
+    /// [`Success`].
+    Success,
 }
 
 impl Choice {
@@ -71,6 +74,7 @@ impl Choice {
             Choice::Preset => Preset::ALL.iter().map(|p| p.name()).collect(),
             Choice::Algorithm => Algorithm::ALL.iter().map(|a| a.name()).collect(),
             Choice::Distance => DistanceModel::ALL.iter().map(|d| d.name()).collect(),
+            Choice::Success => Success::ALL.iter().map(|s| s.name()).collect(),
         }
     }
 
@@ -86,6 +90,7 @@ impl Choice {
                 .iter()
                 .map(|&d| (d.name(), distance_label(d)))
                 .collect(),
+            Choice::Success => Success::ALL.iter().map(|s| (s.name(), s.label())).collect(),
         }
     }
 }

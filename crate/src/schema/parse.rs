@@ -3,6 +3,7 @@
 
 use super::{field, Field};
 use crate::error::ConfigError;
+use crate::start::Start;
 
 impl Field {
     fn out_of_range(&self, got: impl Into<String>) -> ConfigError {
@@ -55,13 +56,13 @@ impl Field {
             .collect()
     }
 
-    /// Reads one cell, or `none` / nothing for none.
-    pub fn parse_cell(&self, text: &str) -> Result<Option<usize>, ConfigError> {
-        let t = text.trim();
-        if t.is_empty() || t == "none" {
-            return Ok(None);
+    /// Reads where the arm starts: one cell, `stay`, or `none` / nothing for a free first move.
+    pub fn parse_start(&self, text: &str) -> Result<Start, ConfigError> {
+        match text.trim() {
+            "" | "none" => Ok(Start::Free),
+            "stay" => Ok(Start::Stay),
+            t => self.parse_cell_number(t).map(Start::Cell),
         }
-        self.parse_cell_number(t).map(Some)
     }
 
     fn parse_cell_number(&self, text: &str) -> Result<usize, ConfigError> {

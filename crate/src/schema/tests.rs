@@ -1,5 +1,6 @@
 use super::*;
 use crate::presets::Preset;
+use crate::start::Start;
 
 /// The allowed text every message prints states the same range the checks use.
 #[test]
@@ -82,11 +83,16 @@ fn cells_and_scales() {
     assert_eq!(objects.parse_cells("none"), Ok(vec![]));
     assert_eq!(objects.parse_cells("4, 7"), Ok(vec![4, 7]));
     assert_eq!(objects.parse_cells("-1").unwrap_err().field(), "objects");
-    assert_eq!(field("start").parse_cell(""), Ok(None));
-    assert_eq!(
-        field("start").parse_cell("-1").unwrap_err().field(),
-        "start"
-    );
+    let start = field("start");
+    assert_eq!(start.parse_start(""), Ok(Start::Free));
+    assert_eq!(start.parse_start(" none "), Ok(Start::Free));
+    assert_eq!(start.parse_start("stay"), Ok(Start::Stay));
+    assert_eq!(start.parse_start("3"), Ok(Start::Cell(3)));
+    for bad in ["-1", "Stay", "+1", "1.0"] {
+        let e = start.parse_start(bad).unwrap_err();
+        assert_eq!(e.field(), "start");
+        assert!(e.to_string().contains("none or stay"), "{e}");
+    }
     assert_eq!(parse_scales("-0,0.1"), Ok(vec![-0.0, 0.1]));
     assert_eq!(parse_scales("0,5000").unwrap_err().field(), "scales");
     assert_eq!(parse_scales("0,x").unwrap_err().field(), "scales");

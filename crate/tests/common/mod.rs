@@ -91,8 +91,9 @@ pub fn keys_present(v: &Value, what: &str, keys: &[&str]) {
 }
 
 /// The keys of `curves` and, the same, of `curves_stderr`.
-pub const CURVES: [&str; 5] = [
+pub const CURVES: [&str; 6] = [
     "success_rate",
+    "clean_success_rate",
     "mean_reward",
     "mean_steps",
     "mean_episode_distance",
@@ -136,13 +137,14 @@ pub const TABLE: [&str; 5] = [
     "min_distance",
     "distance_episode_count",
 ];
-pub const CONFIG: [&str; 19] = [
+pub const CONFIG: [&str; 20] = [
     "preset",
     "grid",
     "objects",
     "algorithm",
     "distance",
     "start",
+    "success",
     "alpha",
     "gamma",
     "epsilon",

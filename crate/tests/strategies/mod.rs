@@ -7,6 +7,8 @@ use proptest::test_runner::Config as ProptestConfig;
 use qsd::distance::DistanceModel;
 use qsd::presets::Preset;
 use qsd::rules::Algorithm;
+use qsd::start::Start;
+use qsd::success::Success;
 use qsd::Config;
 
 /// `cases` cases, and no regression files written into the source tree.
@@ -119,7 +121,11 @@ pub fn any_config() -> impl Strategy<Value = Config> {
                 // Anything: duplicates, out of range.
                 1 => proptest::collection::vec(0..cells + 2, 0..=cells + 1),
             ],
-            prop_oneof![3 => Just(None), 1 => (0..cells + 2).prop_map(Some)],
+            prop_oneof![
+                3 => Just(Start::Free),
+                1 => (0..cells + 2).prop_map(Start::Cell),
+                1 => Just(Start::Stay),
+            ],
         )
     });
     let in_range = (
@@ -158,6 +164,11 @@ pub fn any_config() -> impl Strategy<Value = Config> {
                     algorithm,
                     distance,
                     start,
+                    success: if seed % 2 == 0 {
+                        Success::Terminated
+                    } else {
+                        Success::Clean
+                    },
                     alpha,
                     gamma,
                     epsilon,
@@ -200,13 +211,13 @@ pub fn valid_config(max_runs: u32, max_episodes: u32) -> impl Strategy<Value = C
         0.0..=1.0f64, // epsilon_min, as a fraction of epsilon
     );
     let counts = (1u32..=20, 1..=max_runs, 1..=max_episodes, 0u64..1 << 53);
-    (layout(), any_distance(), params, counts, any::<bool>())
-        .prop_flat_map(|(l, distance, p, c, with_start)| {
+    (layout(), any_distance(), params, counts, 0..3u8)
+        .prop_flat_map(|(l, distance, p, c, start_kind)| {
             let cells = l.0 * l.1;
-            let start = if with_start {
-                (0..cells).prop_map(Some).boxed()
-            } else {
-                Just(None).boxed()
+            let start = match start_kind {
+                0 => (0..cells).prop_map(Start::Cell).boxed(),
+                1 => Just(Start::Stay).boxed(),
+                _ => Just(Start::Free).boxed(),
             };
             (Just(l), Just(distance), Just(p), Just(c), start)
         })
@@ -224,6 +235,11 @@ pub fn valid_config(max_runs: u32, max_episodes: u32) -> impl Strategy<Value = C
                 c.objects = objects;
                 c.distance = distance;
                 c.start = start;
+                c.success = if seed % 3 == 0 {
+                    Success::Clean
+                } else {
+                    Success::Terminated
+                };
                 c.alpha = alpha;
                 c.gamma = gamma;
                 c.epsilon = epsilon;

@@ -9,7 +9,7 @@
 use crate::args::Format;
 use crate::sweep_table;
 use qsd::compare::CompareReport;
-use qsd::metrics::Curves;
+use qsd::metrics::{Curves, CURVE_NAMES};
 use qsd::report::{OptimumReport, PlayReport, SweepReport, TrainReport};
 use qsd::tables::TableRow;
 use std::fmt::Write as _;
@@ -102,10 +102,11 @@ fn json(out: &mut impl Write, report: &impl serde::Serialize) -> io::Result<()> 
     out.write_all(b"\n")
 }
 
-const CSV_HEADER: &str =
-    "episode,success_rate,mean_reward,mean_steps,mean_episode_distance,mean_step_distance,\
-success_rate_stderr,mean_reward_stderr,mean_steps_stderr,mean_episode_distance_stderr,\
-mean_step_distance_stderr";
+/// `episode`, every curve's name ([`CURVE_NAMES`]), then each name with `_stderr`.
+fn csv_header() -> String {
+    let errors = CURVE_NAMES.map(|name| format!("{name}_stderr"));
+    format!("episode,{},{}", CURVE_NAMES.join(","), errors.join(","))
+}
 
 /// A standard error for CSV: empty when there is none (fewer than two runs).
 fn stderr_cell(v: f64) -> String {
@@ -118,21 +119,15 @@ fn stderr_cell(v: f64) -> String {
 
 /// One row per episode: the curves, then their standard errors (`curves_stderr`).
 fn csv_rows(out: &mut impl Write, prefix: &str, c: &Curves, se: &Curves) -> io::Result<()> {
+    let (values, errors) = (c.named(), se.named());
     for e in 0..c.success_rate.len() {
+        let cells = values.iter().map(|(_, v)| v[e].to_string());
+        let cells = cells.chain(errors.iter().map(|(_, v)| stderr_cell(v[e])));
         writeln!(
             out,
-            "{prefix}{},{},{},{},{},{},{},{},{},{},{}",
+            "{prefix}{},{}",
             e + 1,
-            c.success_rate[e],
-            c.mean_reward[e],
-            c.mean_steps[e],
-            c.mean_episode_distance[e],
-            c.mean_step_distance[e],
-            stderr_cell(se.success_rate[e]),
-            stderr_cell(se.mean_reward[e]),
-            stderr_cell(se.mean_steps[e]),
-            stderr_cell(se.mean_episode_distance[e]),
-            stderr_cell(se.mean_step_distance[e])
+            cells.collect::<Vec<_>>().join(",")
         )?;
     }
     Ok(())
@@ -140,13 +135,13 @@ fn csv_rows(out: &mut impl Write, prefix: &str, c: &Curves, se: &Curves) -> io::
 
 /// `qsd train --format csv`: one row per episode.
 fn train_csv(out: &mut impl Write, r: &TrainReport) -> io::Result<()> {
-    writeln!(out, "{CSV_HEADER}")?;
+    writeln!(out, "{}", csv_header())?;
     csv_rows(out, "", &r.curves, &r.curves_stderr)
 }
 
 /// `qsd sweep --format csv`: one row per scale factor and episode.
 fn sweep_csv(out: &mut impl Write, r: &SweepReport) -> io::Result<()> {
-    writeln!(out, "scale,{CSV_HEADER}")?;
+    writeln!(out, "scale,{}", csv_header())?;
     for res in &r.results {
         csv_rows(
             out,
@@ -200,6 +195,13 @@ fn train_table(r: &TrainReport) -> String {
         c.grid, c.objects, c.algorithm, c.alpha, c.gamma, c.epsilon, c.max_steps, c.episodes, c.runs, c.scale, c.seed
     );
     let header = row_header(c.distance.unit());
+    let _ = writeln!(
+        out,
+        "start {}  success = {} (--success {})",
+        c.start.text(),
+        c.success.words(),
+        c.success.name()
+    );
     let _ = writeln!(out, "\n{header}\n{}", row_line(c.scale, &r.table));
     let _ = writeln!(
         out,
@@ -213,7 +215,7 @@ fn train_table(r: &TrainReport) -> String {
             out,
             "{:>7} {:>9.1} {:>12.3} {:>11.2} {:>13.3} {:>14.4}",
             e + 1,
-            k.success_rate[e] * 100.0,
+            k.success(c.success)[e] * 100.0,
             k.mean_reward[e],
             k.mean_steps[e],
             k.mean_episode_distance[e],
@@ -242,11 +244,11 @@ fn train_table(r: &TrainReport) -> String {
 /// `qsd optimum --format table`.
 fn optimum_table(r: &OptimumReport) -> String {
     format!(
-        "grid {} objects {:?} distance {:?} start {:?}\nshortest tour {:.3} in {} steps: {:?}\n",
+        "grid {} objects {:?} distance {:?} start {}\nshortest tour {:.3} in {} steps: {:?}\n",
         r.grid,
         r.objects,
         r.distance,
-        r.start,
+        r.start.text(),
         r.optimum.optimal_tour_length,
         r.optimum.optimal_steps,
         r.optimum.tour
@@ -284,7 +286,7 @@ fn play_table(r: &PlayReport) -> String {
 
 /// `qsd compare --format csv`: one row per algorithm and episode.
 fn compare_csv(out: &mut impl Write, r: &CompareReport) -> io::Result<()> {
-    writeln!(out, "algorithm,{CSV_HEADER}")?;
+    writeln!(out, "algorithm,{}", csv_header())?;
     for res in &r.results {
         csv_rows(
             out,

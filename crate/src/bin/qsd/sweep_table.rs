@@ -115,13 +115,12 @@ pub fn render(r: &SweepReport) -> String {
         );
     }
     let (success, distance) = columns(c.distance.unit());
-    table(
-        &mut out,
-        "Tables III/IV: success",
-        &success,
-        &r.results,
-        paper,
+    let title = format!(
+        "Tables III/IV: success = {} (--success {})",
+        c.success.words(),
+        c.success.name()
     );
+    table(&mut out, &title, &success, &r.results, paper);
     table(
         &mut out,
         "Tables V/VI: distance",
