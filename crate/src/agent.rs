@@ -40,6 +40,28 @@ impl Agent {
         }
     }
 
+    /// Learns from the next `count` episodes, handing each to `each(episode index, episode)`;
+    /// records the last one's chosen cells into `trace` if given. The same episodes as
+    /// [`Self::episode`] `count` times (the fast loop then does the per-episode work inside
+    /// its own specialised copy).
+    pub fn train(
+        &mut self,
+        m: &Model,
+        count: usize,
+        each: &mut dyn FnMut(usize, &Episode),
+        mut trace: Option<&mut Vec<u8>>,
+    ) {
+        match self {
+            Agent::Fast(l) => l.train(m, count, each, trace),
+            Agent::Rival(l) => {
+                for _ in 0..count {
+                    let e = l.episodes_done();
+                    each(e, &l.episode(m, trace.as_deref_mut()));
+                }
+            }
+        }
+    }
+
     /// The Q-table, dense and row-major by (state, arm position): a copy, since the fast loop
     /// keeps its table sparse (for tests and the inspector's checks, never the hot loop).
     pub fn q_table(&self) -> Vec<f32> {

@@ -80,10 +80,8 @@ impl Experiment {
         let mut part = Partial::new(episodes);
         for run in runs {
             let mut learner = self.learner(run);
-            for e in 0..episodes {
-                let ep = learner.episode(&self.model, None);
-                part.totals.add(e, &ep);
-            }
+            let totals = &mut part.totals;
+            learner.train(&self.model, episodes, &mut |e, ep| totals.add(e, ep), None);
             let (ep, seq) = learner.greedy_episode(&self.model);
             part.greedy.add(run, ep, seq, self.optimal_tour_length());
         }

@@ -1,26 +1,22 @@
-//! The optimised loop of Algorithm 1 for the [`Fast`] rules (Q-learning, Eq. 1, and Q-SD,
-//! Eq. 3) on the sparse table of [`super::table`]. This is the hot loop.
-//!
-//! The step loop is specialised per rule, per action count (9 and 16, the paper's grids) and
-//! per "record a trace or not", and its remaining branches are the ones that predict well; see
-//! the comments in `Learner::run_steps`. Everything is plain integer and IEEE `f32`/`f64`
-//! arithmetic in a fixed order, so native and wasm builds agree bit for bit, and the results are
-//! those of the dense loop of [`super::rivals`] with the same rule (tested below).
+//! One run of a [`Fast`](crate::rules::Fast) rule (Q-learning, Eq. 1, and Q-SD, Eq. 3) on the
+//! sparse table of [`super::table`], trained by the hot loop of [`super::lanes`]. Its results
+//! are those of the dense loop of [`super::rivals`] with the same rule, bit for bit (tested
+//! below).
 
+use super::episodes;
 use super::greedy::greedy_walk;
 use super::table::QTable;
 use super::{Episode, Model};
-use crate::rng::{Chance, RunRng};
-use crate::rules::{learn, Algorithm, Fast, QLearning, Qsd};
+use crate::rng::RunRng;
 
 /// One run of a [`Fast`] rule: its own Q-table (zero-initialised) and its own generator.
 #[derive(Debug, Clone)]
 pub struct Learner {
-    table: QTable,
-    rng: RunRng,
-    next_episode: usize,
+    pub(super) table: QTable,
+    pub(super) rng: RunRng,
+    pub(super) next_episode: usize,
     /// The arm's position before the next episode (a cell, or the start index).
-    rest: usize,
+    pub(super) rest: usize,
 }
 
 impl Learner {
@@ -58,138 +54,22 @@ impl Learner {
 
     /// Learns from the next episode (Algorithm 1). Records the chosen cells into `trace` if given.
     pub fn episode(&mut self, m: &Model, trace: Option<&mut Vec<u8>>) -> Episode {
-        let explore = m.explore[self.next_episode];
-        self.next_episode += 1;
-        match trace {
-            Some(t) => {
-                t.clear();
-                self.learn::<true>(m, explore, t)
-            }
-            // An empty `Vec` does not allocate, and `TRACE = false` never touches it.
-            None => self.learn::<false>(m, explore, &mut Vec::new()),
-        }
+        let mut last = Episode::default();
+        episodes::train(m, self, 1, &mut |_, e| last = *e, trace);
+        last
     }
 
-    /// Picks the copy of the loop specialised to the model's rule.
-    #[inline(always)]
-    fn learn<const TRACE: bool>(
+    /// Learns from the next `count` episodes, handing each to `each(episode index, episode)`:
+    /// the same episodes as [`Self::episode`] `count` times, with less work per episode.
+    /// Records the last one's chosen cells into `trace` if given.
+    pub fn train(
         &mut self,
         m: &Model,
-        explore: Chance,
-        trace: &mut Vec<u8>,
-    ) -> Episode {
-        match m.algorithm() {
-            Algorithm::Q => self.learn_sized::<QLearning, TRACE>(m, explore, trace),
-            Algorithm::Qsd => self.learn_sized::<Qsd, TRACE>(m, explore, trace),
-            other => unreachable!("{other:?} runs on the dense loop (see `Learner::new`)"),
-        }
-    }
-
-    /// Picks a copy of the loop specialised to the paper's grids: with the action count a
-    /// compile-time constant, row offsets are LEAs and the row passes are unrolled.
-    ///
-    /// Not inlined into the caller: the loop then gets the registers to itself instead of
-    /// sharing them with the caller's per-episode bookkeeping (measured: faster).
-    #[inline(never)]
-    fn learn_sized<R: Fast, const TRACE: bool>(
-        &mut self,
-        m: &Model,
-        explore: Chance,
-        trace: &mut Vec<u8>,
-    ) -> Episode {
-        match m.actions() {
-            9 => self.run_steps::<R, TRACE>(m, 9, explore, trace),
-            16 => self.run_steps::<R, TRACE>(m, 16, explore, trace),
-            n => self.run_steps::<R, TRACE>(m, n, explore, trace),
-        }
-    }
-
-    /// The body of Algorithm 1 under rule `R` for `n` actions; `TRACE` records the chosen cells.
-    #[inline(always)]
-    fn run_steps<R: Fast, const TRACE: bool>(
-        &mut self,
-        m: &Model,
-        n: usize,
-        explore: Chance,
-        trace: &mut Vec<u8>,
-    ) -> Episode {
-        let QTable {
-            entries,
-            rows: storage,
-            masks: mask_storage,
-            used,
-            max_rows,
-            ..
-        } = &mut self.table;
-        // Plain slices rather than the `Vec`s: their pointers and lengths then stay in registers
-        // (a store through a `Vec`'s buffer could, for all the compiler knows, change the `Vec`
-        // itself). `rows` and `masks` are re-sliced only when storage grows.
-        let entries = &mut entries[..];
-        let mut rows = &mut storage[..];
-        let mut masks = &mut mask_storage[..];
-        // A local copy keeps the generator state in registers for the whole episode instead of
-        // a store and a reload through `self` around every draw.
-        let mut rng = self.rng.clone();
-        let goal = m.dynamics.all_clean();
-        let mut state = 0u32;
-        let mut prev = self.rest;
-        let mut out = Episode::default();
-        // Bit 0 of an outcome code is "object cell": or-ing the codes keeps, without a branch,
-        // whether the episode ever tried one.
-        let mut codes = 0usize;
-        out.terminated = loop {
-            // Loaded afresh rather than carried over from last step's look at `next`: when the
-            // state changed (most steps) this load does not wait for last step's update, which
-            // ends a long chain of float operations.
-            let mut here = entries[state as usize];
-            if here.slot() == 0 {
-                // First visit: the state gets its own (zero) row. Done before any float is live,
-                // because the rare growth call clobbers every vector register.
-                here = here.with_slot(*used);
-                *used += 1;
-                if *used > mask_storage.len() {
-                    QTable::grow(storage, mask_storage, n, *max_rows);
-                }
-                rows = &mut storage[..];
-                masks = &mut mask_storage[..];
-            }
-            let row = &mut rows[here.slot() * n..][..n];
-            let mask = &mut masks[here.slot()];
-            let action = if explore.happens(&mut rng) {
-                rng.below(n as u32) as usize
-            } else {
-                here.greedy(*mask, n, &mut rng)
-            };
-            let (next, code) = m.dynamics.transition_code(state, action);
-            // The bootstrap of a `Fast` rule, max Q(s', ·), from the cached summary. Read before
-            // this step's write: the target uses Q(s', ·) as it was, even if s' = s.
-            let next_best = entries[next as usize].best;
-            let terminated = next == goal;
-            // No bootstrap from the terminal state, without a branch: its entry's maximum is
-            // −0.0 (see `QTable::new`), and r + γ·(−0.0) = r + (−0.0) = r bit for bit.
-            let mv = m.moves[prev * n + action];
-            let target = R::target(m.rewards_f32[code], m.gamma, next_best, mv.cost);
-            let old = row[action];
-            let new = learn(old, target, m.alpha, R::penalty(mv.cost));
-            row[action] = new;
-            entries[state as usize] = here.after_write(action, old, new, row, mask);
-            out.steps += 1;
-            out.reward += m.rewards[code];
-            out.distance += mv.distance;
-            codes |= code;
-            if TRACE {
-                trace.push(action as u8);
-            }
-            prev = action;
-            if terminated || out.steps >= m.max_steps {
-                break terminated;
-            }
-            state = next;
-        };
-        out.touched_object = codes & 1 != 0;
-        self.rng = rng;
-        self.rest = m.next_start(prev);
-        out
+        count: usize,
+        each: &mut dyn FnMut(usize, &Episode),
+        trace: Option<&mut Vec<u8>>,
+    ) {
+        episodes::train(m, self, count, each, trace);
     }
 
     /// Follows the learned policy greedily (ε = 0, no learning) for one episode; returns what it did
@@ -208,6 +88,7 @@ impl Learner {
 mod tests {
     use super::*;
     use crate::presets::Preset;
+    use crate::rules::Algorithm;
 
     fn model(edit: impl FnOnce(&mut crate::config::Config)) -> (Model, usize) {
         let mut c = Preset::Paper3x3.config();
@@ -326,7 +207,7 @@ mod tests {
         }
         let goal = states - 1;
         assert_eq!(l.table.entries[goal].slot(), 0);
-        assert_eq!(l.table.entries[goal].best.to_bits(), (-0.0f32).to_bits());
+        assert_eq!(l.table.entries[goal].best().to_bits(), (-0.0f32).to_bits());
         assert!(l.q_table()[goal * 9..].iter().all(|&q| q == 0.0));
     }
 
@@ -369,6 +250,34 @@ mod tests {
                 assert_eq!(bits(&fast.q_table()), bits(dense.q_table()));
                 assert_eq!(fast.greedy_episode(&m), dense.greedy_episode(&m));
             }
+        }
+    }
+
+    #[test]
+    fn a_batch_of_episodes_is_those_episodes_one_by_one() {
+        for (preset, start) in [
+            (Preset::Paper3x3, crate::start::Start::Free),
+            (Preset::Paper4x4, crate::start::Start::Stay),
+        ] {
+            let mut c = preset.config();
+            c.scale = 0.1;
+            c.start = start;
+            let checked = c.check().unwrap();
+            let m = Model::new(&checked);
+            let states = checked.layout().states();
+            let mut one = Learner::new(&m, states, 7);
+            let mut batch = Learner::new(&m, states, 7);
+            let singles: Vec<_> = (0..m.episodes()).map(|_| one.episode(&m, None)).collect();
+            let mut got = Vec::new();
+            let mut trace = Vec::new();
+            for count in [1, 9, 40, m.episodes() - 50] {
+                batch.train(&m, count, &mut |e, ep| got.push((e, *ep)), Some(&mut trace));
+            }
+            let want: Vec<_> = singles.into_iter().enumerate().collect();
+            assert_eq!(got, want);
+            assert_eq!(one.q_table(), batch.q_table());
+            // The trace is the batch's last episode.
+            assert_eq!(trace.len() as u32, got.last().unwrap().1.steps);
         }
     }
 

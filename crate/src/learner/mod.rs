@@ -17,6 +17,7 @@
 //! Everything is plain integer and IEEE `f32`/`f64` arithmetic in a fixed order, so native and
 //! wasm builds agree bit for bit.
 
+mod episodes;
 mod fast;
 mod greedy;
 mod model;

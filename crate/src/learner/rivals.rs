@@ -44,6 +44,11 @@ impl RivalLearner {
         }
     }
 
+    /// How many episodes this run has learned from.
+    pub fn episodes_done(&self) -> usize {
+        self.next_episode
+    }
+
     /// Bytes of the dense table over `states` states: `states × positions × actions` values of
     /// 4 bytes.
     pub fn max_bytes(m: &Model, states: usize) -> u64 {

@@ -4,20 +4,29 @@
 //!
 //! * **Each state's row summary is cached** in an [`Entry`]: the maximum, how many actions
 //!   tie at it, which one when it is unique, and where the row is stored. A step changes one Q
-//!   value, so the summary is updated from the old and the new value in O(1); the row is
-//!   rescanned only when its unique maximum drops. `max Q(s', ·)` (the bootstrap of the
-//!   [`Fast`](crate::rules::Fast) rules) and a greedy choice with a unique maximum are then one
-//!   8-byte load instead of a pass over the row.
+//!   value, so the summary is updated from the old and the new value in O(1). `max Q(s', ·)`
+//!   (the bootstrap of the [`Fast`](crate::rules::Fast) rules) and a greedy choice with a
+//!   unique maximum are then one 8-byte load instead of a pass over the row.
 //! * **Each row's tie mask** (the actions at its maximum) is kept alongside, so breaking a tie
 //!   uniformly at random is one draw and a branch-free bit selection
 //!   ([`crate::policy::nth_set_bit`]). A scan that stops at the chosen tie mispredicts
 //!   about once per tied action, and was the single most expensive part of a step.
+//! * **Each row keeps an upper bound on its values below the maximum**, stored after its
+//!   values (a row takes `actions + 1` floats).
+//!   When the unique maximum drops (at `s > 0` about one step in five, as the penalty pulls the
+//!   chosen value down), it stays the maximum whenever it is still above that bound, and only
+//!   otherwise does the row need a pass (about one step in a hundred).
 //! * **The table is sparse**: a row gets storage when its state is first visited; until then
 //!   it is the shared all-zero row, as in a zero-initialised dense table. A 4×4 run visits about
 //!   140 of its 4096 states, and zeroing a dense 256 KiB table per run cost over 4 ns per step.
+//!
+//! The summary update ([`Entry::after_write`]) is branch-free apart from that rare pass: which
+//! case a step falls in (a new maximum, a dropped one, a tie joined or left) depends on the
+//! float result of the update and was the loop's most frequent misprediction.
 
 use crate::policy::{max_value, nth_set_bit, tie_mask};
 use crate::rng::RunRng;
+use std::hint::select_unpredictable;
 
 /// Fields of [`Entry::packed`], low bits first: the argmax (6 bits: at most 64 actions), the
 /// number of ties minus one (6 bits; minus one so that "unique maximum" is a single test against
@@ -34,22 +43,31 @@ const MAX_SLOTS: usize = 1 << (32 - SLOT_SHIFT);
 
 /// What the table knows about one state's row without reading it: `max_a Q(s, a)`, how many
 /// actions reach it, the action that does when it is unique, and where the row is stored.
-/// Packed into 8 bytes: a run initialises one per state (32 KiB for 4×4, where the dense table
-/// was 256 KiB), and a step reads it with one load.
+/// Packed into one 8-byte word (the maximum's bits low, the rest high): a run initialises one
+/// per state (32 KiB for 4×4, where the dense table was 256 KiB), a step reads it with one load
+/// and writes it with one store (a later 8-byte load of two 4-byte stores could not be
+/// forwarded from them, and would wait for them to reach the cache).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(super) struct Entry {
-    pub(super) best: f32,
-    packed: u32,
-}
+pub(super) struct Entry(u64);
 
 impl Entry {
     #[inline(always)]
     fn new(best: f32, ties: u32, arg: usize, slot: usize) -> Self {
         debug_assert!((1..=64).contains(&ties) && arg < MAX_ACTIONS && slot < MAX_SLOTS);
-        Entry {
+        Entry::from_parts(
             best,
-            packed: (slot as u32) << SLOT_SHIFT | (ties - 1) << ARG_BITS | arg as u32,
-        }
+            (slot as u32) << SLOT_SHIFT | (ties - 1) << ARG_BITS | arg as u32,
+        )
+    }
+
+    #[inline(always)]
+    fn from_parts(best: f32, packed: u32) -> Self {
+        Entry(u64::from(packed) << 32 | u64::from(best.to_bits()))
+    }
+
+    #[inline(always)]
+    fn packed(self) -> u32 {
+        (self.0 >> 32) as u32
     }
 
     /// A state never visited: the all-zero row (every action ties), in the shared zero slot.
@@ -57,62 +75,40 @@ impl Entry {
         Entry::new(0.0, actions as u32, 0, 0)
     }
 
-    /// Summarises a row stored at `slot` and sets its tie `mask`: two passes, the maximum and
-    /// then the mask, from which the tie count and the first maximising action follow.
+    /// `max_a Q(s, a)`.
     #[inline(always)]
-    fn scan(row: &[f32], slot: usize, mask: &mut u64) -> Self {
-        let best = max_value(row);
-        let m = tie_mask(row, best);
-        *mask = m;
-        Entry::new(best, m.count_ones(), m.trailing_zeros() as usize, slot)
+    pub(super) fn best(self) -> f32 {
+        f32::from_bits(self.0 as u32)
     }
 
     /// How many actions reach the maximum.
     #[inline(always)]
     pub(super) fn ties(self) -> u32 {
-        ((self.packed & EXTRA_MASK) >> ARG_BITS) + 1
+        ((self.packed() & EXTRA_MASK) >> ARG_BITS) + 1
     }
 
     /// Exactly one action reaches the maximum.
     #[inline(always)]
     pub(super) fn unique(self) -> bool {
-        self.packed & EXTRA_MASK == 0
+        self.packed() & EXTRA_MASK == 0
     }
 
     /// The unique maximising action; meaningful only when [`Self::unique`].
     #[inline(always)]
     pub(super) fn arg(self) -> usize {
-        (self.packed & ARG_MASK) as usize
+        (self.packed() & ARG_MASK) as usize
     }
 
     /// Where the row is stored (0: the shared zero row of unvisited states).
     #[inline(always)]
     pub(super) fn slot(self) -> usize {
-        (self.packed >> SLOT_SHIFT) as usize
+        (self.packed() >> SLOT_SHIFT) as usize
     }
 
+    /// This summary with the maximum `best`.
     #[inline(always)]
-    fn with_ties(self, ties: u32) -> Self {
-        Entry {
-            best: self.best,
-            packed: self.packed & !EXTRA_MASK | (ties - 1) << ARG_BITS,
-        }
-    }
-
-    #[inline(always)]
-    fn with_arg(self, arg: u32) -> Self {
-        Entry {
-            best: self.best,
-            packed: self.packed & !ARG_MASK | arg,
-        }
-    }
-
-    #[inline(always)]
-    pub(super) fn with_slot(self, slot: usize) -> Self {
-        Entry {
-            best: self.best,
-            packed: self.packed & ((1 << SLOT_SHIFT) - 1) | (slot as u32) << SLOT_SHIFT,
-        }
+    pub(super) fn with_best(self, best: f32) -> Self {
+        Entry(self.0 & !u64::from(u32::MAX) | u64::from(best.to_bits()))
     }
 
     /// The greedy action of this row (of `n` actions, `mask` its tie mask), ties broken
@@ -128,56 +124,99 @@ impl Entry {
         }
     }
 
-    /// The summary after `Q(s, a)` changed from `old` to `new` (`row` already holds `new`), with
-    /// the row's tie `mask` kept up to date alongside.
+    /// The summary of the row at `slot` (of which this is the summary before the write), its
+    /// tie mask and its bound `second` on the values below the maximum, after `Q(s, a)` changed
+    /// from `old` to `new`; `row` already holds `new`.
     ///
-    /// Branches, not selects: whether `new` rises above the maximum depends on a long chain of
-    /// float operations, and with selects the next step (whenever it stays in this state) had to
-    /// wait for that chain; predicted branches let it go ahead. (Measured: selects were slower.)
+    /// Two cases. The action was the only maximum: it still is while above the bound (else a
+    /// pass over the row finds the new one). Otherwise the maximum cannot drop, and the
+    /// summary follows from comparing `new` with it, without a branch: which case a step
+    /// falls in depends on the float result of the update, and was the loop's most frequent
+    /// misprediction.
     #[inline(always)]
     pub(super) fn after_write(
         self,
+        slot: usize,
         a: usize,
         old: f32,
         new: f32,
+        (mask, second): (u64, f32),
         row: &[f32],
-        mask: &mut u64,
-    ) -> Self {
-        let best = self.best;
+    ) -> (Self, u64, f32) {
         let bit = 1u64 << a;
-        if new > best {
-            *mask = bit;
-            Entry::new(new, 1, a, self.slot())
-        } else if old == best {
-            if new == best {
-                self
+        if mask == bit {
+            return if new > second {
+                (Entry::new(new, 1, a, slot), mask, second)
             } else {
-                self.leave(bit, row, mask)
-            }
-        } else if new == best {
-            *mask |= bit;
-            self.with_ties(self.ties() + 1)
-        } else {
-            self
+                Entry::scan(row, slot)
+            };
         }
+        let (best, ties) = (self.best(), self.ties());
+        let rose = new > best;
+        let below = new < best;
+        // `old` is at most the maximum, so `old >= best` is `old == best` (the action was one
+        // of the maxima), without the unordered case an `==` on floats also tests.
+        let was = old >= best;
+        let mask_after = select_unpredictable(
+            rose,
+            bit,
+            select_unpredictable(below, mask & !bit, mask | bit),
+        );
+        let joined = u32::from(!below & !was);
+        let left = u32::from(below & was);
+        let ties_after = select_unpredictable(rose, 1, ties + joined - left);
+        // A new maximum leaves the old one below it, a value that drops below the maximum
+        // joins the values the bound covers; a value joining the maximum may leave the bound
+        // at the maximum, looser than it need be but still a bound.
+        let second_after = max2(second, min2(new, best));
+        let entry = Entry::new(
+            max2(best, new),
+            ties_after,
+            mask_after.trailing_zeros() as usize,
+            slot,
+        );
+        (entry, mask_after, second_after)
     }
 
-    /// The action at `bit`, one of the maximising ones, dropped below the maximum.
-    #[inline(always)]
-    fn leave(self, bit: u64, row: &[f32], mask: &mut u64) -> Self {
-        let ties = self.ties();
-        if ties == 1 {
-            // The maximum itself dropped: only a pass over the row can tell the new one.
-            return Entry::scan(row, self.slot(), mask);
-        }
-        *mask &= !bit;
-        let left = self.with_ties(ties - 1);
-        if ties == 2 {
-            // One action is left at the maximum: it is the new unique argmax.
-            left.with_arg(mask.trailing_zeros())
-        } else {
-            left
-        }
+    /// Summarises a row stored at `slot`: its maximum, tie mask and the largest value below
+    /// the maximum (−∞ if none), in passes over the row.
+    #[cold]
+    #[inline(never)]
+    pub(super) fn scan(row: &[f32], slot: usize) -> (Self, u64, f32) {
+        let best = max_value(row);
+        let mask = tie_mask(row, best);
+        let second = row.iter().fold(
+            f32::NEG_INFINITY,
+            |s, &v| if v < best { max2(s, v) } else { s },
+        );
+        let entry = Entry::new(
+            best,
+            mask.count_ones(),
+            mask.trailing_zeros() as usize,
+            slot,
+        );
+        (entry, mask, second)
+    }
+}
+
+/// The larger of two finite values, compared with `>` (`f32::max`'s NaN handling is slow in
+/// wasm). Only ever a bound, so which of two equal values it returns does not matter.
+#[inline(always)]
+fn max2(a: f32, b: f32) -> f32 {
+    if b > a {
+        b
+    } else {
+        a
+    }
+}
+
+/// The smaller of two finite values, compared with `<`.
+#[inline(always)]
+fn min2(a: f32, b: f32) -> f32 {
+    if b < a {
+        b
+    } else {
+        a
     }
 }
 
@@ -185,14 +224,16 @@ impl Entry {
 /// paper's runs visit about 70 (3×3) and 140 (4×4) states; storage then doubles as needed.
 const FIRST_ROWS: usize = 128;
 
-/// A run's Q-table, sparse by state: an [`Entry`] per state, and the rows
-/// (`actions` values each) and tie masks of the states visited so far, by slot. Slot 0 is the
-/// all-zero row that every unvisited entry points at; no update writes it.
+/// A run's Q-table, sparse by state: an [`Entry`] per state, and the rows and tie masks of the
+/// states visited so far, by slot. Slot 0 is the all-zero row that every unvisited entry points
+/// at; no update writes it.
 #[derive(Debug, Clone)]
 pub(super) struct QTable {
     actions: usize,
     pub(super) entries: Vec<Entry>,
-    /// Row storage, `actions` values per slot; slots `used..` are zeroed and waiting.
+    /// Row storage, `actions + 1` floats per slot: the Q values, then a bound on every value
+    /// of the row below its maximum (−∞ if none). One slice for both keeps the loop's
+    /// pointers in registers. Slots `used..` are zeroed and waiting.
     pub(super) rows: Vec<f32>,
     /// `masks[slot]`: which actions of that row reach its maximum.
     pub(super) masks: Vec<u64>,
@@ -212,7 +253,7 @@ impl QTable {
         // row's 0.0) so that bootstrapping from it adds exactly nothing: `x + (−0.0) == x` for
         // every `x`, while `−0.0 + 0.0` would be `+0.0`. The loop then needs no branch for
         // "no bootstrap at the terminal state".
-        entries[states - 1].best = -0.0;
+        entries[states - 1] = entries[states - 1].with_best(-0.0);
         let mut t = QTable {
             actions,
             entries,
@@ -221,50 +262,74 @@ impl QTable {
             used: 1,
             max_rows: states + 1,
         };
-        QTable::grow(&mut t.rows, &mut t.masks, actions, t.max_rows);
+        t.grow();
         t
     }
 
     /// Zeroes more rows (as many as there are, at least [`FIRST_ROWS`]), never beyond `max_rows`.
     #[cold]
     #[inline(never)]
-    pub(super) fn grow(rows: &mut Vec<f32>, masks: &mut Vec<u64>, actions: usize, max_rows: usize) {
-        let have = masks.len();
-        let more = have.max(FIRST_ROWS).min(max_rows - have);
-        rows.resize((have + more) * actions, 0.0);
-        // A zero row: every action ties.
-        masks.resize(have + more, u64::MAX >> (MAX_ACTIONS - actions));
+    fn grow(&mut self) {
+        let (have, n) = (self.masks.len(), self.actions);
+        let more = have.max(FIRST_ROWS).min(self.max_rows - have);
+        self.rows.resize((have + more) * (n + 1), 0.0);
+        // A zero row: every action ties, and no value is below the maximum.
+        for slot in have..have + more {
+            self.rows[slot * (n + 1) + n] = f32::NEG_INFINITY;
+        }
+        self.masks
+            .resize(have + more, u64::MAX >> (MAX_ACTIONS - n));
+    }
+
+    /// Makes room for `steps` more first visits (an episode of `steps` steps leaves at most that
+    /// many states), so that the loop never checks for room.
+    #[inline]
+    pub(super) fn reserve(&mut self, steps: u32) {
+        let want = self.used.saturating_add(steps as usize).min(self.max_rows);
+        while self.masks.len() < want {
+            self.grow();
+        }
+    }
+
+    /// The Q values of the row at `slot`.
+    pub(super) fn row(&self, slot: usize) -> &[f32] {
+        &self.rows[slot * (self.actions + 1)..][..self.actions]
     }
 
     /// The dense table, row-major by state.
     pub(super) fn dense(&self) -> Vec<f32> {
-        let n = self.actions;
         self.entries
             .iter()
-            .flat_map(|e| &self.rows[e.slot() * n..(e.slot() + 1) * n])
+            .flat_map(|e| self.row(e.slot()))
             .copied()
             .collect()
     }
 
     /// The most memory a run's table can take over `states` states of `actions` actions: at
-    /// worst every state holds an 8-byte summary, a row of `f32` values and an 8-byte tie mask.
+    /// worst every state holds an 8-byte summary, a row of `f32` values, an 8-byte tie mask and
+    /// a 4-byte bound.
     pub(super) fn max_bytes(states: usize, actions: usize) -> u64 {
-        states as u64 * (16 + 4 * actions as u64)
+        states as u64 * (20 + 4 * actions as u64)
     }
 
-    /// Checks every cached summary and mask against its row (tests).
+    /// Checks every cached summary, mask and bound against its row (tests).
     #[cfg(test)]
     pub(super) fn check(&self) {
         let n = self.actions;
         for (state, e) in self.entries.iter().enumerate() {
-            let row = &self.rows[e.slot() * n..(e.slot() + 1) * n];
+            let row = self.row(e.slot());
             let m = crate::policy::row_max(row);
-            assert_eq!(e.best, m.best, "state {state}: {row:?}");
+            assert_eq!(e.best(), m.best, "state {state}: {row:?}");
             assert_eq!(e.ties(), m.ties, "state {state}: {row:?}");
             if m.ties == 1 {
                 assert_eq!(e.arg(), m.first, "state {state}: {row:?}");
             }
             assert_eq!(self.masks[e.slot()], tie_mask(row, m.best), "state {state}");
+            let second = self.rows[e.slot() * (n + 1) + n];
+            assert!(
+                row.iter().all(|&v| v == m.best || v <= second),
+                "state {state}: bound {second} under {row:?}"
+            );
         }
     }
 }

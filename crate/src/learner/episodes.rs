@@ -1,0 +1,256 @@
+//! The hot loop: a run's episodes of Algorithm 1 under a [`Fast`] rule (Q-learning, Eq. 1, and
+//! Q-SD, Eq. 3) on the sparse table of [`super::table`], step by step.
+//!
+//! Most steps are greedy on a visited row whose maximum is unique: they draw once, read one
+//! summary and one Q value, and their summary update asks one question. Everything else
+//! (exploring, a tie, a first visit) takes a second path that is complete in itself, so the
+//! one hard-to-predict branch of a step is taken early, right after the ε draw, and nothing
+//! decided on one side is carried to the other (carried flags cost registers, and the loop has
+//! few to spare).
+//!
+//! The loop is specialised per rule, per action count (9 and 16, the paper's grids) and per
+//! "record a trace or not", and runs many episodes per call so that the per-episode work joins
+//! it. Everything is plain integer and IEEE `f32`/`f64` arithmetic in a fixed order, so native
+//! and wasm builds agree bit for bit, and the results are those of the dense loop of
+//! [`super::rivals`] with the same rule (tested in `fast.rs`).
+
+use super::fast::Learner;
+use super::table::{Entry, QTable};
+use super::{Episode, Model};
+use crate::policy::nth_set_bit;
+use crate::rng::{Chance, RunRng};
+use crate::rules::{learn, Algorithm, Fast, QLearning, Qsd};
+use std::hint::select_unpredictable;
+
+/// One episode in flight: the run's table as plain slices and every loop variable. Plain
+/// slices rather than the `Vec`s: their pointers and lengths then stay in registers (a store
+/// through a `Vec`'s buffer could, for all the compiler knows, change the `Vec` itself).
+struct Flight<'a> {
+    entries: &'a mut [Entry],
+    rows: &'a mut [f32],
+    masks: &'a mut [u64],
+    used: usize,
+    /// A copy of the run's generator, so its state stays in registers; written back at the end.
+    rng: RunRng,
+    explore: Chance,
+    state: u32,
+    prev: usize,
+    out: Episode,
+    /// The or of the steps' outcome codes: bit 0 is "object cell", so it keeps, without a
+    /// branch, whether the episode ever tried one.
+    codes: usize,
+    /// Where the generator, the slot count and the arm's position go back to.
+    home: (&'a mut RunRng, &'a mut usize, &'a mut usize),
+}
+
+impl<'a> Flight<'a> {
+    /// Starts the next episode of `l`.
+    fn new(l: &'a mut Learner, m: &Model) -> Self {
+        let explore = m.explore[l.next_episode];
+        l.next_episode += 1;
+        // Room for every first visit the episode can make: the loop then never checks.
+        l.table.reserve(m.max_steps);
+        let Learner {
+            table, rng, rest, ..
+        } = l;
+        let QTable {
+            entries,
+            rows,
+            masks,
+            used,
+            ..
+        } = table;
+        Flight {
+            entries,
+            rows,
+            masks,
+            used: *used,
+            rng: rng.clone(),
+            explore,
+            state: 0,
+            prev: *rest,
+            out: Episode::default(),
+            codes: 0,
+            home: (rng, used, rest),
+        }
+    }
+
+    /// Ends the episode: the generator, the slot count and the arm's position go back to the
+    /// run.
+    fn finish(self, m: &Model) -> Episode {
+        let (rng, used, rest) = self.home;
+        *rng = self.rng;
+        *used = self.used;
+        *rest = m.next_start(self.prev);
+        Episode {
+            touched_object: self.codes & 1 != 0,
+            ..self.out
+        }
+    }
+
+    /// One step of Algorithm 1 under rule `R` with `n` actions; `false` once the episode has
+    /// ended (at `goal` or the step limit). Records the chosen cell into `trace` if `TRACE`.
+    #[inline(always)]
+    fn step<R: Fast, const TRACE: bool>(
+        &mut self,
+        m: &Model,
+        n: usize,
+        goal: u32,
+        trace: &mut Vec<u8>,
+    ) -> bool {
+        let state = self.state;
+        let here = self.entries[state as usize];
+        // ε-greedy (Algorithm 1, line 4), then the update, on one of two paths (module doc).
+        // A 1-action row is unique even unvisited, and has no slot yet.
+        let explore = self.explore.happens(&mut self.rng);
+        let (action, next, code, distance) =
+            if !explore & here.unique() & (n > 1 || here.slot() != 0) {
+                let (slot, action) = (here.slot(), here.arg());
+                let (next, code, mv, _, new) = self.learn::<R>(m, n, state, slot, action);
+                let row = &mut self.rows[slot * (n + 1)..][..n + 1];
+                // The unique maximum moved, up or down: still the maximum while above every
+                // other value, which the row's bound tells without a look at the row.
+                self.entries[state as usize] = if new > row[n] {
+                    here.with_best(new)
+                } else {
+                    let (entry, mask, second) = Entry::scan(&row[..n], slot);
+                    self.masks[slot] = mask;
+                    row[n] = second;
+                    entry
+                };
+                (action, next, code, mv)
+            } else {
+                // First visit: the state gets its own (zero) row, without a branch (first visits
+                // are common early on and unpredictable).
+                let fresh = here.slot() == 0;
+                let slot = select_unpredictable(fresh, self.used, here.slot());
+                self.used += usize::from(fresh);
+                let mask = self.masks[slot];
+                let action = if explore {
+                    self.rng.below(n as u32) as usize
+                } else {
+                    nth_set_bit(mask, self.rng.below(here.ties()), n)
+                };
+                let (next, code, mv, old, new) = self.learn::<R>(m, n, state, slot, action);
+                let row = &mut self.rows[slot * (n + 1)..][..n + 1];
+                let (entry, mask, second) =
+                    here.after_write(slot, action, old, new, (mask, row[n]), &row[..n]);
+                self.entries[state as usize] = entry;
+                self.masks[slot] = mask;
+                row[n] = second;
+                (action, next, code, mv)
+            };
+        self.out.steps += 1;
+        self.out.reward += m.rewards[code];
+        self.out.distance += distance;
+        self.codes |= code;
+        if TRACE {
+            trace.push(action as u8);
+        }
+        self.prev = action;
+        self.state = next;
+        let terminated = next == goal;
+        self.out.terminated = terminated;
+        !terminated && self.out.steps < m.max_steps
+    }
+
+    /// Takes `action` in `state` (its row at `slot`) and learns from it (Eq. 1 or Eq. 3 by
+    /// `R`): returns the next state, the outcome code, the distance moved and the old and new
+    /// `Q(state, action)`.
+    #[inline(always)]
+    fn learn<R: Fast>(
+        &mut self,
+        m: &Model,
+        n: usize,
+        state: u32,
+        slot: usize,
+        action: usize,
+    ) -> (u32, usize, f64, f32, f32) {
+        let (next, code) = m.dynamics.transition_code(state, action);
+        // The bootstrap of a `Fast` rule, max Q(s', ·), from the cached summary. Read before
+        // this step's write: the target uses Q(s', ·) as it was, even if s' = s. No bootstrap
+        // from the terminal state, without a branch: its entry's maximum is −0.0 (see
+        // `QTable::new`), and r + γ·(−0.0) = r + (−0.0) = r bit for bit.
+        let next_best = self.entries[next as usize].best();
+        let mv = m.moves[self.prev * n + action];
+        let target = R::target(m.rewards_f32[code], m.gamma, next_best, mv.cost);
+        let q = &mut self.rows[slot * (n + 1) + action];
+        let old = *q;
+        let new = learn(old, target, m.alpha, R::penalty(mv.cost));
+        *q = new;
+        (next, code, mv.distance, old, new)
+    }
+}
+
+/// Learns from the next `count` episodes of `l` (Algorithm 1), handing each to
+/// `each(episode index, episode)`; records the last one's chosen cells into `trace` if given.
+/// One call runs many episodes so that the per-episode work (the sums of `each`) joins the
+/// specialised loop instead of a chain of dispatches per episode.
+pub(super) fn train(
+    m: &Model,
+    l: &mut Learner,
+    count: usize,
+    each: &mut dyn FnMut(usize, &Episode),
+    trace: Option<&mut Vec<u8>>,
+) {
+    match trace {
+        Some(t) => by_rule::<true>(m, l, count, each, t),
+        // An empty `Vec` does not allocate, and `TRACE = false` never touches it.
+        None => by_rule::<false>(m, l, count, each, &mut Vec::new()),
+    }
+}
+
+/// Picks the copy of the loop specialised to the model's rule.
+#[inline(always)]
+fn by_rule<const TRACE: bool>(
+    m: &Model,
+    l: &mut Learner,
+    count: usize,
+    each: &mut dyn FnMut(usize, &Episode),
+    trace: &mut Vec<u8>,
+) {
+    match m.algorithm() {
+        Algorithm::Q => sized::<QLearning, TRACE>(m, l, count, each, trace),
+        Algorithm::Qsd => sized::<Qsd, TRACE>(m, l, count, each, trace),
+        other => unreachable!("{other:?} runs on the dense loop (see `Learner::new`)"),
+    }
+}
+
+/// Picks a copy of the loop specialised to the paper's grids: with the action count a
+/// compile-time constant, row offsets are LEAs and the tie selection is unrolled.
+#[inline(never)]
+fn sized<R: Fast, const TRACE: bool>(
+    m: &Model,
+    l: &mut Learner,
+    count: usize,
+    each: &mut dyn FnMut(usize, &Episode),
+    trace: &mut Vec<u8>,
+) {
+    match m.actions() {
+        9 => episodes::<R, TRACE>(m, 9, l, count, each, trace),
+        16 => episodes::<R, TRACE>(m, 16, l, count, each, trace),
+        n => episodes::<R, TRACE>(m, n, l, count, each, trace),
+    }
+}
+
+/// `count` episodes of `l`, one after another.
+#[inline(always)]
+fn episodes<R: Fast, const TRACE: bool>(
+    m: &Model,
+    n: usize,
+    l: &mut Learner,
+    count: usize,
+    each: &mut dyn FnMut(usize, &Episode),
+    trace: &mut Vec<u8>,
+) {
+    let goal = m.dynamics.all_clean();
+    for _ in 0..count {
+        let e = l.next_episode;
+        if TRACE {
+            trace.clear();
+        }
+        let mut flight = Flight::new(l, m);
+        while flight.step::<R, TRACE>(m, n, goal, trace) {}
+        each(e, &flight.finish(m));
+    }
+}
