@@ -92,10 +92,22 @@ impl Dynamics {
     /// rewards up directly.
     #[inline(always)]
     pub fn transition_code(&self, state: u32, action: usize) -> (u32, usize) {
-        let bit = self.bits[action];
-        let code = usize::from(bit == 0) | usize::from(state & bit != 0) << 1;
-        (state | bit, code)
+        transition_by_bit(state, self.bits[action])
     }
+
+    /// Each action's state bit (0 for an object cell), for [`transition_by_bit`].
+    pub fn bits(&self) -> &[u32] {
+        &self.bits
+    }
+}
+
+/// [`Dynamics::transition_code`] from the chosen cell's state bit `bit` (one of
+/// [`Dynamics::bits`]), for the training loop, which slices the bits to a length the compiler
+/// knows.
+#[inline(always)]
+pub fn transition_by_bit(state: u32, bit: u32) -> (u32, usize) {
+    let code = usize::from(bit == 0) | usize::from(state & bit != 0) << 1;
+    (state | bit, code)
 }
 
 /// One step's result, in Gymnasium's shape.

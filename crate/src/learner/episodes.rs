@@ -16,11 +16,43 @@
 
 use super::fast::Learner;
 use super::table::{Entry, QTable};
+use super::model::Move;
 use super::{Episode, Model};
+use crate::env::transition_by_bit;
 use crate::policy::nth_set_bit;
 use crate::rng::{Chance, RunRng};
 use crate::rules::{learn, Algorithm, Fast, QLearning, Qsd};
 use std::hint::select_unpredictable;
+
+/// What every step reads from the model, sliced to lengths the compiler can see (in the
+/// specialised copies they are constants, so bounds checks compare with immediates and hold no
+/// register).
+struct Tables<'m> {
+    bits: &'m [u32],
+    moves: &'m [Move],
+    rewards: [f64; 4],
+    rewards_f32: [f32; 4],
+    alpha: f32,
+    gamma: f32,
+    goal: u32,
+    max_steps: u32,
+}
+
+impl<'m> Tables<'m> {
+    #[inline(always)]
+    fn new(m: &'m Model, n: usize) -> Self {
+        Tables {
+            bits: &m.dynamics.bits()[..n],
+            moves: &m.moves[..(n + 1) * n],
+            rewards: m.rewards,
+            rewards_f32: m.rewards_f32,
+            alpha: m.alpha,
+            gamma: m.gamma,
+            goal: m.dynamics.all_clean(),
+            max_steps: m.max_steps,
+        }
+    }
+}
 
 /// One episode in flight: the run's table as plain slices and every loop variable. Plain
 /// slices rather than the `Vec`s: their pointers and lengths then stay in registers (a store
@@ -45,7 +77,7 @@ struct Flight<'a> {
 
 impl<'a> Flight<'a> {
     /// Starts the next episode of `l`.
-    fn new(l: &'a mut Learner, m: &Model) -> Self {
+    fn new(l: &'a mut Learner, m: &Model, states: usize) -> Self {
         let explore = m.explore[l.next_episode];
         l.next_episode += 1;
         // Room for every first visit the episode can make: the loop then never checks.
@@ -61,7 +93,7 @@ impl<'a> Flight<'a> {
             ..
         } = table;
         Flight {
-            entries,
+            entries: &mut entries[..states],
             rows,
             masks,
             used: *used,
@@ -93,9 +125,8 @@ impl<'a> Flight<'a> {
     #[inline(always)]
     fn step<R: Fast, const TRACE: bool>(
         &mut self,
-        m: &Model,
+        t: &Tables,
         n: usize,
-        goal: u32,
         trace: &mut Vec<u8>,
     ) -> bool {
         let state = self.state;
@@ -106,7 +137,7 @@ impl<'a> Flight<'a> {
         let (action, next, code, distance) =
             if !explore & here.unique() & (n > 1 || here.slot() != 0) {
                 let (slot, action) = (here.slot(), here.arg());
-                let (next, code, mv, _, new) = self.learn::<R>(m, n, state, slot, action);
+                let (next, code, mv, _, new) = self.learn::<R>(t, n, state, slot, action);
                 let row = &mut self.rows[slot * (n + 1)..][..n + 1];
                 // The unique maximum moved, up or down: still the maximum while above every
                 // other value, which the row's bound tells without a look at the row.
@@ -131,7 +162,7 @@ impl<'a> Flight<'a> {
                 } else {
                     nth_set_bit(mask, self.rng.below(here.ties()), n)
                 };
-                let (next, code, mv, old, new) = self.learn::<R>(m, n, state, slot, action);
+                let (next, code, mv, old, new) = self.learn::<R>(t, n, state, slot, action);
                 let row = &mut self.rows[slot * (n + 1)..][..n + 1];
                 let (entry, mask, second) =
                     here.after_write(slot, action, old, new, (mask, row[n]), &row[..n]);
@@ -141,7 +172,7 @@ impl<'a> Flight<'a> {
                 (action, next, code, mv)
             };
         self.out.steps += 1;
-        self.out.reward += m.rewards[code];
+        self.out.reward += t.rewards[code];
         self.out.distance += distance;
         self.codes |= code;
         if TRACE {
@@ -149,9 +180,9 @@ impl<'a> Flight<'a> {
         }
         self.prev = action;
         self.state = next;
-        let terminated = next == goal;
+        let terminated = next == t.goal;
         self.out.terminated = terminated;
-        !terminated && self.out.steps < m.max_steps
+        !terminated && self.out.steps < t.max_steps
     }
 
     /// Takes `action` in `state` (its row at `slot`) and learns from it (Eq. 1 or Eq. 3 by
@@ -160,23 +191,23 @@ impl<'a> Flight<'a> {
     #[inline(always)]
     fn learn<R: Fast>(
         &mut self,
-        m: &Model,
+        t: &Tables,
         n: usize,
         state: u32,
         slot: usize,
         action: usize,
     ) -> (u32, usize, f64, f32, f32) {
-        let (next, code) = m.dynamics.transition_code(state, action);
+        let (next, code) = transition_by_bit(state, t.bits[action]);
         // The bootstrap of a `Fast` rule, max Q(s', ·), from the cached summary. Read before
         // this step's write: the target uses Q(s', ·) as it was, even if s' = s. No bootstrap
         // from the terminal state, without a branch: its entry's maximum is −0.0 (see
         // `QTable::new`), and r + γ·(−0.0) = r + (−0.0) = r bit for bit.
         let next_best = self.entries[next as usize].best();
-        let mv = m.moves[self.prev * n + action];
-        let target = R::target(m.rewards_f32[code], m.gamma, next_best, mv.cost);
+        let mv = t.moves[self.prev * n + action];
+        let target = R::target(t.rewards_f32[code], t.gamma, next_best, mv.cost);
         let q = &mut self.rows[slot * (n + 1) + action];
         let old = *q;
-        let new = learn(old, target, m.alpha, R::penalty(mv.cost));
+        let new = learn(old, target, t.alpha, R::penalty(mv.cost));
         *q = new;
         (next, code, mv.distance, old, new)
     }
@@ -226,10 +257,11 @@ fn sized<R: Fast, const TRACE: bool>(
     each: &mut dyn FnMut(usize, &Episode),
     trace: &mut Vec<u8>,
 ) {
-    match m.actions() {
-        9 => episodes::<R, TRACE>(m, 9, l, count, each, trace),
-        16 => episodes::<R, TRACE>(m, 16, l, count, each, trace),
-        n => episodes::<R, TRACE>(m, n, l, count, each, trace),
+    // The paper's layouts: 9 actions over 2⁸ states, 16 over 2¹².
+    match (m.actions(), l.table.entries.len()) {
+        (9, 256) => episodes::<R, TRACE>(m, 9, 256, l, count, each, trace),
+        (16, 4096) => episodes::<R, TRACE>(m, 16, 4096, l, count, each, trace),
+        (n, states) => episodes::<R, TRACE>(m, n, states, l, count, each, trace),
     }
 }
 
@@ -238,19 +270,20 @@ fn sized<R: Fast, const TRACE: bool>(
 fn episodes<R: Fast, const TRACE: bool>(
     m: &Model,
     n: usize,
+    states: usize,
     l: &mut Learner,
     count: usize,
     each: &mut dyn FnMut(usize, &Episode),
     trace: &mut Vec<u8>,
 ) {
-    let goal = m.dynamics.all_clean();
+    let t = Tables::new(m, n);
     for _ in 0..count {
         let e = l.next_episode;
         if TRACE {
             trace.clear();
         }
-        let mut flight = Flight::new(l, m);
-        while flight.step::<R, TRACE>(m, n, goal, trace) {}
+        let mut flight = Flight::new(l, m, states);
+        while flight.step::<R, TRACE>(&t, n, trace) {}
         each(e, &flight.finish(m));
     }
 }
