@@ -5,7 +5,7 @@
 use crate::agent::Agent;
 use crate::config::Checked;
 pub use crate::evaluation::GreedyTotals;
-use crate::learner::Model;
+use crate::learner::{Episode, Model};
 use crate::metrics::Totals;
 use crate::report::TrainReport;
 use crate::tables::TableRow;
@@ -122,18 +122,28 @@ impl Experiment {
 }
 
 /// Trains an experiment a slice at a time, for the page: runs are trained side by side in
-/// blocks (as many as fit in [`BLOCK_BYTES`]), all runs of a block advancing one episode per
-/// round, so the curves grow episode by episode. The result equals [`Experiment::train`].
+/// blocks (as many as fit in [`BLOCK_BYTES`]), all runs of a block advancing together, so the
+/// curves grow in whole episodes. The result equals [`Experiment::train`].
+///
+/// A pass gives every run of the block the same episodes, one run after another: each run's
+/// table then stays in cache for that window of episodes, where one episode per run and round
+/// found it cold every time (the page trained 1.5–2× slower than run after run).
 #[derive(Debug, Clone)]
 pub struct Trainer {
     exp: Experiment,
     block_runs: u64,
     block_start: u64,
-    block: Vec<Agent>,
+    /// The block's runs: `None` before their first pass (a run's table is made just before it
+    /// first trains, so that it is still in cache then) and after their last (evaluated, its
+    /// memory free for the next run's table).
+    block: Vec<Option<Agent>>,
     episode: usize,
     done: Partial,
     live: Totals,
     trace: Vec<u8>,
+    /// Steps per round (one episode of every run of the block), from the last pass; before
+    /// the first, the most a round can take.
+    round_steps: u64,
 }
 
 /// Where a [`Trainer`] is.
@@ -168,6 +178,7 @@ impl Trainer {
             done: Partial::new(episodes),
             live: Totals::new(episodes),
             trace: Vec::new(),
+            round_steps: 0,
         };
         t.start_block(0);
         t
@@ -180,8 +191,9 @@ impl Trainer {
     fn start_block(&mut self, start: u64) {
         let end = (start + self.block_runs).min(self.runs());
         self.block_start = start;
-        self.block = (start..end).map(|r| self.exp.learner(r)).collect();
+        self.block = (start..end).map(|_| None).collect();
         self.episode = 0;
+        self.round_steps = (end - start) * u64::from(self.exp.checked.config().max_steps);
     }
 
     /// `true` once every run is trained and evaluated.
@@ -191,18 +203,41 @@ impl Trainer {
 
     /// Trains whole rounds (one episode of every run in the block) until about `step_budget`
     /// environment steps are done; always at least one round. Returns [`Self::finished`].
+    ///
+    /// The rounds go in passes, each of as many rounds as the budget left allows at the last
+    /// pass's pace: a pass trains each run of the block for all its rounds before the next
+    /// run, so the curves still grow in whole episodes. A budget of one step is one round.
     pub fn advance(&mut self, step_budget: u64) -> bool {
+        let episodes = self.exp.model.episodes();
         let mut steps = 0u64;
         while !self.block.is_empty() {
-            let e = self.episode;
-            for (i, learner) in self.block.iter_mut().enumerate() {
+            let left = step_budget.saturating_sub(steps);
+            let window = usize::try_from(left / self.round_steps.max(1))
+                .unwrap_or(usize::MAX)
+                .clamp(1, episodes - self.episode);
+            let last = self.episode + window == episodes;
+            let mut pass = 0u64;
+            for (i, slot) in self.block.iter_mut().enumerate() {
+                let run = self.block_start + i as u64;
+                let learner = slot.get_or_insert_with(|| self.exp.learner(run));
                 let trace = (i == 0).then_some(&mut self.trace);
-                let ep = learner.episode(&self.exp.model, trace);
-                self.live.add(e, &ep);
-                steps += u64::from(ep.steps);
+                let live = &mut self.live;
+                let mut each = |e: usize, ep: &Episode| {
+                    live.add(e, ep);
+                    pass += u64::from(ep.steps);
+                };
+                learner.train(&self.exp.model, window, &mut each, trace);
+                if last {
+                    let (ep, seq) = learner.greedy_episode(&self.exp.model);
+                    let optimal = self.exp.optimal_tour_length();
+                    self.done.greedy.add(run, ep, seq, optimal);
+                    *slot = None;
+                }
             }
-            self.episode += 1;
-            if self.episode == self.exp.model.episodes() {
+            self.round_steps = pass / window as u64;
+            self.episode += window;
+            steps += pass;
+            if self.episode == episodes {
                 self.finish_block();
             }
             if steps >= step_budget {
@@ -212,16 +247,9 @@ impl Trainer {
         self.finished()
     }
 
+    /// Every run of the block has trained and been evaluated: its sums join the finished ones.
     fn finish_block(&mut self) {
-        let model = &self.exp.model;
-        for (i, learner) in self.block.iter_mut().enumerate() {
-            let (ep, seq) = learner.greedy_episode(model);
-            let optimal = self.exp.optimal_tour_length();
-            self.done
-                .greedy
-                .add(self.block_start + i as u64, ep, seq, optimal);
-        }
-        let episodes = model.episodes();
+        let episodes = self.exp.model.episodes();
         self.done
             .totals
             .merge(&std::mem::replace(&mut self.live, Totals::new(episodes)));
@@ -323,6 +351,24 @@ mod tests {
             assert!(calls > 3);
             assert_eq!(t.report().unwrap(), e.train());
         }
+    }
+
+    #[test]
+    fn a_pass_leaves_the_curves_in_whole_episodes() {
+        // One block; a budget of a few rounds trains a window of several episodes per pass.
+        let mut t = Trainer::new(exp(30, false));
+        t.advance(5 * 30 * 10);
+        let p = t.progress();
+        assert!(p.episode > 1 && p.episode < 30, "{p:?}");
+        let curves = t.curves();
+        let reached = curves.success_rate.iter().filter(|v| !v.is_nan()).count();
+        assert_eq!(
+            reached, p.episode,
+            "every run has completed exactly these episodes"
+        );
+        assert!(curves.success_rate[..p.episode].iter().all(|v| !v.is_nan()));
+        while !t.advance(1000) {}
+        assert_eq!(t.report().unwrap(), exp(30, false).train());
     }
 
     #[test]

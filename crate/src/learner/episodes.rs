@@ -15,8 +15,8 @@
 //! [`super::rivals`] with the same rule (tested in `fast.rs`).
 
 use super::fast::Learner;
-use super::table::{Entry, QTable};
 use super::model::Move;
+use super::table::{Entry, QTable};
 use super::{Episode, Model};
 use crate::env::transition_by_bit;
 use crate::policy::nth_set_bit;
