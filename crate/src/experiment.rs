@@ -144,6 +144,8 @@ pub struct Trainer {
     /// Steps per round (one episode of every run of the block), from the last pass; before
     /// the first, the most a round can take.
     round_steps: u64,
+    /// Environment steps trained so far, over all runs.
+    steps: u64,
 }
 
 /// Where a [`Trainer`] is.
@@ -179,6 +181,7 @@ impl Trainer {
             live: Totals::new(episodes),
             trace: Vec::new(),
             round_steps: 0,
+            steps: 0,
         };
         t.start_block(0);
         t
@@ -237,6 +240,7 @@ impl Trainer {
             self.round_steps = pass / window as u64;
             self.episode += window;
             steps += pass;
+            self.steps += pass;
             if self.episode == episodes {
                 self.finish_block();
             }
@@ -259,6 +263,11 @@ impl Trainer {
         } else {
             self.block.clear();
         }
+    }
+
+    /// Environment steps trained so far, over all runs (the page's throughput meter).
+    pub fn steps_done(&self) -> u64 {
+        self.steps
     }
 
     /// Where training is.
@@ -367,6 +376,8 @@ mod tests {
             "every run has completed exactly these episodes"
         );
         assert!(curves.success_rate[..p.episode].iter().all(|v| !v.is_nan()));
+        let steps = t.curves().mean_steps[..p.episode].iter().sum::<f64>() * 30.0;
+        assert_eq!(t.steps_done(), steps.round() as u64);
         while !t.advance(1000) {}
         assert_eq!(t.report().unwrap(), exp(30, false).train());
     }

@@ -275,6 +275,11 @@ impl Lab {
         self.trainer.finished()
     }
 
+    /// Environment steps trained so far, over all runs (for the page's steps-per-second meter).
+    pub fn steps_done(&self) -> f64 {
+        self.trainer.steps_done() as f64
+    }
+
     /// `{episode, episodes, runs, runs_done, block_start, block_end}`.
     pub fn progress(&self) -> Result<JsValue, JsValue> {
         to_js(&self.trainer.progress())

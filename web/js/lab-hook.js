@@ -11,6 +11,8 @@ export function installLabHook(app) {
     crashWorker: () => app.engine.post({ type: 'crash' }),
     get run() { return { ...session.run }; },
     get lastResultJson() { return session.result?.json ?? null; },
+    /** The engine's steps a second in the last finished training (the meter's figure), or 0. */
+    get stepsPerSecond() { return session.stepsPerSecond; },
     get keptCount() { return session.kept.length; },
     /** The engine is loaded and the link has been read into the settings. */
     get engineReady() { return app.engine.ready && session.engine.linkRead; },

@@ -7,6 +7,7 @@ import { toConfig } from './state.js';
 import { say, showRunError } from './notices.js';
 import { gapText, progressText, runLabel, runNames } from './labels.js';
 import { focusFor } from './core-fields.js';
+import { createMeter } from './meter.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -17,6 +18,7 @@ const RETRAIN_DELAY_MS = 80;
 export function createTraining(app) {
   const { session, views } = app;
   const { run } = session;
+  const meter = createMeter($('meter'));
 
   /** Forget the shown run and start a new one for `config` (null: none). */
   function newRun(config) {
@@ -27,6 +29,7 @@ export function createTraining(app) {
     run.stderr = null;
     run.progress = null;
     run.status = 'idle';
+    meter.hide();
   }
 
   function startTraining() {
@@ -158,6 +161,7 @@ export function createTraining(app) {
     run.progress = msg.progress;
     // The page's own speed, for the next estimate of a long run.
     if (msg.steps_per_second > 0 && msg.finished) session.stepsPerSecond = msg.steps_per_second;
+    meter.show(msg.steps_per_second);
     if (!msg.running && run.status === 'running' && !msg.finished) run.status = 'paused';
     showCurrent(msg.curves, msg.finished, msg.stderr);
     const p = msg.progress;
@@ -203,6 +207,7 @@ export function createTraining(app) {
   /** The worker crashed: whatever was training is gone with it (the shown curves stay). */
   function onEngineLost() {
     if (run.status === 'running' || run.status === 'paused') run.status = 'lost';
+    meter.hide();
   }
 
   return { settingsChanged, onProgress, onFinished, onConfigError, onEngineLost, showCurrent };

@@ -44,6 +44,9 @@
 //   { type: 'ready', schema }                after the wasm has loaded: the core's schema()
 //   { type: 'load-error', message }          the wasm failed to load
 //   { type: 'progress', run, progress, curves, stderr, live, running, finished, steps_per_second }
+//                                            steps_per_second: environment steps per second of the
+//                                            engine's own time (inside advance()) in this training, 0
+//                                            before its first timed slice
 //   { type: 'finished', run, json, progress }     result_json() of the finished training
 //   { type: 'config-error', message, error, source, job? } the core refused a config ('train',
 //                                            'step-episode', or 'sweep' with `job` for a scale-job)
@@ -70,8 +73,8 @@ const train = {
   pace: 'max',
   budget: 200_000,  // steps per slice, adapted to SLICE_MS
   lastReport: 0,
-  stepsDone: 0,
-  startedAt: 0,
+  busySteps: 0,     // steps trained inside timed advance() calls…
+  busyMs: 0,        // …and the time they took: the throughput meter's figure
 };
 
 /** A sweep pool worker's one scale factor: a plain Lab trained to the end. */
@@ -171,7 +174,6 @@ function postProgress() {
   }
   const live = own(lab.live_episode(), Uint8Array);
   transfer.push(live.buffer);
-  const seconds = (performance.now() - train.startedAt) / 1000;
   self.postMessage({
     type: 'progress',
     run: train.run,
@@ -181,7 +183,7 @@ function postProgress() {
     live,
     running: train.running,
     finished: lab.finished,
-    steps_per_second: seconds > 0 ? train.stepsDone / seconds : 0,
+    steps_per_second: train.busyMs > 0 ? train.busySteps / (train.busyMs / 1000) : 0,
   }, transfer);
   train.lastReport = performance.now();
 }
@@ -212,17 +214,17 @@ function runSlice() {
   if (job.lab) return runJobSlice();
   const { lab } = train;
   if (!lab || !train.running) return;
-  let done;
-  if (train.pace === 'max') {
-    const t0 = performance.now();
-    done = lab.advance(train.budget);
-    const dt = performance.now() - t0;
-    train.stepsDone += train.budget;
+  const max = train.pace === 'max';
+  const before = lab.steps_done();
+  const t0 = performance.now();
+  const done = lab.advance(max ? train.budget : 1);
+  const dt = performance.now() - t0;
+  train.busySteps += lab.steps_done() - before;
+  train.busyMs += dt;
+  if (max) {
     // Steer the budget towards SLICE_MS, changing it by at most 4× per slice.
     const factor = Math.min(4, Math.max(0.25, SLICE_MS / Math.max(dt, 0.25)));
     train.budget = Math.max(1, Math.min(2e9, Math.round(train.budget * factor)));
-  } else {
-    done = lab.advance(1);
   }
   if (done) {
     train.running = false;
@@ -285,8 +287,8 @@ function ensureLab(config, source) {
     return false;
   }
   train.key = key;
-  train.stepsDone = 0;
-  train.startedAt = performance.now();
+  train.busySteps = 0;
+  train.busyMs = 0;
   return true;
 }
 
