@@ -3,8 +3,8 @@
 //   train (default): runs one after another, the same work as the native `qsd train
 //                    --threads 1`, through the `train` binding;
 //   lab:             the page's `Lab`, which trains a block of runs side by side so the curves
-//                    grow episode by episode (slower per step: every episode touches another
-//                    run's Q-table, out of cache).
+//                    grow in whole episodes, driven as the page's worker drives it: advance()
+//                    with a step budget steered towards 16 ms per call, from 200 000 steps.
 import { readFile } from 'node:fs/promises';
 import init, { Lab, resolve_config, train } from '../web/pkg/qsd.js';
 
@@ -18,7 +18,14 @@ function once() {
   let json;
   if (mode === 'lab') {
     const lab = new Lab(config);
-    while (!lab.advance(1e7)) { /* train */ }
+    let budget = 200_000; // web/js/worker.js: SLICE_MS and the budget's steering
+    for (;;) {
+      const t0 = performance.now();
+      const done = lab.advance(budget);
+      const dt = performance.now() - t0;
+      budget = Math.max(1, Math.min(2e9, Math.round(budget * Math.min(4, Math.max(0.25, 16 / Math.max(dt, 0.25))))));
+      if (done) break;
+    }
     json = lab.result_json();
     lab.free();
   } else {

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# ns per environment step, native and wasm (Node), for the paper's 3x3 and 4x4 at s = 0.1, and
-# the whole paper sweep's wall time (both presets) on 1 and on 2 threads, with their ratio (the
-# issue's target: 2 threads <= 0.6 x 1 thread). Best of 3. Usage: scripts/bench.sh [--json]
+# ns per environment step, native and wasm (Node), for the paper's 3x3 and 4x4 at s = 0.1 (and
+# natively at s = 0), the page's Lab against wasm run after run at the page's 1000 runs, and the
+# whole paper sweep's wall time (both presets) on 1 and on 2 threads, with their ratio. Best of 3
+# wall times; on a loaded machine compare builds in alternation. Usage: scripts/bench.sh [--json]
 # Statistical criterion benchmarks: `cargo bench --bench steps`.
 source "$(dirname "$0")/lib/tools.sh"
 cd "$ROOT"
@@ -23,14 +24,16 @@ best_seconds() {
 }
 
 native_ns() {
-  local preset="$1" steps secs
-  steps=$("$qsd" train --preset "$preset" --scale 0.1 --runs $runs --threads 1 --format json | awk -F'[:,]' '/"total_steps"/ { print $2; exit }')
-  secs=$(best_seconds "$qsd" train --preset "$preset" --scale 0.1 --runs $runs --threads 1 --format json)
+  local preset="$1" scale="$2" steps secs
+  steps=$("$qsd" train --preset "$preset" --scale "$scale" --runs $runs --threads 1 --format json | awk -F'[:,]' '/"total_steps"/ { print $2; exit }')
+  secs=$(best_seconds "$qsd" train --preset "$preset" --scale "$scale" --runs $runs --threads 1 --format json)
   awk -v s="$secs" -v n="$steps" 'BEGIN { printf "%.2f", s * 1e9 / n }'
 }
 
-n3=$(native_ns paper-3x3)
-n4=$(native_ns paper-4x4)
+n3=$(native_ns paper-3x3 0.1)
+n4=$(native_ns paper-4x4 0.1)
+z3=$(native_ns paper-3x3 0)
+z4=$(native_ns paper-4x4 0)
 # The whole paper sweep: both presets, every paper s, 1000 runs x 100 episodes each.
 paper_sweep() {
   "$qsd" sweep --preset paper-3x3 --format json --threads "$1"
@@ -46,10 +49,14 @@ w3=$(node scripts/bench-wasm.mjs paper-3x3 10000)
 w4=$(node scripts/bench-wasm.mjs paper-4x4 10000)
 l3=$(node scripts/bench-wasm.mjs paper-3x3 1000 lab)
 l4=$(node scripts/bench-wasm.mjs paper-4x4 1000 lab)
+# Run after run at the Lab's 1000 runs: the same fixed costs (the optimum's solve, the report).
+k3=$(node scripts/bench-wasm.mjs paper-3x3 1000)
+k4=$(node scripts/bench-wasm.mjs paper-4x4 1000)
+r() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'; }
 if [ "$json" = 1 ]; then
-  printf '{"native": {"3x3": %s, "4x4": %s}, "wasm": {"3x3": %s, "4x4": %s}, "wasm_lab": {"3x3": %s, "4x4": %s}, "paper_sweep_seconds": {"threads_1": %s, "threads_2": %s}}\n' \
-    "$n3" "$n4" "$w3" "$w4" "$l3" "$l4" "$sweep1" "$sweep2"
+  printf '{"native": {"3x3": %s, "4x4": %s}, "native_s0": {"3x3": %s, "4x4": %s}, "wasm": {"3x3": %s, "4x4": %s}, "wasm_lab": {"3x3": %s, "4x4": %s}, "wasm_1000": {"3x3": %s, "4x4": %s}, "paper_sweep_seconds": {"threads_1": %s, "threads_2": %s}}\n' \
+    "$n3" "$n4" "$z3" "$z4" "$w3" "$w4" "$l3" "$l4" "$k3" "$k4" "$sweep1" "$sweep2"
 else
-  printf 'ns per step (s = 0.1, best of 3, native on one thread)\n  native     3x3 %s   4x4 %s\n  wasm       3x3 %s   4x4 %s   (Node, run after run, as native)\n  wasm (Lab) 3x3 %s   4x4 %s   (the page: 1000 runs side by side)\nwhole paper sweep (both grids, 1000 runs x 100 episodes per s)\n  1 thread   %s s\n  2 threads  %s s   (ratio %s; target <= 0.6)\n' \
-    "$n3" "$n4" "$w3" "$w4" "$l3" "$l4" "$sweep1" "$sweep2" "$ratio"
+  printf 'ns per step (best of 3, native on one thread)\n  native s = 0.1  3x3 %s   4x4 %s\n  native s = 0    3x3 %s   4x4 %s\n  wasm            3x3 %s   4x4 %s   (s = 0.1, Node, run after run as native; %sx, %sx native)\n  wasm Lab        3x3 %s   4x4 %s   (the page: 1000 runs side by side, the worker'"'"'s 16 ms slices;\n                                      %sx, %sx run after run at 1000 runs: %s, %s)\nwhole paper sweep (both grids, 1000 runs x 100 episodes per s)\n  1 thread   %s s\n  2 threads  %s s   (ratio %s)\n' \
+    "$n3" "$n4" "$z3" "$z4" "$w3" "$w4" "$(r "$w3" "$n3")" "$(r "$w4" "$n4")" "$l3" "$l4" "$(r "$l3" "$k3")" "$(r "$l4" "$k4")" "$k3" "$k4" "$sweep1" "$sweep2" "$ratio"
 fi
