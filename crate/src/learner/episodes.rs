@@ -16,7 +16,7 @@
 
 use super::fast::Learner;
 use super::model::Move;
-use super::table::{Entry, QTable};
+use super::table::{raise_bound, Entry, QTable};
 use super::{Episode, Model};
 use crate::env::transition_by_bit;
 use crate::policy::nth_set_bit;
@@ -134,43 +134,66 @@ impl<'a> Flight<'a> {
         // ε-greedy (Algorithm 1, line 4), then the update, on one of two paths (module doc).
         // A 1-action row is unique even unvisited, and has no slot yet.
         let explore = self.explore.happens(&mut self.rng);
-        let (action, next, code, distance) =
-            if !explore & here.unique() & (n > 1 || here.slot() != 0) {
-                let (slot, action) = (here.slot(), here.arg());
-                let (next, code, mv, _, new) = self.learn::<R>(t, n, state, slot, action);
-                let row = &mut self.rows[slot * (n + 1)..][..n + 1];
+        let (action, next, code, distance) = if here.unique() & (n > 1 || here.slot() != 0) {
+            let (slot, arg) = (here.slot(), here.arg());
+            let action = if explore {
+                self.rng.below(n as u32) as usize
+            } else {
+                arg
+            };
+            let (next, code, mv, old, new) = self.learn::<R>(t, n, state, slot, action);
+            let bound = slot * (n + 1) + n;
+            if action == arg {
                 // The unique maximum moved, up or down: still the maximum while above every
                 // other value, which the row's bound tells without a look at the row.
-                self.entries[state as usize] = if new > row[n] {
+                self.entries[state as usize] = if new > self.rows[bound] {
                     here.with_best(new)
                 } else {
+                    let row = &mut self.rows[slot * (n + 1)..][..n + 1];
                     let (entry, mask, second) = Entry::scan(&row[..n], slot);
                     self.masks[slot] = mask;
                     row[n] = second;
                     entry
                 };
-                (action, next, code, mv)
+            } else if new < here.best() {
+                // Another value moved and stays below the maximum: only the bound may change.
+                self.rows[bound] = raise_bound(self.rows[bound], new);
             } else {
-                // First visit: the state gets its own (zero) row, without a branch (first visits
-                // are common early on and unpredictable).
-                let fresh = here.slot() == 0;
-                let slot = select_unpredictable(fresh, self.used, here.slot());
-                self.used += usize::from(fresh);
-                let mask = self.masks[slot];
-                let action = if explore {
-                    self.rng.below(n as u32) as usize
-                } else {
-                    nth_set_bit(mask, self.rng.below(here.ties()), n)
-                };
-                let (next, code, mv, old, new) = self.learn::<R>(t, n, state, slot, action);
                 let row = &mut self.rows[slot * (n + 1)..][..n + 1];
-                let (entry, mask, second) =
-                    here.after_write(slot, action, old, new, (mask, row[n]), &row[..n]);
+                let (entry, mask, second) = here.after_write(
+                    slot,
+                    action,
+                    old,
+                    new,
+                    (self.masks[slot], row[n]),
+                    &row[..n],
+                );
                 self.entries[state as usize] = entry;
                 self.masks[slot] = mask;
                 row[n] = second;
-                (action, next, code, mv)
+            }
+            (action, next, code, mv)
+        } else {
+            // A tie or a first visit. First visit: the state gets its own (zero) row, without a
+            // branch (first visits are common early on and unpredictable).
+            let fresh = here.slot() == 0;
+            let slot = select_unpredictable(fresh, self.used, here.slot());
+            self.used += usize::from(fresh);
+            let mask = self.masks[slot];
+            let action = if explore {
+                self.rng.below(n as u32) as usize
+            } else {
+                nth_set_bit(mask, self.rng.below(here.ties()), n)
             };
+            let (next, code, mv, old, new) = self.learn::<R>(t, n, state, slot, action);
+            let row = &mut self.rows[slot * (n + 1)..][..n + 1];
+            let (entry, mask, second) =
+                here.after_write(slot, action, old, new, (mask, row[n]), &row[..n]);
+            self.entries[state as usize] = entry;
+            self.masks[slot] = mask;
+            row[n] = second;
+            (action, next, code, mv)
+        };
         self.out.steps += 1;
         self.out.reward += t.rewards[code];
         self.out.distance += distance;

@@ -210,6 +210,12 @@ fn max2(a: f32, b: f32) -> f32 {
     }
 }
 
+/// A row's bound on its values below the maximum after one of them became `new`.
+#[inline(always)]
+pub(super) fn raise_bound(bound: f32, new: f32) -> f32 {
+    max2(bound, new)
+}
+
 /// The smaller of two finite values, compared with `<`.
 #[inline(always)]
 fn min2(a: f32, b: f32) -> f32 {
