@@ -133,6 +133,16 @@ const BYTES: ByteTables = {
 #[inline(always)]
 pub fn nth_set_bit(mask: u64, mut k: u32, bits: usize) -> usize {
     debug_assert!(k < (mask & (u64::MAX >> (64 - bits.max(1)))).count_ones());
+    if bits <= 16 {
+        // Two bytes (the paper's grids, whose action count the loop knows): the tie is in the
+        // low byte or, past its set bits, in the high one.
+        let (lo, hi) = (mask as u8 as usize, (mask >> 8) as u8 as usize);
+        let ones = u32::from(BYTES.ones[lo]);
+        let low = k < ones;
+        let byte = if low { lo } else { hi };
+        let j = if low { k } else { k - ones };
+        return usize::from(BYTES.nth[byte][(j & 7) as usize]) + if low { 0 } else { 8 };
+    }
     let mut pos = 0;
     let mut found = false;
     for byte in 0..bits.div_ceil(8) {
