@@ -23,6 +23,14 @@ impl Agent {
         }
     }
 
+    /// Run `run` afresh, reusing this learner's storage when it can (the fast loop's table).
+    pub fn restart(&mut self, m: &Model, states: usize, run: u64) {
+        match self {
+            Agent::Fast(l) => l.restart(m, run),
+            Agent::Rival(_) => *self = Agent::new(m, states, run),
+        }
+    }
+
     /// The most memory one run's table may take (for sizing blocks of runs side by side).
     pub fn max_bytes(m: &Model, states: usize) -> u64 {
         if m.algorithm().fast() {

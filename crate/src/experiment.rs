@@ -78,8 +78,17 @@ impl Experiment {
     pub fn run_range(&self, runs: Range<u64>) -> Partial {
         let episodes = self.model.episodes();
         let mut part = Partial::new(episodes);
+        let states = self.checked.layout().states();
+        let mut learner: Option<Agent> = None;
         for run in runs {
-            let mut learner = self.learner(run);
+            // One table for all the runs, cleared between them.
+            let learner = match &mut learner {
+                Some(l) => {
+                    l.restart(&self.model, states, run);
+                    l
+                }
+                none => none.insert(self.learner(run)),
+            };
             let totals = &mut part.totals;
             learner.train(&self.model, episodes, &mut |e, ep| totals.add(e, ep), None);
             let (ep, seq) = learner.greedy_episode(&self.model);
@@ -106,6 +115,21 @@ impl Experiment {
     pub fn optimum(&self) -> crate::optimum::Optimum {
         let c = self.checked.config();
         crate::optimum::shortest_tour(self.checked.layout(), c.distance, c.start.cell())
+    }
+
+    /// Shares the length of another experiment's [`Self::optimum`] tour, solved there, with
+    /// this one: for experiments of the same layout, distance model and start rule (a sweep's,
+    /// which differ only in `s`). Does nothing if this one has solved its own already.
+    pub fn share_optimum(&self, from: &Experiment) {
+        let key = |e: &Experiment| {
+            let c = e.checked.config();
+            (c.grid.clone(), c.objects.clone(), c.distance, c.start)
+        };
+        debug_assert!(
+            key(self) == key(from),
+            "the same layout, distances and start"
+        );
+        let _ = self.optimal.set(from.optimal_tour_length());
     }
 
     /// The length of [`Self::optimum`]'s tour, solved once.

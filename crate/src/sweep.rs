@@ -28,7 +28,8 @@ pub fn scales_for(config: &crate::Config, text: Option<&str>) -> Result<Vec<f64>
 }
 
 /// The experiments of a sweep of `base` over `scales`, one per scale factor, each validated
-/// like `scale` (the error names `scales`).
+/// like `scale` (the error names `scales`). They share one solve of the shortest tour (it does
+/// not depend on `s`; on 4×4 it took 6% of a sweep when each experiment solved it).
 pub fn experiments(base: &Checked, scales: &[f64]) -> Result<Vec<Experiment>, ConfigError> {
     if scales.is_empty() || scales.len() > MAX_SCALES {
         return Err(ConfigError::invalid(
@@ -36,14 +37,18 @@ pub fn experiments(base: &Checked, scales: &[f64]) -> Result<Vec<Experiment>, Co
             format!("give 1 to {MAX_SCALES} scale factors, got {}", scales.len()),
         ));
     }
-    scales
+    let experiments: Vec<Experiment> = scales
         .iter()
         .map(|&s| {
             base.with_scale(s).map(Experiment::new).map_err(|_| {
                 ConfigError::range("scales", "[0, 1000] (each)", crate::fmt::show_number(s))
             })
         })
-        .collect()
+        .collect::<Result<_, _>>()?;
+    for e in &experiments[1..] {
+        e.share_optimum(&experiments[0]);
+    }
+    Ok(experiments)
 }
 
 /// A sweep in progress: one experiment per scale factor, trained run by run.

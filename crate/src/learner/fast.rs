@@ -36,6 +36,15 @@ impl Learner {
         }
     }
 
+    /// Run `run` of `model` afresh in this learner's storage: the same as [`Self::new`], without
+    /// allocating.
+    pub fn restart(&mut self, model: &Model, run: u64) {
+        self.table.clear();
+        self.rng = RunRng::for_run(model.seed, run);
+        self.next_episode = 0;
+        self.rest = model.first_start();
+    }
+
     /// How many episodes this run has learned from.
     pub fn episodes_done(&self) -> usize {
         self.next_episode
@@ -278,6 +287,25 @@ mod tests {
             assert_eq!(one.q_table(), batch.q_table());
             // The trace is the batch's last episode.
             assert_eq!(trace.len() as u32, got.last().unwrap().1.steps);
+        }
+    }
+
+    #[test]
+    fn a_restarted_learner_is_a_new_one() {
+        for preset in [Preset::Paper3x3, Preset::Paper4x4] {
+            let mut c = preset.config();
+            c.scale = 0.2;
+            let checked = c.check().unwrap();
+            let (m, states) = (Model::new(&checked), checked.layout().states());
+            let mut reused = Learner::new(&m, states, 3);
+            reused.train(&m, m.episodes(), &mut |_, _| {}, None);
+            reused.restart(&m, 5);
+            let mut fresh = Learner::new(&m, states, 5);
+            for _ in 0..m.episodes() {
+                assert_eq!(reused.episode(&m, None), fresh.episode(&m, None));
+            }
+            assert_eq!(reused.q_table(), fresh.q_table());
+            reused.table.check();
         }
     }
 

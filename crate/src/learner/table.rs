@@ -253,23 +253,42 @@ impl QTable {
     pub(super) fn new(states: usize, actions: usize) -> Self {
         // Guaranteed by the layout limits (at most 64 cells, a 32 MiB dense table).
         assert!((1..=MAX_ACTIONS).contains(&actions) && states < MAX_SLOTS);
-        let mut entries = vec![Entry::unvisited(actions); states];
-        // The terminal state S_T (every free cell clean) is the last state. An episode ends on
-        // reaching it, so its row is never updated; its maximum is stored as −0.0 (equal to the
-        // row's 0.0) so that bootstrapping from it adds exactly nothing: `x + (−0.0) == x` for
-        // every `x`, while `−0.0 + 0.0` would be `+0.0`. The loop then needs no branch for
-        // "no bootstrap at the terminal state".
-        entries[states - 1] = entries[states - 1].with_best(-0.0);
         let mut t = QTable {
             actions,
-            entries,
+            entries: vec![Entry::unvisited(actions); states],
             rows: Vec::new(),
             masks: Vec::new(),
             used: 1,
             max_rows: states + 1,
         };
+        t.mark_terminal();
         t.grow();
         t
+    }
+
+    /// The terminal state S_T (every free cell clean) is the last state. An episode ends on
+    /// reaching it, so its row is never updated; its maximum is stored as −0.0 (equal to the
+    /// row's 0.0) so that bootstrapping from it adds exactly nothing: `x + (−0.0) == x` for
+    /// every `x`, while `−0.0 + 0.0` would be `+0.0`. The loop then needs no branch for "no
+    /// bootstrap at the terminal state".
+    fn mark_terminal(&mut self) {
+        let last = self.entries.len() - 1;
+        self.entries[last] = self.entries[last].with_best(-0.0);
+    }
+
+    /// Back to the zero table of [`Self::new`], keeping the storage: every state unvisited, the
+    /// rows used so far zeroed again. Cheaper than a new table (no allocation, and the memory is
+    /// still in cache), which a run-after-run training makes one per run.
+    pub(super) fn clear(&mut self) {
+        let n = self.actions;
+        self.entries.fill(Entry::unvisited(n));
+        self.mark_terminal();
+        for row in self.rows[..self.used * (n + 1)].chunks_exact_mut(n + 1) {
+            row[..n].fill(0.0);
+            row[n] = f32::NEG_INFINITY;
+        }
+        self.masks[..self.used].fill(u64::MAX >> (MAX_ACTIONS - n));
+        self.used = 1;
     }
 
     /// Zeroes more rows (as many as there are, at least [`FIRST_ROWS`]), never beyond `max_rows`.
