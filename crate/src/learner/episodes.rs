@@ -186,12 +186,18 @@ impl<'a> Flight<'a> {
                 nth_set_bit(mask, self.rng.below(here.ties()), n)
             };
             let (next, code, mv, old, new) = self.learn::<R>(t, n, state, slot, action);
-            let row = &mut self.rows[slot * (n + 1)..][..n + 1];
-            let (entry, mask, second) =
-                here.after_write(slot, action, old, new, (mask, row[n]), &row[..n]);
+            let bound = slot * (n + 1) + n;
+            let bounds = (mask, self.rows[bound]);
+            // With two actions or more the row ties here, so the action was not the only
+            // maximum; a 1-action row's first visit is.
+            let (entry, mask, second) = if n > 1 {
+                here.after_write_beside(slot, action, old, new, bounds)
+            } else {
+                here.after_write(slot, action, old, new, bounds, &self.rows[bound - n..bound])
+            };
             self.entries[state as usize] = entry;
             self.masks[slot] = mask;
-            row[n] = second;
+            self.rows[bound] = second;
             (action, next, code, mv)
         };
         self.out.steps += 1;

@@ -129,10 +129,7 @@ impl Entry {
     /// from `old` to `new`; `row` already holds `new`.
     ///
     /// Two cases. The action was the only maximum: it still is while above the bound (else a
-    /// pass over the row finds the new one). Otherwise the maximum cannot drop, and the
-    /// summary follows from comparing `new` with it, without a branch: which case a step
-    /// falls in depends on the float result of the update, and was the loop's most frequent
-    /// misprediction.
+    /// pass over the row finds the new one). Otherwise, [`Self::after_write_beside`].
     #[inline(always)]
     pub(super) fn after_write(
         self,
@@ -143,14 +140,31 @@ impl Entry {
         (mask, second): (u64, f32),
         row: &[f32],
     ) -> (Self, u64, f32) {
-        let bit = 1u64 << a;
-        if mask == bit {
+        if mask == 1u64 << a {
             return if new > second {
                 (Entry::new(new, 1, a, slot), mask, second)
             } else {
                 Entry::scan(row, slot)
             };
         }
+        self.after_write_beside(slot, a, old, new, (mask, second))
+    }
+
+    /// [`Self::after_write`] when the action was not the only maximum (one of several tied,
+    /// or below it): the maximum cannot drop then, and the summary follows from comparing
+    /// `new` with it, without a branch (which case a step falls in depends on the float result
+    /// of the update, and was the loop's most frequent misprediction), and without the row.
+    #[inline(always)]
+    pub(super) fn after_write_beside(
+        self,
+        slot: usize,
+        a: usize,
+        old: f32,
+        new: f32,
+        (mask, second): (u64, f32),
+    ) -> (Self, u64, f32) {
+        let bit = 1u64 << a;
+        debug_assert!(mask != bit);
         let (best, ties) = (self.best(), self.ties());
         let rose = new > best;
         let below = new < best;
@@ -180,8 +194,7 @@ impl Entry {
 
     /// Summarises a row stored at `slot`: its maximum, tie mask and the largest value below
     /// the maximum (−∞ if none), in passes over the row.
-    #[cold]
-    #[inline(never)]
+    #[inline]
     pub(super) fn scan(row: &[f32], slot: usize) -> (Self, u64, f32) {
         let best = max_value(row);
         let mask = tie_mask(row, best);
