@@ -47,6 +47,55 @@ fn square(x: i64) -> i128 {
     (i128::from(x) * i128::from(x)) >> 32
 }
 
+/// Below this magnitude a fixed-point value goes to the 64-bit sums of [`Small`].
+const SMALL: u64 = 1 << 40;
+
+/// Whether small values take the 64-bit sums: in wasm, which has no 128-bit arithmetic of its
+/// own; natively the 128-bit operations are single instructions and the detour costs more.
+const SMALL_SUMS: bool = cfg!(target_arch = "wasm32");
+
+/// How many values the 64-bit sums take before they are added into the 128-bit ones: with
+/// values below 2⁴⁰ and squares below 2⁴⁸, `2¹⁵` of each stay below 2⁵⁵ and 2⁶³.
+const FOLD: u32 = 1 << 15;
+
+/// [`square`] of an `x` below [`SMALL`] in magnitude, in 64-bit arithmetic: with
+/// `|x| = h·2³² + l`, `⌊x²/2³²⌋ = h²·2³² + 2hl + ⌊l²/2³²⌋` exactly, every term below 2⁴⁸.
+#[inline(always)]
+fn small_square(x: i64) -> u64 {
+    let a = x.unsigned_abs();
+    let (h, l) = (a >> 32, a & 0xFFFF_FFFF);
+    ((h * h) << 32) + 2 * h * l + ((l * l) >> 32)
+}
+
+/// One fixed-point metric's 64-bit sum and sum of squares (see the module doc).
+#[derive(Debug, Clone, Copy, Default)]
+struct Small64 {
+    sum: i64,
+    sum_sq: u64,
+}
+
+/// One episode index's 64-bit sums of the three fixed-point metrics, and how many values each
+/// has taken since they were last added into the [`Sums`].
+#[derive(Debug, Clone, Copy, Default)]
+struct Small {
+    values: u32,
+    reward: Small64,
+    distance: Small64,
+    step_distance: Small64,
+}
+
+/// Adds `x` to a 64-bit sum when it is small, else to the 128-bit `sum` and `sum_sq`.
+#[inline(always)]
+fn add_fixed(x: i64, small: &mut Small64, sum: &mut i128, sum_sq: &mut i128) {
+    if x.unsigned_abs() < SMALL {
+        small.sum += x;
+        small.sum_sq += small_square(x);
+    } else {
+        *sum += i128::from(x);
+        *sum_sq += square(x);
+    }
+}
+
 /// Back from fixed point, divided by `n`.
 pub(crate) fn unfixed(sum: i128, n: f64) -> f64 {
     sum as f64 / FIXED / n
@@ -70,6 +119,26 @@ struct Sums {
 }
 
 impl Sums {
+    /// These sums with the 64-bit ones of `small` added in.
+    fn with(mut self, small: &Small) -> Sums {
+        self.fold(small);
+        self
+    }
+
+    fn fold(&mut self, small: &Small) {
+        let add = |sum: &mut i128, sum_sq: &mut i128, s: Small64| {
+            *sum += i128::from(s.sum);
+            *sum_sq += i128::from(s.sum_sq);
+        };
+        add(&mut self.reward, &mut self.reward_sq, small.reward);
+        add(&mut self.distance, &mut self.distance_sq, small.distance);
+        add(
+            &mut self.step_distance,
+            &mut self.step_distance_sq,
+            small.step_distance,
+        );
+    }
+
     fn merge(&mut self, o: &Sums) {
         self.runs += o.runs;
         self.successes += o.successes;
@@ -85,11 +154,27 @@ impl Sums {
     }
 }
 
-/// Sums over runs, per episode index. Merge partial sums with [`Totals::merge`].
-#[derive(Debug, Clone, PartialEq, Eq)]
+/// Sums over runs, per episode index. Merge partial sums with [`Totals::merge`]. Two are equal
+/// when their sums are (however they are split between 64 and 128 bits).
+#[derive(Debug, Clone)]
 pub struct Totals {
     sums: Vec<Sums>,
+    small: Vec<Small>,
+    /// Small values go to `small`: [`SMALL_SUMS`], except that the unit tests try both ways
+    /// on either target (the release builds test the constant, so the native loop keeps no
+    /// trace of the 64-bit path).
+    #[cfg(test)]
+    small_sums: bool,
 }
+
+impl PartialEq for Totals {
+    fn eq(&self, other: &Self) -> bool {
+        self.sums.len() == other.sums.len()
+            && (0..self.sums.len()).all(|e| self.at(e) == other.at(e))
+    }
+}
+
+impl Eq for Totals {}
 
 /// The standard error of a fixed-point metric's mean from its sum and sum of squares.
 fn stderr_fixed(sum: i128, sum_sq: i128, n: u64) -> f64 {
@@ -126,12 +211,30 @@ impl Totals {
     pub fn new(episodes: usize) -> Self {
         Totals {
             sums: vec![Sums::default(); episodes],
+            small: vec![Small::default(); episodes],
+            #[cfg(test)]
+            small_sums: SMALL_SUMS,
         }
     }
 
+    /// Whether small values go to the 64-bit sums.
+    #[inline(always)]
+    fn small_sums(&self) -> bool {
+        #[cfg(test)]
+        return self.small_sums;
+        #[cfg(not(test))]
+        SMALL_SUMS
+    }
+
+    /// Episode `e`'s sums, the 64-bit ones added in.
+    fn at(&self, e: usize) -> Sums {
+        self.sums[e].with(&self.small[e])
+    }
+
     /// Adds one run's episode `e`.
-    #[inline]
+    #[inline(always)]
     pub fn add(&mut self, e: usize, ep: &Episode) {
+        let on = self.small_sums();
         let s = &mut self.sums[e];
         let (reward, distance) = (fixed64(ep.reward), fixed64(ep.distance));
         let step_distance = fixed64(ep.distance / f64::from(ep.steps));
@@ -140,20 +243,33 @@ impl Totals {
         s.clean_successes += u64::from(ep.clean());
         s.steps += u64::from(ep.steps);
         s.steps_sq += u64::from(ep.steps) * u64::from(ep.steps);
-        s.reward += i128::from(reward);
-        s.reward_sq += square(reward);
-        s.distance += i128::from(distance);
-        s.distance_sq += square(distance);
-        s.step_distance += i128::from(step_distance);
-        s.step_distance_sq += square(step_distance);
+        if !on {
+            s.reward += i128::from(reward);
+            s.reward_sq += square(reward);
+            s.distance += i128::from(distance);
+            s.distance_sq += square(distance);
+            s.step_distance += i128::from(step_distance);
+            s.step_distance_sq += square(step_distance);
+            return;
+        }
+        let small = &mut self.small[e];
+        if small.values == FOLD {
+            s.fold(small);
+            *small = Small::default();
+        }
+        small.values += 1;
+        add_fixed(reward, &mut small.reward, &mut s.reward, &mut s.reward_sq);
+        let (sum, sum_sq) = (&mut s.distance, &mut s.distance_sq);
+        add_fixed(distance, &mut small.distance, sum, sum_sq);
+        let (sum, sum_sq) = (&mut s.step_distance, &mut s.step_distance_sq);
+        add_fixed(step_distance, &mut small.step_distance, sum, sum_sq);
     }
 
     /// Adds another set of sums (other runs of the same experiment).
     pub fn merge(&mut self, other: &Totals) {
-        self.sums
-            .iter_mut()
-            .zip(&other.sums)
-            .for_each(|(a, b)| a.merge(b));
+        for (e, s) in self.sums.iter_mut().enumerate() {
+            s.merge(&other.at(e));
+        }
     }
 
     /// Every environment step taken, over all runs and episodes.
@@ -162,7 +278,7 @@ impl Totals {
     }
 
     fn each(&self, f: impl Fn(&Sums) -> f64) -> Vec<f64> {
-        self.sums.iter().map(f).collect()
+        (0..self.sums.len()).map(|e| f(&self.at(e))).collect()
     }
 
     /// The averaged curves; an episode no run has reached yet is NaN (`null` in JSON).
@@ -366,11 +482,74 @@ mod tests {
             (0..1000).for_each(|_| block.add(0, &big));
             all.merge(&block);
         }
-        assert_eq!(all.sums[0].runs, 1_000_000);
-        assert_eq!(all.sums[0].reward_sq, one.sums[0].reward_sq * 1_000_000);
+        assert_eq!(all.at(0).runs, 1_000_000);
+        assert_eq!(all.at(0).reward_sq, one.at(0).reward_sq * 1_000_000);
         assert!((all.curves().mean_reward[0] - 1e8).abs() < 1e-3);
         assert!(all.stderr().mean_reward[0] < 1e-3);
         assert_eq!(all.stderr().mean_steps[0], 0.0);
+    }
+
+    #[test]
+    fn small_squares_are_the_128_bit_squares() {
+        let edge = (SMALL - 1) as i64;
+        let mut xs = vec![
+            0,
+            1,
+            -1,
+            0xFFFF_FFFF,
+            1 << 32,
+            -(1 << 32) - 7,
+            1 << 39,
+            edge,
+            -edge,
+        ];
+        let mut z = 0x9E37_79B9_7F4A_7C15u64;
+        for _ in 0..1000 {
+            z = z.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1);
+            xs.push((z >> 23) as i64 - (1 << 40));
+        }
+        for x in xs.into_iter().filter(|x| x.unsigned_abs() < SMALL) {
+            assert_eq!(i128::from(small_square(x)), square(x), "{x}");
+        }
+    }
+
+    #[test]
+    fn the_64_bit_sums_are_the_128_bit_sums() {
+        // Over three folds, values on both sides of 2⁴⁰ (rewards of ±300 are beyond it); the
+        // 64-bit sums on (the wasm build's way) and off (the native one's).
+        let episodes: Vec<Episode> = (0..3 * FOLD + 5)
+            .map(|i| {
+                let r = if i % 97 == 0 {
+                    300.0
+                } else {
+                    0.37 * f64::from(i % 11) - 2.0
+                };
+                ep(i % 3 == 0, 1 + i % 9, r, 1.5 + f64::from(i % 5))
+            })
+            .collect();
+        let (mut wide, mut small) = (Totals::new(1), Totals::new(1));
+        wide.small_sums = false;
+        small.small_sums = true;
+        for e in &episodes {
+            wide.add(0, e);
+            small.add(0, e);
+        }
+        assert_eq!(small, wide);
+        assert_eq!(small.at(0), wide.sums[0]);
+        assert_ne!(
+            small.sums[0], wide.sums[0],
+            "some of it still waits in 64 bits"
+        );
+        assert_eq!(
+            (small.curves(), small.stderr()),
+            (wide.curves(), wide.stderr())
+        );
+        let mut merged = Totals::new(1);
+        merged.merge(&small);
+        assert_eq!(
+            merged.sums[0], wide.sums[0],
+            "a merge takes the 64-bit sums in"
+        );
     }
 
     #[test]
