@@ -25,7 +25,7 @@ pub const FIELDS: [Field; 21] = [
         label: "Preset",
         help: "Starting configuration; every field not given takes its value",
         unit: "",
-        allowed: "paper-3x3, paper-4x4",
+        allowed: "paper-3x3, paper-4x4, replica-3x3, replica-4x4",
         range: None,
         config: true,
     },
