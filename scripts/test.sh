@@ -30,6 +30,8 @@ qsd="$ROOT/target/release/qsd"
 "$qsd" train --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --algorithm aware --format json >"$ref/train-3x3-aware.json"
 "$qsd" train --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --algorithm expected-sarsa --format json >"$ref/train-3x3-expected-sarsa.json"
 "$qsd" sweep --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --scales 0,0.1,0.2 --format json >"$ref/sweep-3x3.json"
+"$qsd" train --preset replica-3x3 --scale 0.1 --runs 50 --seed 7 --format json >"$ref/train-replica-3x3.json"
+"$qsd" train --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --start stay --success clean --format json >"$ref/train-3x3-stay.json"
 for a in q qsd sarsa expected-sarsa shaped aware; do # the inspector's Q-table file of run 7
   "$qsd" train --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --algorithm "$a" --save-q "$ref/q-3x3-$a-run7.json" --run 7 --format json >/dev/null
 done

@@ -38,6 +38,7 @@ pub mod parallel;
 pub mod policy;
 pub mod presets;
 pub mod report;
+pub mod reproduce;
 pub mod resolve;
 pub mod rng;
 pub mod rules;

@@ -25,6 +25,10 @@ pub struct Published {
     pub rows: &'static [TableRow],
     /// The `s` the paper chose from Fig. 8.
     pub chosen_scale: f64,
+    /// The drop in "average distance moved" against Q-learning that the abstract and the
+    /// conclusion report at the chosen `s`, as a fraction (8.61% on 3×3, 6.7% on 4×4). The
+    /// paper does not say which quantity it is; [`crate::reproduce`] tries each candidate.
+    pub headline_reduction: f64,
 }
 
 /// A row as printed: success in percent, then the four other columns.
@@ -75,6 +79,7 @@ pub const PAPER_3X3: Published = Published {
     scales: &SCALES_3X3,
     rows: &ROWS_3X3,
     chosen_scale: 0.10,
+    headline_reduction: 0.0861,
 };
 
 /// The 4×4 grid's published tables (the `paper-4x4` preset).
@@ -83,6 +88,7 @@ pub const PAPER_4X4: Published = Published {
     scales: &SCALES_4X4,
     rows: &ROWS_4X4,
     chosen_scale: 0.08,
+    headline_reduction: 0.067,
 };
 
 /// The published tables of a grid the paper studied, by its dimensions.

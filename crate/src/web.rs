@@ -93,6 +93,14 @@ struct ModelOut {
 }
 
 #[derive(Serialize)]
+struct SuccessOut {
+    name: &'static str,
+    label: &'static str,
+    words: &'static str,
+    curve: &'static str,
+}
+
+#[derive(Serialize)]
 struct OptionOut {
     name: &'static str,
     label: &'static str,
@@ -103,6 +111,8 @@ struct SchemaOut {
     fields: &'static [schema::Field],
     presets: Vec<PresetOut>,
     distance_models: Vec<ModelOut>,
+    /// Each success definition with what it counts and the curve it reads.
+    success_definitions: Vec<SuccessOut>,
     /// Each choice field's options, by its JSON name.
     choices: std::collections::BTreeMap<&'static str, Vec<OptionOut>>,
     resolution_rule: &'static str,
@@ -110,7 +120,7 @@ struct SchemaOut {
 
 /// The core's configuration schema: every field (names, kind, range, unit, help), every preset
 /// with its full configuration and the paper's scale factors, every distance model with its
-/// unit, and the resolution rule's text. The page builds its controls from this.
+/// unit, every success definition with its words and curve, and the resolution rule's text. The page builds its controls from this.
 #[wasm_bindgen]
 pub fn schema() -> Result<JsValue, JsValue> {
     to_js(&SchemaOut {
@@ -131,6 +141,15 @@ pub fn schema() -> Result<JsValue, JsValue> {
                 name: m.name(),
                 unit: m.unit(),
                 unit_words: schema::unit_words(m),
+            })
+            .collect(),
+        success_definitions: crate::success::Success::ALL
+            .iter()
+            .map(|&s| SuccessOut {
+                name: s.name(),
+                label: s.label(),
+                words: s.words(),
+                curve: s.curve(),
             })
             .collect(),
         choices: schema::FIELDS

@@ -30,12 +30,19 @@ fn resolve(pairs: &[(&str, &str)]) -> JsValue {
 /// The configuration of the reference runs, resolved as `qsd train --preset P --scale 0.1
 /// --runs 50 --seed 7` resolves it.
 fn config(preset: &str) -> JsValue {
-    let r = resolve(&[
+    config_with(preset, &[])
+}
+
+/// [`config`] with more link keys, e.g. `("start", "stay")`.
+fn config_with(preset: &str, more: &[(&str, &str)]) -> JsValue {
+    let mut pairs = vec![
         ("preset", preset),
         ("scale", "0.1"),
         ("runs", "50"),
         ("seed", "7"),
-    ]);
+    ];
+    pairs.extend_from_slice(more);
+    let r = resolve(&pairs);
     let problems = js_sys::Array::from(&Reflect::get(&r, &"problems".into()).unwrap());
     assert_eq!(problems.length(), 0);
     Reflect::get(&r, &"config".into()).unwrap()
@@ -61,6 +68,23 @@ fn wasm_training_matches_native_bit_for_bit_3x3() {
 fn wasm_training_matches_native_bit_for_bit_4x4() {
     let native = native_reference("train-4x4.json");
     assert_eq!(train(config("paper-4x4"), 50_000.0), native.trim_end());
+}
+
+#[wasm_bindgen_test]
+fn both_success_curves_and_the_start_modes_match_native_under_any_slicing() {
+    // replica-3x3: success = clean, the arm over G1, Algorithm 2 as printed; then the arm
+    // staying where the last episode ended. Slices of one step and of everything at once.
+    for (file, c) in [
+        ("train-replica-3x3.json", config("replica-3x3")),
+        (
+            "train-3x3-stay.json",
+            config_with("paper-3x3", &[("start", "stay"), ("success", "clean")]),
+        ),
+    ] {
+        let native = native_reference(file);
+        assert_eq!(train(c.clone(), 1.0), native.trim_end(), "{file}");
+        assert_eq!(train(c, 1e9), native.trim_end(), "{file}");
+    }
 }
 
 #[wasm_bindgen_test]

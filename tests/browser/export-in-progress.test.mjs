@@ -44,7 +44,7 @@ test('Export JSON during a new run downloads the finished result under its own n
   assert.equal(csv.name, 'qsd-train-partial.csv');
   const lines = csv.text.trimEnd().split('\n');
   assert.equal(lines[0], `# partial: runs done ${done} of 20, episode ${episode} of 100`);
-  assert.equal(lines[1], 'episode,success_rate,mean_reward,mean_steps,mean_episode_distance,mean_step_distance');
+  assert.equal(lines[1], 'episode,success_rate,clean_success_rate,mean_reward,mean_steps,mean_episode_distance,mean_step_distance');
   assert.equal(lines.length, 102, 'the comment, the header and one row per episode');
   assert.match(await statusText(page), new RegExp(`^Downloaded qsd-train-partial\\.csv: partial curves of qsd, s = 0\\.20, euclidean: runs done ${done} of 20, episode ${episode} of 100`));
   assert.deepEqual(errors, []);

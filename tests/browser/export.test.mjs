@@ -67,15 +67,28 @@ test('Export JSON equals `qsd train --format json` for the same settings', async
   const csv = await downloaded(page, 'Export CSV');
   assert.equal(csv.name, 'qsd-train.csv');
   const lines = csv.text.trimEnd().split('\n');
-  assert.equal(lines[0], 'episode,success_rate,mean_reward,mean_steps,mean_episode_distance,mean_step_distance');
+  assert.equal(lines[0], 'episode,success_rate,clean_success_rate,mean_reward,mean_steps,mean_episode_distance,mean_step_distance');
   assert.equal(lines.length, 101);
   const json = JSON.parse(cli);
   const row = lines[100].split(',').map(Number);
   assert.equal(row[0], 100);
   assert.equal(row[1], json.curves.success_rate[99]);
-  assert.equal(row[5], json.curves.mean_step_distance[99]);
+  assert.equal(row[2], json.curves.clean_success_rate[99]);
+  assert.equal(row[6], json.curves.mean_step_distance[99]);
   await page.close();
 });
+
+// The replica reading (success = clean, the arm over G1, Algorithm 2 as printed), and the arm
+// staying where the last episode ended: the same bytes as the CLI, the link carrying them.
+for (const extra of [{ preset: 'replica-3x3', distance: 'paper-literal' }, { start: 'stay', success: 'clean' }]) {
+  test(`Export JSON equals \`qsd train --format json\` with ${JSON.stringify(extra)}`, async () => {
+    const { page, cli } = await exportEqualsCli({ ...SETTINGS, ...extra });
+    const { config } = JSON.parse(cli);
+    assert.equal(config.success, 'clean');
+    assert.equal(config.start, extra.start === 'stay' ? 'stay' : 0);
+    await page.close();
+  });
+}
 
 // The metres table and the UR10's joint-space and move-time costs (inverse kinematics through
 // libm on both sides): the optimum and the gap in `greedy` once differed in the last digits.

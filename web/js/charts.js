@@ -35,7 +35,7 @@ export function bandsOf(curves, stderr) {
     if (!se) continue;
     const upper = new Float64Array(values.length);
     const lower = new Float64Array(values.length);
-    const clip = key === 'success_rate' ? (v) => Math.min(1, Math.max(0, v)) : (v) => v;
+    const clip = key.endsWith('success_rate') ? (v) => Math.min(1, Math.max(0, v)) : (v) => v;
     for (let i = 0; i < values.length; i++) {
       const e = se[i] === null || se[i] === undefined ? NaN : 1.96 * se[i];
       upper[i] = clip(values[i] + e);
@@ -162,6 +162,18 @@ export class ChartPanel {
     const chart = CHARTS.find((c) => c.id === 'distance');
     Object.assign(chart, DISTANCE_VIEWS[view] ?? DISTANCE_VIEWS.step);
     this.markReference();
+    this.redraw();
+  }
+
+  /**
+   * Draw the success chart from the curve of a success definition (`success_rate`, or
+   * `clean_success_rate` when an episode that touched an object does not count).
+   * @param {string} curve
+   */
+  setSuccessCurve(curve) {
+    const chart = CHARTS.find((c) => c.id === 'success');
+    if (chart.curve === curve) return;
+    chart.curve = curve;
     this.redraw();
   }
 

@@ -1,7 +1,7 @@
 // Downloads: the core's result JSON verbatim, the curves as CSV, figures.
 
 /** The CSV columns, in order (the curve names of the core). */
-export const CSV_COLUMNS = ['success_rate', 'mean_reward', 'mean_steps', 'mean_episode_distance', 'mean_step_distance'];
+export const CSV_COLUMNS = ['success_rate', 'clean_success_rate', 'mean_reward', 'mean_steps', 'mean_episode_distance', 'mean_step_distance'];
 
 /**
  * Offer a file for download.

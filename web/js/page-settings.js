@@ -1,7 +1,7 @@
 // The page-only settings shown at once: classroom mode, the animation speed,
 // and the distance chart's view with its caption in the distance model's unit.
 
-import { DISTANCE_MODELS } from './state.js';
+import { DISTANCE_MODELS, PRESETS, SUCCESS_DEFINITIONS } from './state.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -22,5 +22,14 @@ export function applyPageSettings({ session, views }) {
   // The core's words for its distance model's unit (`distance_models` in its schema).
   const unit = DISTANCE_MODELS[state.distance]?.unit_words ?? 'distance units';
   $('distance-title').textContent = perEpisode ? 'Average distance per episode' : 'Average distance';
+  // What the chosen preset is, in the core's words.
+  const preset = PRESETS[state.preset];
+  $('preset-about').textContent = preset ? preset.about : '';
+  // The success chart counts what the Success setting says (the core's words and curve).
+  const success = SUCCESS_DEFINITIONS[state.success] ?? Object.values(SUCCESS_DEFINITIONS)[0];
+  if (success) {
+    views.charts.setSuccessCurve(success.curve);
+    $('success-what').textContent = `the share of runs whose episode counts as a success: ${success.words} (Success means: ${success.label}).`;
+  }
   $('distance-what').textContent = perEpisode ? `${unit} in a whole episode; the dashed line is the shortest tour.` : `${unit} per step (the paper’s measure). A larger s should push it down.`;
 }

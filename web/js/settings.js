@@ -28,7 +28,7 @@ export function createSettings(app) {
     if (name === 'grid' || name === 'objects') showGrid(app);
     app.hash.writeHash();
     if (name === 'pace') app.engine.post({ type: 'pace', pace: state.pace });
-    if (['speed', 'classroom', 'presenter', 'bands', 'distance_view', 'distance'].includes(name)) applyPageSettings(app);
+    if (['speed', 'classroom', 'presenter', 'bands', 'distance_view', 'distance', 'success', 'preset'].includes(name)) applyPageSettings(app);
     if (FIELDS[name]?.config) {
       showRunError(null);
       app.validation.requestValidation();

@@ -46,7 +46,7 @@ const PRESENTATION = {
 /**
  * @typedef {object} FieldSpec
  * @property {string} type   the core's kind ('real', 'integer', 'choice', 'grid', 'cells',
- *                           'cell', 'scales') or a page kind ('enum', 'bool', 'number')
+ *                           'start', 'scales') or a page kind ('enum', 'bool', 'number')
  * @property {string} url    key in the URL hash (the CLI flag name)
  * @property {string} label  accessible name of the control
  * @property {string} [help] one line, from the core
@@ -89,6 +89,8 @@ export const PRESETS = Object.create(null);
 
 /** The core's distance models by name: `{ unit, unit_words }`. */
 export const DISTANCE_MODELS = Object.create(null);
+/** The core's success definitions by name: `{ label, words, curve }` (the curve it reads). */
+export const SUCCESS_DEFINITIONS = Object.create(null);
 
 /** The core's choice options by field: `[{ name, label }]`. */
 export const CHOICES = Object.create(null);
@@ -111,6 +113,7 @@ export function installSchema(schema) {
   }
   for (const p of schema.presets) PRESETS[p.name] = { label: p.label, about: p.about, config: p.config, scales: p.scales };
   for (const m of schema.distance_models) DISTANCE_MODELS[m.name] = m;
+  for (const s of schema.success_definitions) SUCCESS_DEFINITIONS[s.name] = s;
   Object.assign(CHOICES, schema.choices);
   BY_URL.clear();
   for (const [name, spec] of Object.entries(FIELDS)) BY_URL.set(spec.url, name);
@@ -186,7 +189,7 @@ export function pageLimitProblem(name, value) {
 export function formatField(name, value) {
   const spec = FIELDS[name];
   if (spec.type === 'bool') return value ? '1' : '0';
-  if (spec.type === 'cell') return value === null || value === undefined ? '' : String(value);
+  if (spec.type === 'start') return value === null || value === undefined ? '' : String(value);
   if (name === 'preset') return value ?? '';
   if (spec.type === 'cells') return value && value.length ? value.join(',') : 'none';
   return String(value);

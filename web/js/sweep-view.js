@@ -6,7 +6,7 @@
 
 import { COLORS, SERIES_COLORS, fitCanvas } from './canvas-util.js';
 import { CanvasPainter, SvgPainter, drawChartFrame, drawChartLines, drawLineChart, layoutChart, scales } from './plot.js';
-import { DISTANCE_MODELS } from './state.js';
+import { DISTANCE_MODELS, SUCCESS_DEFINITIONS } from './state.js';
 
 const NORMALISED = [
   { key: 'total_distance', label: 'Total distance (normalised)', color: SERIES_COLORS[0] },
@@ -85,6 +85,10 @@ export class SweepView {
       return;
     }
     const unit = DISTANCE_MODELS[result.config.distance]?.unit ?? 'units';
+    // What this sweep counted as a success (its own config, not today's setting).
+    const success = SUCCESS_DEFINITIONS[result.config.success ?? 'terminated'];
+    const successWhat = document.getElementById('sweep-success-what');
+    if (success && successWhat) successWhat.textContent = success.words;
     const cols = columns(unit);
     const withPaper = result.results.some((r) => r.paper);
     const rows = (list) => result.results.map((r) => {

@@ -158,7 +158,8 @@ function postProgress() {
   const raw = lab.curves();
   const curves = {};
   const transfer = [];
-  for (const key of ['success_rate', 'mean_reward', 'mean_steps', 'mean_episode_distance', 'mean_step_distance']) {
+  // Every curve the core reports, by its own names (`success_rate`, `clean_success_rate`, …).
+  for (const key of raw instanceof Map ? raw.keys() : Object.keys(raw)) {
     curves[key] = own(raw instanceof Map ? raw.get(key) : raw[key], Float64Array);
     transfer.push(curves[key].buffer);
   }

@@ -101,6 +101,22 @@ pub enum Command {
         #[arg(long, default_value = "table", value_parser = table_or_json(), allow_hyphen_values = true)]
         format: Format,
     },
+    /// Reproduce the paper: Tables III-VI beside ours, the RMS, the optimum s and the distance drop.
+    ///
+    /// Sweeps the paper's scale factors on each grid asked for: by default both replica presets
+    /// (replica-3x3, replica-4x4), else the layout of --preset / --grid, which must be one the
+    /// paper studied; every other flag applies to each grid. The README's reproduction section
+    /// is this command's markdown.
+    #[command(after_help = RULES)]
+    Reproduce {
+        #[command(flatten)]
+        config: ConfigArgs,
+        #[command(flatten)]
+        threads: Threads,
+        /// Output format: table (text), json, or markdown (the README's section).
+        #[arg(long, default_value = "table", value_parser = reproduce_formats(), allow_hyphen_values = true)]
+        format: Format,
+    },
     /// Write the sweep's figures as SVG: reward, success, distance (Fig. 5-7) and normalised (Fig. 8).
     Figures {
         #[command(flatten)]
@@ -182,12 +198,26 @@ pub enum Format {
     Json,
     /// Per-episode curves as CSV.
     Csv,
+    /// Markdown (`reproduce` only).
+    #[value(skip)]
+    Markdown,
 }
 
 /// `optimum`'s formats: table and json (the names of [`Format`]'s first two).
 fn table_or_json() -> impl clap::builder::TypedValueParser<Value = Format> {
     clap::builder::PossibleValuesParser::new(["table", "json"])
         .map(|name| Format::from_str(&name, false).unwrap_or(Format::Table))
+}
+
+/// `reproduce`'s formats: table, json and markdown.
+fn reproduce_formats() -> impl clap::builder::TypedValueParser<Value = Format> {
+    clap::builder::PossibleValuesParser::new(["table", "json", "markdown"]).map(|name| {
+        match name.as_str() {
+            "json" => Format::Json,
+            "markdown" => Format::Markdown,
+            _ => Format::Table,
+        }
+    })
 }
 
 /// Every experiment parameter, one flag per field of the core's schema ([`schema::FIELDS`]):
@@ -246,6 +276,21 @@ impl ConfigArgs {
         }
     }
 
+    /// `true` when `flag` was given.
+    pub fn gives(&self, flag: &str) -> bool {
+        self.given.iter().any(|(f, _)| *f == flag)
+    }
+
+    /// These flags with `--preset name` in front (a preset given already is replaced).
+    pub fn with_preset(&self, name: &str) -> ConfigArgs {
+        let rest = self.given.iter().filter(|(f, _)| *f != "preset").cloned();
+        ConfigArgs {
+            given: std::iter::once(("preset", name.to_string()))
+                .chain(rest)
+                .collect(),
+        }
+    }
+
     /// The validated configuration: [`Self::resolve`], then [`Config::check`].
     pub fn checked(&self) -> Result<Checked, ConfigError> {
         self.resolve()?.check()
@@ -276,7 +321,7 @@ pub fn one_line(e: &clap::Error) -> String {
     let context = |kind| e.get(kind).map(|v| v.to_string());
     let field = context(ContextKind::InvalidArg).map(|a| field_of(&a));
     let value = context(ContextKind::InvalidValue).unwrap_or_default();
-    let commands = "train, sweep, compare, optimum, play, figures";
+    let commands = "train, sweep, compare, optimum, play, reproduce, figures";
     match (e.kind(), field) {
         (ErrorKind::InvalidValue | ErrorKind::ValueValidation, Some(field)) => {
             // clap reports an empty list of valid values for a flag given without a value.

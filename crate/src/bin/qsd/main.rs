@@ -7,6 +7,7 @@
 mod args;
 mod output;
 mod progress;
+mod reproduce_table;
 mod sweep_table;
 
 use args::{Cli, Command, ConfigArgs, Format, Scales, Threads};
@@ -109,6 +110,50 @@ fn sweep(
     })?;
     finish(bar);
     Ok(report)
+}
+
+/// `qsd reproduce`: the paper's sweep on each grid asked for (both replica presets unless
+/// `--preset` or `--grid` names one), set beside its published tables. Every grid's flags are
+/// checked before any training.
+fn reproduce(
+    args: &ConfigArgs,
+    threads: &Threads,
+) -> Result<qsd::reproduce::Reproduction, Failure> {
+    use qsd::presets::Preset;
+    let grids: Vec<ConfigArgs> = if args.gives("preset") || args.gives("grid") {
+        vec![args.clone()]
+    } else {
+        [Preset::Replica3x3, Preset::Replica4x4]
+            .map(|p| args.with_preset(p.name()))
+            .to_vec()
+    };
+    let mut plans = Vec::new();
+    for grid in &grids {
+        let checked = grid.checked()?;
+        let published = qsd::paper::comparable(checked.config()).ok_or_else(|| {
+            Failure::Usage(format!(
+                "grid: reproduce needs a layout the paper studied (3x3 with an object on G5, 4x4 with objects on G6, G7, G10, G11) and distances in cells; got {} with objects {:?}, distance {}",
+                checked.config().grid,
+                checked.config().objects,
+                checked.config().distance.name()
+            ))
+        })?;
+        plans.push((checked, published));
+    }
+    let threads = args::threads(threads.count)?;
+    let mut out = Vec::new();
+    for (checked, published) in plans {
+        estimate(checked.config(), published.scales.len(), threads);
+        let bar = Mutex::new(progress::Bar::new("reproduce"));
+        let sweep = parallel::sweep(&checked, published.scales, threads, |done, total| {
+            show(&bar, done, total)
+        })?;
+        finish(bar);
+        let grid = qsd::reproduce::reproduce(&sweep, &published)
+            .ok_or_else(|| Failure::Usage("reproduce: the sweep lacks the paper's rows".into()))?;
+        out.push(grid);
+    }
+    Ok(qsd::reproduce::Reproduction { grids: out })
 }
 
 /// Updates the shared bar (workers report from their own threads).
@@ -229,6 +274,11 @@ fn run(command: Command) -> Result<(), Failure> {
             let agent = qsd::inspect::qfile::parse(&text)?;
             emit(Report::Play(&agent.play()), format)?;
         }
+        Command::Reproduce {
+            config,
+            threads,
+            format,
+        } => emit(Report::Reproduce(&reproduce(&config, &threads)?), format)?,
         Command::Figures {
             config,
             threads,

@@ -7,10 +7,11 @@
 //! piped into `head` do. Any other write failure (a full disk) is [`Failure::Io`].
 
 use crate::args::Format;
-use crate::sweep_table;
+use crate::{reproduce_table, sweep_table};
 use qsd::compare::CompareReport;
 use qsd::metrics::{Curves, CURVE_NAMES};
 use qsd::report::{OptimumReport, PlayReport, SweepReport, TrainReport};
+use qsd::reproduce::Reproduction;
 use qsd::tables::TableRow;
 use std::fmt::Write as _;
 use std::io::{self, BufWriter, Write};
@@ -28,6 +29,8 @@ pub enum Report<'a> {
     Optimum(&'a OptimumReport),
     /// `qsd play` (table or json only).
     Play(&'a PlayReport),
+    /// `qsd reproduce` (table, json or markdown).
+    Reproduce(&'a Reproduction),
     /// The files `qsd figures` wrote, one path a line (whatever the format).
     Written(&'a [PathBuf]),
 }
@@ -77,6 +80,23 @@ pub fn render(out: &mut impl Write, report: Report, format: Format) -> Result<()
         (Report::Play(_), Format::Csv) => {
             return Err(Failure::Unsupported(
                 "format: play prints table or json, not csv",
+            ));
+        }
+        (Report::Reproduce(r), Format::Table) => {
+            out.write_all(reproduce_table::text(r).as_bytes())?
+        }
+        (Report::Reproduce(r), Format::Markdown) => {
+            out.write_all(reproduce_table::markdown(r).as_bytes())?
+        }
+        (Report::Reproduce(r), Format::Json) => json(out, r)?,
+        (Report::Reproduce(_), Format::Csv) => {
+            return Err(Failure::Unsupported(
+                "format: reproduce prints table, json or markdown, not csv",
+            ));
+        }
+        (_, Format::Markdown) => {
+            return Err(Failure::Unsupported(
+                "format: markdown is reproduce's; allowed here: table, json, csv",
             ));
         }
         (Report::Play(r), Format::Table) => out.write_all(play_table(r).as_bytes())?,
