@@ -322,8 +322,9 @@ fn compare_csv(out: &mut impl Write, r: &CompareReport) -> io::Result<()> {
 fn compare_table(r: &CompareReport) -> String {
     let c = &r.config;
     let mut out = format!(
-        "grid {} objects {:?}  alpha {} gamma {} epsilon {} max-steps {} episodes {} runs {} scale {} seed {}\n\n",
-        c.grid, c.objects, c.alpha, c.gamma, c.epsilon, c.max_steps, c.episodes, c.runs, c.scale, c.seed
+        "grid {} objects {:?}  alpha {} gamma {} epsilon {} max-steps {} episodes {} runs {} scale {} seed {}\nstart {}  max success = {} (--success {}); greedy success = the greedy episode cleans the table\n\n",
+        c.grid, c.objects, c.alpha, c.gamma, c.epsilon, c.max_steps, c.episodes, c.runs, c.scale, c.seed,
+        c.start.text(), c.success.words(), c.success.name()
     );
     let line = |a: &str, b: &str, c: &str, d: &str, e: &str, f: &str, g: &str, h: &str| {
         format!("{a:<15} {b:>11} {c:>12} {d:>15} {e:>13} {f:>15} {g:>16} {h:>14}")
