@@ -29,7 +29,7 @@ export function applyPageSettings({ session, views }) {
   const success = SUCCESS_DEFINITIONS[state.success] ?? Object.values(SUCCESS_DEFINITIONS)[0];
   if (success) {
     views.charts.setSuccessCurve(success.curve);
-    $('success-what').textContent = `the share of runs whose episode succeeded: ${success.words} (More settings: Success means).`;
+    $('success-what').textContent = `the share of runs whose episode succeeded: ${success.words} (the Success means setting).`;
   }
   $('distance-what').textContent = perEpisode ? `${unit} in a whole episode; the dashed line is the shortest tour.` : `${unit} per step (the paper’s measure). A larger s should push it down.`;
 }
