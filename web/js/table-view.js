@@ -4,8 +4,16 @@
 
 import { COLORS, ease, fitCanvas } from './canvas-util.js';
 import { cellPlaces } from './layout.js';
-import { drawQValues } from './q-values.js';
+import { drawQValues, valueBox } from './q-values.js';
+import { badgeRadius, drawTourArrows, drawTourBadges, tourLayout } from './tour-path.js';
 import { qn } from './update-text.js';
+
+/** The inspector's sponge in a cell of `size`, cell-relative [x0, y0, x1, y1]: low and centred. */
+const spongeBox = (size) => {
+  const s = size * 0.2;
+  const y0 = size - s * 0.75 - 6;
+  return [size / 2 - s / 2, y0, size / 2 + s / 2, y0 + s / 2];
+};
 
 export class TableView {
   /** @param {HTMLCanvasElement} canvas */
@@ -16,8 +24,10 @@ export class TableView {
     this.objects = new Set([4]);
     this.places = cellPlaces(3, 3, null);
     this.frame = null;
-    /** @type {{state: string, arm: number|null, chosen: number|null, values: number[]|null, after: number|null}|null} */
+    /** @type {{state: string, arm: number|null, chosen: number|null, values: number[]|null, after: number|null, tour?: {sequence: number[], start: number|null}|null}|null} */
     this.inspect = null;
+    /** @type {{step: number, cell: number, x: number, y: number}[]|null} where each step of the drawn tour is numbered */
+    this.tourDrawn = null;
     new ResizeObserver(() => this.draw()).observe(canvas.parentElement);
   }
 
@@ -51,6 +61,18 @@ export class TableView {
     return p ? p.cell : null;
   }
 
+  /**
+   * The centre of cell `g` on the canvas (CSS pixels from its top-left), once drawn.
+   * @param {number} g
+   * @returns {{x: number, y: number}|null}
+   */
+  centreOf(g) {
+    const p = this.places[g];
+    if (!this.box || !p) return null;
+    const { left, top, size } = this.box;
+    return { x: left + (p.col + 0.5) * size, y: top + (p.row + 0.5) * size };
+  }
+
   /** @param {import('./animator.js').Frame} frame */
   setFrame(frame) {
     this.frame = frame;
@@ -59,7 +81,8 @@ export class TableView {
 
   /**
    * Show one state of the inspector instead of the animated episode (null: back to episodes).
-   * `values` (null: hidden) is Q(S,·) before the move; `after` the chosen cell's new value.
+   * `values` (null: hidden) is Q(S,·) before the move; `after` the chosen cell's new value;
+   * `tour` (null: hidden) the greedy tour to draw as a numbered path.
    */
   setInspect(view) {
     this.inspect = view;
@@ -118,6 +141,8 @@ export class TableView {
           ctx.fill();
         }
       }
+      // Small cells under Q-values carry no name (their numbers need the room; the legend says so).
+      if (ins?.values && valueBox(size, false, false).compact) continue;
       ctx.fillStyle = this.objects.has(p.cell) ? '#fff' : COLORS.muted;
       ctx.font = `600 ${Math.max(10, size * 0.13)}px system-ui, sans-serif`;
       ctx.textAlign = 'left';
@@ -136,30 +161,70 @@ export class TableView {
     ctx.textBaseline = 'middle';
     ctx.fillText('robot base', width / 2 + 18, top - 12);
 
+    this.tourDrawn = null;
+    delete this.canvas.dataset.tourSteps;
     if (ins) this.drawInspect(ctx, ins, centre, size);
     else this.drawPath(ctx, frame, visited, centre, size);
   }
 
-  /** The inspector's state: Q-values, the move from the arm's cell to the chosen one, the sponge. */
+  /**
+   * The inspector's state: Q-values, the move from the arm's cell to the chosen one, the
+   * sponge where the arm is, and the greedy tour (its arrows under the numbers, its badges on top).
+   */
   drawInspect(ctx, ins, centre, size) {
+    const tour = ins.tour ? this.layoutTour(ctx, ins, size) : null;
+    const arrows = () => tour && drawTourArrows(ctx, tour);
     if (ins.values) {
-      const compact = drawQValues(ctx, { places: this.places, box: this.box, values: ins.values, chosen: ins.chosen, after: ins.after, format: qn });
+      const compact = drawQValues(ctx, { places: this.places, box: this.box, values: ins.values, chosen: ins.chosen, after: ins.after, format: qn, lift: Boolean(tour), between: tour ? arrows : null });
       this.canvas.dataset.qDigits = compact ? '2' : '3';
-      if (compact) return this.drawMove(ctx, ins, centre, size);
-      ctx.fillStyle = COLORS.ink;
-      ctx.font = `600 ${Math.max(10, size * 0.13)}px system-ui, sans-serif`;
-      ctx.textAlign = 'left';
-      ctx.textBaseline = 'top';
-      for (const p of this.places) ctx.fillText(`G${p.cell + 1}`, this.box.left + p.col * size + 9, this.box.top + p.row * size + 8);
-    }
+      if (!compact) {
+        ctx.fillStyle = COLORS.ink;
+        ctx.font = `600 ${Math.max(10, size * 0.13)}px system-ui, sans-serif`;
+        ctx.textAlign = 'left';
+        ctx.textBaseline = 'top';
+        for (const p of this.places) ctx.fillText(`G${p.cell + 1}`, this.box.left + p.col * size + 9, this.box.top + p.row * size + 8);
+      }
+    } else arrows();
     this.drawMove(ctx, ins, centre, size);
+    if (tour) {
+      drawTourBadges(ctx, tour);
+      this.tourDrawn = tour.steps;
+      this.canvas.dataset.tourSteps = String(tour.steps.length);
+    }
   }
 
-  /** The move: an arrow from the arm's cell to the chosen one, and the sponge there. */
+  /** Where the greedy tour's arrows and numbers go (tour-path.js), clear of the numbers, labels and sponge. */
+  layoutTour(ctx, ins, size) {
+    const { left, top } = this.box;
+    const label = Math.max(10, size * 0.13);
+    const star = Math.max(9, size * 0.16);
+    // The cell name (top left) and the greedy star (top right) keep their corners.
+    const corners = [[0, 0, 6 + label * 2, 4 + label * 1.2], [size - 8 - star, 0, size, 6 + star]];
+    const arm = ins.chosen ?? ins.arm;
+    const keepOut = (g) => [
+      ...corners,
+      ...(ins.values ? [valueBox(size, g === ins.chosen && ins.after !== null, true).box] : []),
+      ...(g === arm ? [spongeBox(size)] : []),
+    ];
+    const r = badgeRadius(size);
+    ctx.font = `700 ${Math.round(r * 1.15)}px system-ui, sans-serif`;
+    return tourLayout({
+      sequence: ins.tour.sequence,
+      start: ins.tour.start ?? null,
+      corner: (g) => ({ x: left + this.places[g].col * size, y: top + this.places[g].row * size }),
+      size,
+      keepOut,
+      objects: new Set([...ins.state].flatMap((c, g) => (c === '-' ? [g] : []))),
+      measure: (text) => ctx.measureText(text).width,
+    });
+  }
+
+  /** The move: an arrow from the arm's cell to the chosen one; the sponge where the arm is now. */
   drawMove(ctx, ins, centre, size) {
-    if (ins.chosen === null) return;
-    const [tx, ty] = centre(ins.chosen);
-    if (ins.arm !== null && ins.arm !== ins.chosen) {
+    const to = ins.chosen ?? ins.arm;
+    if (to === null || to === undefined) return;
+    const [tx, ty] = centre(to);
+    if (ins.chosen !== null && ins.arm !== null && ins.arm !== ins.chosen) {
       // An arrow from the arm's cell to the chosen one.
       const [fx, fy] = centre(ins.arm);
       const ang = Math.atan2(ty - fy, tx - fx);
@@ -179,13 +244,13 @@ export class TableView {
       ctx.lineTo(ex - Math.cos(ang + 0.5) * h, ey - Math.sin(ang + 0.5) * h);
       ctx.fill();
     }
-    // The sponge, low in the chosen cell so its number stays readable.
-    const s = size * 0.2;
+    // The sponge, low in the cell so its number stays readable.
+    const [x0, y0, x1, y1] = spongeBox(size);
     ctx.fillStyle = COLORS.sponge;
     ctx.strokeStyle = '#8d6708';
     ctx.lineWidth = 1.5;
     ctx.beginPath();
-    ctx.roundRect(tx - s / 2, ty + size * 0.5 - s * 0.75 - 6, s, s / 2, 3);
+    ctx.roundRect(tx - size / 2 + x0, ty - size / 2 + y0, x1 - x0, y1 - y0, 3);
     ctx.fill();
     ctx.stroke();
   }
