@@ -1,8 +1,8 @@
 // Draws one answer of the worker's inspector (worker-inspect.js) on the page:
 // the table picture (state S, the chosen cell, Q(S,·) when shown), the arm on
 // the chosen cell, the update written out (update-text.js), the Q-values'
-// legend and the same values as a table for screen readers. Pure view: it
-// reads what it is given and keeps nothing.
+// legend, the same values as a table for screen readers, and the greedy tour
+// in words. Pure view: it reads what it is given and keeps nothing.
 
 import { greedyCells, LEGEND_GRADIENT, scaleOf } from './q-values.js';
 import { cellName, q3, updateText } from './update-text.js';
@@ -63,10 +63,11 @@ function fillTable(shown, cols, caption) {
  * Show `shown` ({state, arm, chosen, values, after}) on the picture and in the table.
  * @param {object} views the page's views (table, arm)
  * @param {object} shown
- * @param {{ showQ: boolean, cols: number, title: string }} o
+ * @param {{ showQ: boolean, cols: number, title: string, tour?: {sequence: number[], start: number|null}|null }} o
+ *   `tour`: the greedy tour to draw as a numbered path (null: none)
  */
-export function drawShown(views, shown, { showQ, cols, title }) {
-  views.table.setInspect({ ...shown, values: showQ ? shown.values : null });
+export function drawShown(views, shown, { showQ, cols, title, tour = null }) {
+  views.table.setInspect({ ...shown, values: showQ ? shown.values : null, tour });
   const clean = cleanCells(shown.state);
   const to = shown.chosen ?? shown.arm;
   const sequence = to === null ? clean : [...clean.filter((g) => g !== to), to];
@@ -107,4 +108,36 @@ export function titleOf(answer, run) {
     ? `run ${run + 1}, episode ${answer.record.episode}, move ${answer.record.step}: state S with ${stateWords(shown.state, shown.arm)}; chose ${cellName(shown.chosen)}`
     : `run ${run + 1}, ${p.finished ? 'trained to the end' : `before episode ${p.episode}`}: state with ${stateWords(shown.state, shown.arm)}`;
   return `Inspector, ${where}`;
+}
+
+/** Steps in words, runs as ranges: [1, 2, 3, 6, 8, 9] is "1–3, 6, 8 and 9". */
+export function listed(xs) {
+  const parts = [];
+  for (let i = 0; i < xs.length;) {
+    let j = i;
+    while (j + 1 < xs.length && xs[j + 1] === xs[j] + 1) j++;
+    if (j - i >= 2) parts.push(`${xs[i]}–${xs[j]}`);
+    else parts.push(...xs.slice(i, j + 1).map(String));
+    i = j + 1;
+  }
+  return parts.length < 2 ? parts.join('') : `${parts.slice(0, -1).join(', ')} and ${parts[parts.length - 1]}`;
+}
+
+/**
+ * The greedy tour in words, the sentence beside its numbered path: its cells in order, its
+ * length, whether it cleans the table, where ties were broken and which steps chose objects.
+ * @param {{sequence: number[], ties: number[], distance: number, steps: number, terminated: boolean}} tour
+ * @param {{ whose: string, start: number|null, objects: Set<number> }} o
+ */
+export function tourText(tour, { whose, start, objects }) {
+  const cells = tour.sequence.map(cellName).join(' → ');
+  const from = start === null ? '' : ` from the arm's start over ${cellName(start)} (badge 0)`;
+  const n = tour.sequence.length;
+  const end = tour.terminated ? 'it cleans the table' : 'it does not clean the table before the step limit';
+  let text = `Greedy tour of ${whose}${from}: ${cells || 'no move'}; ${n} move${n === 1 ? '' : 's'}, distance ${tour.distance.toFixed(2)}; ${end}.`;
+  const tied = tour.ties.flatMap((t, i) => (t > 1 ? [i + 1] : []));
+  if (tied.length) text += ` Tied highest values at step${tied.length > 1 ? 's' : ''} ${listed(tied)} were broken at random (another draw could give another tour).`;
+  const onObjects = tour.sequence.flatMap((g, i) => (objects.has(g) ? [i + 1] : []));
+  if (onObjects.length) text += ` Step${onObjects.length > 1 ? 's' : ''} ${listed(onObjects)} choose${onObjects.length > 1 ? '' : 's'} an object cell (red badge): refused, reward −1.`;
+  return text;
 }

@@ -1,22 +1,37 @@
 // Inside the learner: one run of the settings trained move by move in the
 // engine worker (worker-inspect.js), with Step move, Back, To end of episode,
-// Finish this run, the run picker, Show Q-values and the keyboard shortcuts.
-// Requests go one after another (a held key queues moves in order); each
-// answer is drawn by inspector-view.js.
+// Finish this run, the run picker, Show Q-values, Show greedy tour, a picked
+// state (state-picker.js) and the keyboard shortcuts. Requests go one after
+// another (a held key queues moves in order); each answer is drawn by
+// inspector-view.js. The picture shows the inspected run or, once one is
+// loaded (q-file.js), a loaded Q-table (`session.inspect.source`).
 
 import { toConfig } from './state.js';
 import { say } from './notices.js';
-import { drawShown, shownState, titleOf, writeUpdate } from './inspector-view.js';
+import { drawShown, shownState, stateWords, titleOf, tourText, writeUpdate } from './inspector-view.js';
 
 const $ = (id) => document.getElementById(id);
 
 /** Keys of the inspector; ignored while typing in a text box or with a modifier. */
 const KEYS = { m: 'move', b: 'back', e: 'episode' };
+/** Keys that flip a checkbox of the inspector. */
+const TOGGLES = { q: 'show-q', t: 'show-tour' };
+
+/** The table picture's caption while the inspector draws on it (the episodes' caption comes back after). */
+const NOTE = {
+  state: 'Inside the learner: brown cells are not clean in the state shown, green ones clean, grey ones hold an object. The sponge is where the arm is; a blue arrow and frame mark the move just made.',
+  values: ' With Q-values on, each cell’s colour and number are Q(S,a) (legend below).',
+  tour: ' The dark arrows with numbered badges are the greedy tour (explained below).',
+};
+
+/** Two states' texts have one layout (the same length, objects on the same cells). */
+const sameLayout = (a, b) => a.length === b.length && [...a].every((c, g) => (c === '-') === (b[g] === '-'));
 
 /** @param {object} app the page (main.js) */
 export function createInspector(app) {
   const { session, views } = app;
   const ins = session.inspect;
+  const episodeNote = $('table-note').textContent;
 
   /** The run picked (0-based, as the core counts), clamped to the settings' runs. */
   function pickedRun() {
@@ -48,24 +63,82 @@ export function createInspector(app) {
     return true;
   }
 
-  /** Draw the current answer (the picture, the update, the greedy summary). */
-  function render() {
+  /** Something to show: the loaded table when it is the source, else the inspected run. */
+  async function ensureSource() {
+    if (ins.source === 'loaded' && ins.loaded) return true;
+    ins.source = 'run';
+    return ensure();
+  }
+
+  /**
+   * The source's own state (before any picked one): what it shows, its caption, its greedy
+   * tour and its config.
+   */
+  function base() {
+    const l = ins.loaded;
+    if (ins.source === 'loaded' && l) {
+      return {
+        shown: { state: l.start, arm: null, chosen: null, values: l.row, after: null },
+        title: `Loaded Q-table ${l.name}: Q at the start state`,
+        prefix: `Loaded Q-table ${l.name}`,
+        config: l.config,
+        tour: l.play.tour,
+        whose: `the loaded table ${l.name}`,
+      };
+    }
     const { answer } = ins;
-    if (!answer) return;
+    const p = answer.position;
+    return {
+      shown: shownState(answer),
+      title: titleOf(answer, ins.run),
+      prefix: `Inspector, run ${ins.run + 1} after ${p.moves} move${p.moves === 1 ? '' : 's'}`,
+      config: ins.config,
+      tour: answer.greedy,
+      whose: `run ${ins.run + 1} as trained so far (${p.moves} move${p.moves === 1 ? '' : 's'})`,
+    };
+  }
+
+  /** Draw the current source (the picture, the update, the greedy tour and summary); call it queued. */
+  async function render() {
+    if (ins.source === 'loaded' ? !ins.loaded : !ins.answer) return;
+    const b = base();
+    let { shown, title } = b;
+    // A picked state that no longer fits the layout (another table) starts again from the shown one.
+    if (ins.pick && !sameLayout(ins.pick.state, b.shown.state)) ins.pick = { state: b.shown.state, arm: b.shown.arm };
+    if (ins.pick) {
+      const { state, arm } = ins.pick;
+      const answer = await app.engine.request({ type: 'inspect-row', state, arm, loaded: ins.source === 'loaded' });
+      if (answer.error) return say(`Inspector: ${answer.error.message}`, true);
+      shown = { state, arm, chosen: null, values: answer.row, after: null };
+      title = `${b.prefix}: picked state S with ${stateWords(state, arm)}`;
+    }
     ins.active = true;
     views.animator.clear();
-    const shown = shownState(answer);
-    const title = titleOf(answer, ins.run);
-    const [, cols] = ins.config.grid.split('x').map(Number);
-    drawShown(views, shown, { showQ: $('show-q').checked, cols, title });
-    writeUpdate(answer, ins.config);
+    const [, cols] = b.config.grid.split('x').map(Number);
+    const start = b.config.start ?? null;
+    const showTour = $('show-tour').checked;
+    const tour = showTour ? { sequence: b.tour.sequence, start } : null;
+    drawShown(views, shown, { showQ: $('show-q').checked, cols, title, tour });
+    $('table-note').textContent = NOTE.state + ($('show-q').checked ? NOTE.values : '') + (tour ? NOTE.tour : '');
+    $('tour-text').hidden = !showTour;
+    const objects = new Set([...b.shown.state].flatMap((c, g) => (c === '-' ? [g] : [])));
+    $('tour-text').textContent = showTour ? tourText(b.tour, { whose: b.whose, start, objects }) : '';
+    if (ins.source === 'run') writeUpdate(ins.answer, ins.config);
+    else $('update-panel').hidden = true;
+    app.picker.sync(b.shown.state, cols, b.config.algorithm);
     app.greedySummary.update();
     app.buttons.update();
+  }
+
+  /** Queue a redraw of what is shown (a picked state edited, a checkbox flipped). */
+  function redraw() {
+    return queue(render);
   }
 
   /** One inspector step now (inside a queued request): 'move', 'back', 'episode' or 'finish'. */
   async function stepNow(op) {
     if (!(await ensure())) return;
+    ins.source = 'run';
     if (op === 'back' && !ins.answer.record) return say('Nothing to take back: this is the run’s start.', true);
     const answer = await app.engine.request({ type: 'inspect-step', op });
     if (answer.error) return say(`Inspector: ${answer.error.message}`, true);
@@ -74,7 +147,7 @@ export function createInspector(app) {
     else if (answer.done === null && op === 'back') say('Nothing more to take back.', true);
     else if (op === 'episode' && answer.done) say(`Episode done: ${answer.done.terminated ? 'the table is clean' : 'the step limit ended it'} after ${answer.done.steps} moves, distance ${answer.done.distance.toFixed(2)}.`, true);
     else if (op === 'finish') say(`Run ${ins.run + 1} trained to the end (${answer.position.episodes} episodes).`, true);
-    render();
+    await render();
   }
 
   /** Queue one inspector step (buttons and keys). */
@@ -83,11 +156,30 @@ export function createInspector(app) {
     return queue(() => stepNow(op));
   }
 
-  /** Show the inspected state (Show Q-values on, or a change of run). */
+  /** Show the inspected state (Show Q-values or the tour on, or a change of run). */
   function showNow() {
     if (!app.validation.canStart()) return Promise.resolve();
     return queue(async () => {
-      if (await ensure()) render();
+      if (await ensureSource()) await render();
+    });
+  }
+
+  /**
+   * Pick a state (on: starting from the state shown) or go back to the live one (off).
+   * @param {boolean} on
+   */
+  function setPicking(on) {
+    if (!on) {
+      ins.pick = null;
+      app.picker.sync(null);
+      return ins.active ? redraw() : Promise.resolve();
+    }
+    if (!app.validation.canStart()) return Promise.resolve();
+    return queue(async () => {
+      if (!(await ensureSource())) return app.picker.sync(null);
+      const { shown } = base();
+      ins.pick ??= { state: shown.state, arm: shown.arm };
+      await render();
     });
   }
 
@@ -95,14 +187,18 @@ export function createInspector(app) {
   $('step-back').addEventListener('click', () => step('back'));
   $('step-to-end').addEventListener('click', () => step('episode'));
   $('finish-run').addEventListener('click', () => step('finish'));
-  $('show-q').addEventListener('change', () => {
-    if ($('show-q').checked) showNow();
-    else if (ins.active) render();
-  });
+  for (const id of ['show-q', 'show-tour']) {
+    $(id).addEventListener('change', () => {
+      if ($(id).checked) showNow();
+      else if (ins.active) redraw();
+    });
+  }
   $('f-inspect-run').addEventListener('change', () => {
     $('f-inspect-run').value = String(pickedRun() + 1);
-    if (ins.active) showNow();
-    else app.greedySummary.update();
+    if (ins.active) {
+      ins.source = 'run';
+      showNow();
+    } else app.greedySummary.update();
   });
 
   document.addEventListener('keydown', (e) => {
@@ -115,9 +211,9 @@ export function createInspector(app) {
     if (KEYS[key]) {
       e.preventDefault();
       step(KEYS[key]);
-    } else if (key === 'q') {
+    } else if (TOGGLES[key]) {
       e.preventDefault();
-      $('show-q').click();
+      $(TOGGLES[key]).click();
     }
   });
 
@@ -127,6 +223,8 @@ export function createInspector(app) {
     ins.active = false;
     views.table.setInspect(null);
     $('q-legend').hidden = true;
+    $('tour-text').hidden = true;
+    $('table-note').textContent = episodeNote;
   }
 
   /** The settings changed: the inspected run is another one now (drawn afresh if Q-values are shown). */
@@ -135,14 +233,15 @@ export function createInspector(app) {
     if (!ins.answer || ins.key === key) return;
     ins.answer = null;
     ins.key = '';
+    ins.source = 'run';
     release();
     $('update-panel').hidden = true;
-    if ($('show-q').checked) {
+    if ($('show-q').checked || $('show-tour').checked || ins.pick) {
       queue(async () => {
-        if (await ensure(true)) render();
+        if (await ensure(true)) await render();
       });
     }
   }
 
-  return { step, stepNow, settingsChanged, showNow, release, ensure, pickedRun, queue, render };
+  return { step, stepNow, settingsChanged, showNow, setPicking, release, ensure, pickedRun, queue, render, redraw };
 }

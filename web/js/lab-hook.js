@@ -33,6 +33,13 @@ export function installLabHook(app) {
     get savedQ() { return session.inspect.savedText; },
     get loadedQ() { return session.inspect.loaded; },
     get tableInspect() { return views.table.inspect; },
+    /** The picked state ({state, arm}) or null, and where each step of the drawn greedy tour is numbered. */
+    get pick() { return session.inspect.pick; },
+    get tourDrawn() { return views.table.tourDrawn; },
+    /** The cell under a point of the table picture (CSS pixels from its top-left), a cell's centre, a cell's side. */
+    cellAt: (x, y) => views.table.cellAt(x, y),
+    cellCentre: (g) => views.table.centreOf(g),
+    get cellSize() { return views.table.box?.size ?? null; },
     get armPoseCount() { return session.geometry.get(session.state.grid)?.poses?.length ?? 0; },
   };
 }

@@ -36,6 +36,7 @@ import { createValidation } from './validation.js';
 import { createInspector } from './inspector.js';
 import { createGreedySummary } from './greedy-summary.js';
 import { createQFile } from './q-file.js';
+import { createStatePicker } from './state-picker.js';
 
 const $ = (id) => document.getElementById(id);
 const WORKER_URL = new URL('./worker.js', import.meta.url);
@@ -76,11 +77,14 @@ app.views.animator.setSpeed(session.state.speed);
 attachReadouts(app.views.charts, () => Boolean(session.state.classroom));
 
 // Clicking a cell of the table picture toggles an object there (the layout
-// editor's buttons do the same from the keyboard).
+// editor's buttons do the same from the keyboard); while a state is being
+// picked it marks the cell clean or not (shift+click: the arm goes there).
 $('table-canvas').addEventListener('click', (e) => {
   const rect = e.currentTarget.getBoundingClientRect();
   const g = table.cellAt(e.clientX - rect.left, e.clientY - rect.top);
-  if (g !== null) app.views.gridEditor.toggle(g);
+  if (g === null) return;
+  if (app.picker.active()) app.picker.cellClicked(g, e.shiftKey);
+  else app.views.gridEditor.toggle(g);
 });
 
 // ---------------------------------------------------------- controllers --
@@ -99,6 +103,7 @@ Object.assign(app, {
   exports: createExports(app),
   lessons: createLessonPanel(app),
   inspector: createInspector(app),
+  picker: createStatePicker(app),
   greedySummary: createGreedySummary(app),
   qFile: createQFile(app),
 });

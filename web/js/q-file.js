@@ -6,8 +6,9 @@
 
 import { download } from './export.js';
 import { say } from './notices.js';
-import { drawShown } from './inspector-view.js';
+import { toConfig } from './state.js';
 import { cellName } from './update-text.js';
+import { startState } from './worker-inspect.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -51,7 +52,7 @@ export function createQFile(app) {
       say(`Could not load ${file.name}: ${answer.error.message}`, true);
       return;
     }
-    session.inspect.loaded = answer;
+    session.inspect.loaded = { ...answer, name: file.name };
     const { config, play } = answer;
     const tour = play.tour;
     const words = `${file.name}: run ${play.run + 1} (--run ${play.run}) of ${config.preset ?? 'a custom table'}, ${config.grid}, ${config.algorithm}, s = ${config.scale}, trained ${play.episodes_trained} episodes. `
@@ -60,23 +61,22 @@ export function createQFile(app) {
     $('q-file-text').textContent = words;
     $('q-file-text').hidden = false;
     $('play-loaded').hidden = false;
-    if (config.grid === session.state.grid) {
-      // Its values at the start state, on the picture (the inspector lets go of it).
-      app.inspector.release();
-      $('update-panel').hidden = true;
-      const shown = { state: answer.start, arm: null, chosen: null, values: answer.row, after: null };
+    if (answer.start === startState(toConfig(session.state))) {
+      // Its values at the start state (or at the picked one), on the picture.
+      session.inspect.source = 'loaded';
       $('show-q').checked = true;
-      drawShown(views, shown, { showQ: true, cols: Number(config.grid.split('x')[1]), title: `Loaded Q-table ${file.name}: Q at the start state` });
-      session.inspect.active = true;
+      app.inspector.redraw();
     } else {
-      say(`Loaded ${file.name}; it is for the ${config.grid} grid, so choose that grid to see its values on the picture.`, true);
+      session.inspect.source = 'run';
+      const objects = config.objects.length ? `, objects on ${config.objects.map(cellName).join(', ')}` : ', no objects';
+      say(`Loaded ${file.name}; it is for the ${config.grid} table${objects}, so choose that layout to see its values on the picture.`, true);
     }
   });
 
   $('play-loaded').addEventListener('click', () => {
     const loaded = session.inspect.loaded;
     if (!loaded) return say('Load a Q-table first.', true);
-    if (loaded.config.grid !== session.state.grid) return say(`The loaded table is for the ${loaded.config.grid} grid; choose that grid first.`, true);
+    if (loaded.start !== startState(toConfig(session.state))) return say(`The loaded table is for another table layout (${loaded.config.grid}); choose that layout first.`, true);
     const { tour } = loaded.play;
     views.animator.play(tour.sequence, { kind: 'greedy', label: `Loaded Q-table’s greedy tour: ${tour.sequence.length} moves, distance ${tour.distance.toFixed(2)}` });
   });

@@ -92,6 +92,10 @@ export function createSession(state) {
       answer: null,
       /** the table picture shows the inspector (not an animated episode) */
       active: false,
+      /** @type {'run'|'loaded'} what the inspector's picture shows: the inspected run or the loaded Q-table */
+      source: 'run',
+      /** @type {{state: string, arm: number|null}|null} the state picked (state-picker.js; null: the live one) */
+      pick: null,
       /** @type {Promise<void>} the requests in flight, one after another */
       queue: Promise.resolve(),
       /** @type {object|null} the loaded Q-table's `loaded-q` answer */

@@ -84,6 +84,10 @@ export function createInspectHandler(qsd, plain, typedError, isFatal) {
       }
       case 'inspect-row': {
         const source = msg.loaded ? held.loaded : held.inspector;
+        if (!source) {
+          post({ type: 'error', id, message: msg.loaded ? 'No Q-table is loaded (the engine restarted): load the file again.' : 'No run is being inspected.' });
+          return true;
+        }
         attempt(post, 'row', id, () => ({ row: Array.from(source.row(msg.state, msg.arm ?? undefined)) }));
         return true;
       }

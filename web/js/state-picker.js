@@ -1,0 +1,134 @@
+// Pick a state: which free cells are clean and where the arm is, so that Show
+// Q-values draws Q(S,·) of any state (the core's row() of the run as trained
+// so far, or of the loaded table; inspector.js asks the worker). One toggle
+// button per cell and an arm select work from the keyboard; on the table
+// picture a click on a free cell does the same and shift+click puts the arm
+// there. "Live state" goes back to the state being stepped. The picked state
+// lives in `session.inspect.pick` ({state, arm}, the core's state text).
+
+import { say } from './notices.js';
+import { cellName } from './update-text.js';
+
+const $ = (id) => document.getElementById(id);
+
+const CANVAS_LABEL = {
+  picking: 'The table grid, showing the picked state. Click a free cell to mark it clean or not clean; shift+click puts the arm over a cell (the Pick a state buttons and the Arm over list do the same from the keyboard).',
+};
+
+/** `state` with cell `g`'s clean bit flipped (an object cell stays `-`). */
+export function flipClean(state, g) {
+  const c = state[g];
+  if (c !== '0' && c !== '1') return state;
+  return `${state.slice(0, g)}${c === '1' ? '0' : '1'}${state.slice(g + 1)}`;
+}
+
+/** @param {object} app the page (main.js) */
+export function createStatePicker(app) {
+  const ins = app.session.inspect;
+  const canvas = $('table-canvas');
+  const plainLabel = canvas.getAttribute('aria-label');
+  /** The layout the buttons were built for (the state text with its bits zeroed), and its columns. */
+  let built = '';
+
+  /** Picking is on (the checkbox). */
+  const active = () => $('pick-state').checked;
+
+  /** Edit the picked state and redraw (ignored when nothing is picked). */
+  function edit(change) {
+    if (!ins.pick) return;
+    change(ins.pick);
+    app.inspector.redraw();
+  }
+
+  function toggleClean(g) {
+    if (ins.pick?.state[g] === '-') {
+      say(`${cellName(g)} holds an object: it is never clean. Shift+click (or Arm over) puts the arm there.`, true);
+      return;
+    }
+    edit((p) => { p.state = flipClean(p.state, g); });
+  }
+
+  function putArm(g) {
+    edit((p) => { p.arm = g; });
+  }
+
+  /** Build the buttons and the arm's options for a layout (`state`'s objects, `cols` wide). */
+  function build(state, cols) {
+    const buttons = [...state].map((c, g) => {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.className = 'cell-toggle pick-cell';
+      b.dataset.cell = String(g);
+      if (c === '-') {
+        b.disabled = true;
+        b.classList.add('pick-object');
+        b.textContent = cellName(g);
+        b.setAttribute('aria-label', `${cellName(g)} object (never clean)`);
+      } else {
+        b.setAttribute('aria-label', `${cellName(g)} clean`);
+        const mark = document.createElement('span');
+        mark.className = 'pick-mark';
+        mark.setAttribute('aria-hidden', 'true');
+        b.append(cellName(g), mark);
+        b.addEventListener('click', () => toggleClean(g));
+      }
+      return b;
+    });
+    const cells = $('pick-cells');
+    cells.style.gridTemplateColumns = `repeat(${cols}, var(--cell, 2.4rem))`;
+    cells.replaceChildren(...buttons);
+    const arm = $('pick-arm');
+    arm.replaceChildren(new Option('not moved yet', ''), ...[...state].map((c, g) => new Option(c === '-' ? `${cellName(g)} (object)` : cellName(g), String(g))));
+  }
+
+  /**
+   * Show the picker for the picked state (or hide it, with `layout` null).
+   * @param {string|null} layout the shown source's state text (its objects fix the buttons)
+   * @param {number} [cols]
+   * @param {string} [algorithm] the shown table's rule (only `aware` tells arm cells apart)
+   */
+  function sync(layout, cols, algorithm) {
+    const pick = ins.pick;
+    const on = Boolean(pick && layout);
+    $('state-picker').hidden = !on;
+    $('pick-state').checked = on;
+    canvas.setAttribute('aria-label', on ? CANVAS_LABEL.picking : plainLabel);
+    if (!on) return;
+    const key = `${pick.state.replace(/1/g, '0')}/${cols}`;
+    if (key !== built) {
+      build(pick.state, cols);
+      built = key;
+    }
+    for (const b of $('pick-cells').children) {
+      const g = Number(b.dataset.cell);
+      b.classList.toggle('has-arm', pick.arm === g);
+      if (b.disabled) continue;
+      const clean = pick.state[g] === '1';
+      b.setAttribute('aria-pressed', String(clean));
+      b.lastChild.textContent = clean ? ' ✓' : '';
+    }
+    $('pick-arm').value = pick.arm === null ? '' : String(pick.arm);
+    $('h-pick-arm').textContent = algorithm === 'aware'
+      ? 'The aware rule learns a row for each arm cell, so where the arm is changes the values.'
+      : `The ${algorithm} rule learns one row per state, whatever the arm’s cell: the arm moves only in the pictures.`;
+  }
+
+  /** A click on the table picture while picking: a free cell flips, shift+click moves the arm. */
+  function cellClicked(g, shift) {
+    if (shift) putArm(g);
+    else toggleClean(g);
+  }
+
+  $('pick-state').addEventListener('change', () => app.inspector.setPicking($('pick-state').checked));
+  $('pick-live').addEventListener('click', () => {
+    $('pick-state').checked = false;
+    app.inspector.setPicking(false);
+    $('pick-state').focus();
+  });
+  $('pick-arm').addEventListener('change', () => {
+    const v = $('pick-arm').value;
+    edit((p) => { p.arm = v === '' ? null : Number(v); });
+  });
+
+  return { active, sync, cellClicked };
+}
