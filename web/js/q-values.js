@@ -45,7 +45,7 @@ export function valueBox(size, two, lift) {
   const compact = size < 64;
   const digits = compact ? 2 : 3;
   const font = compact ? Math.max(9, size * 0.25) : Math.min(22, size * 0.21);
-  const cy = size / 2 + (compact ? font * 0.25 : 0) - (lift ? size * (compact ? 0.14 : 0.08) : 0);
+  const cy = size / 2 + (compact ? font * 0.25 : 0) - (lift ? size * (compact ? 0.1 : 0.08) : 0);
   // About 0.6 em a character ("−0.412"), and a little more than the digits' height.
   const half = (font * 0.62 * (digits + 3)) / 2;
   const y0 = cy - (two ? font * 0.55 : 0) - font * 0.45;

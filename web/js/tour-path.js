@@ -19,13 +19,16 @@ function hits(x, y, r, [x0, y0, x1, y1]) {
   return dx * dx + dy * dy < r * r;
 }
 
-/** How far a badge's centre sits inside its cell: clear of the edge (so it is plainly this cell's) where there is room. */
-const insetOf = (size, r) => PAD + r + (size >= 64 ? size * 0.06 : 0);
+/**
+ * How far a badge's centre sits inside its cell: clear of the edge (so it is plainly this
+ * cell's) where there is room; in small cells (under 64 px) nearly on it, below the number.
+ */
+const insetOf = (size, r) => PAD + r + (size >= 64 ? size * 0.06 : -1);
 
 /**
  * The badge places of a cell, cell-relative: on a square inset from its edge, off the value's
  * box and the corner labels, at least a badge apart; the bottom row first (from its centre
- * out), then the top row, then the sides.
+ * out), then the sides, then the top row (nearest the cell above, so the last choice).
  * @param {number} size
  * @param {number} r badge radius
  * @param {number[][]} keepOut rectangles [x0, y0, x1, y1] no badge may touch
@@ -43,8 +46,8 @@ export function slotsOf(size, r, keepOut) {
     .sort((a, b) => Math.abs(a - mid) - Math.abs(b - mid));
   const candidates = [
     ...along.map((a) => ({ x: a, y: size - m })),
-    ...along.map((a) => ({ x: a, y: m })),
     ...along.flatMap((a) => [{ x: m, y: a }, { x: size - m, y: a }]),
+    ...along.map((a) => ({ x: a, y: m })),
   ];
   const out = [];
   for (const p of candidates) {
