@@ -125,6 +125,14 @@ test('axe-core finds no WCAG 2.2 AA violation in the main states, on a desktop a
       await page.locator('#load-q').setInputFiles({ name: 'bad.json', mimeType: 'application/json', buffer: Buffer.from('{"format": "other"}') });
       await page.waitForFunction(() => !document.getElementById('q-file-error').hidden);
     }],
+    ['a picked state with the greedy tour shown', 'runs=20', async (page) => {
+      await page.getByLabel('Show Q-values').check();
+      await page.getByLabel('Show greedy tour').check();
+      await page.getByLabel('Pick a state').check();
+      await page.waitForFunction(() => !document.getElementById('state-picker').hidden && window.qsdLab.tourDrawn);
+      await page.getByRole('button', { name: 'G2 clean' }).click();
+      await page.waitForFunction(() => window.qsdLab.tableInspect?.state[1] === '1');
+    }],
   ];
   const found = [];
   for (const [width, height] of [[1280, 800], [390, 844]]) {
