@@ -298,9 +298,12 @@ test('a loaded Q-table: its greedy tour (LoadedQ.play) drawn, and a picked state
   await writeFile(file, text);
 
   const { page, errors } = await openLab(env, hashOf(QSD));
-  await page.getByLabel('Show greedy tour').check();
+  // Loaded first, before any run is inspected: the picture is the table's own.
   await page.locator('#load-q').setInputFiles(file);
-  await page.waitForFunction(() => window.qsdLab.loadedQ && window.qsdLab.tableInspect?.values && window.qsdLab.tourDrawn);
+  await page.waitForFunction(() => window.qsdLab.loadedQ && window.qsdLab.tableInspect?.values);
+  await page.getByLabel('Show greedy tour').check();
+  await page.waitForFunction(() => window.qsdLab.tourDrawn);
+  assert.equal(await page.evaluate(() => window.qsdLab.inspect), null, 'no run inspected yet');
   let drawn = await drawnTour(page);
   assert.deepEqual(drawn.cells, seq, 'the loaded table’s tour, as qsd play prints it');
   assert.match(await page.locator('#tour-text').textContent(), /Greedy tour of the loaded table run5\.json/);
@@ -311,6 +314,15 @@ test('a loaded Q-table: its greedy tour (LoadedQ.play) drawn, and a picked state
   assert.match(await page.locator('#anim-caption').textContent(), /Loaded Q-table run5\.json: picked state S with G7 clean/);
   drawn = await drawnTour(page);
   assert.deepEqual(drawn.cells, seq, 'the tour stays the table’s own (from the start)');
+
+  // Another layout: the loaded 3×3 table no longer fits, so the picture shows the inspected 3×4 run.
+  await page.getByLabel('Columns').selectOption('4');
+  await page.waitForFunction(() => window.qsdLab.config.grid === '3x4');
+  await page.getByLabel('Show greedy tour').uncheck();
+  await page.getByLabel('Show greedy tour').check();
+  await page.waitForFunction(() => window.qsdLab.inspect?.position && window.qsdLab.tableInspect?.state.length === 12 && window.qsdLab.tourDrawn);
+  assert.equal(await page.evaluate(() => window.qsdLab.pick.state.length), 12, 'the picked state starts again on the new layout');
+  assert.match(await page.locator('#tour-text').textContent(), /Greedy tour of run 1/);
   loaded.free();
   assert.deepEqual(errors, []);
   await page.close();

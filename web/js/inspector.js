@@ -9,6 +9,7 @@
 import { toConfig } from './state.js';
 import { say } from './notices.js';
 import { drawShown, shownState, stateWords, titleOf, tourText, writeUpdate } from './inspector-view.js';
+import { startState } from './worker-inspect.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -63,9 +64,12 @@ export function createInspector(app) {
     return true;
   }
 
-  /** Something to show: the loaded table when it is the source, else the inspected run. */
+  /** The loaded table fits the page's table layout (else its values cannot go on the picture). */
+  const loadedFits = () => Boolean(ins.loaded) && ins.loaded.start === startState(toConfig(session.state));
+
+  /** Something to show: the loaded table when it is the source (and fits), else the inspected run. */
   async function ensureSource() {
-    if (ins.source === 'loaded' && ins.loaded) return true;
+    if (ins.source === 'loaded' && loadedFits()) return true;
     ins.source = 'run';
     return ensure();
   }
@@ -229,6 +233,11 @@ export function createInspector(app) {
 
   /** The settings changed: the inspected run is another one now (drawn afresh if Q-values are shown). */
   function settingsChanged() {
+    if (ins.source === 'loaded' && !loadedFits()) {
+      // Another layout: the loaded table's values no longer fit the picture.
+      ins.source = 'run';
+      release();
+    }
     const key = `${JSON.stringify(toConfig(session.state))}#${pickedRun()}`;
     if (!ins.answer || ins.key === key) return;
     ins.answer = null;
