@@ -119,6 +119,9 @@ test('keyboard alone: pick a state and the arm (aware) and see the core’s row 
   await waitPick(page, state, null);
   const notMoved = Array.from(ins.row(state, undefined));
   await assertShowsRow(page, state, notMoved, 'G1 clean, the arm not moved yet');
+  // The run never starts an episode with G1 clean, so that row is untouched, and the caption says so.
+  assert.ok(notMoved.every((v) => v === 0));
+  assert.match(await page.locator('#anim-caption').textContent(), /every value still 0: nothing learned for this state yet/);
   await page.keyboard.press('ArrowDown');
   await waitPick(page, state, 0);
   const overG1 = Array.from(ins.row(state, 0));
@@ -126,7 +129,7 @@ test('keyboard alone: pick a state and the arm (aware) and see the core’s row 
   await assertShowsRow(page, state, overG1, 'G1 clean, the arm over G1');
   assert.match(await page.locator('#q-table-caption').textContent(), /picked state S with G1 clean, the arm over G1/);
   assert.match(await page.locator('#h-pick-arm').textContent(), /aware rule learns a row for each arm cell/);
-  assert.match(await page.locator('#anim-caption').textContent(), /picked state S/);
+  assert.match(await page.locator('#anim-caption').textContent(), /picked state S with G1 clean, the arm over G1$/);
   await page.locator('.inspector').screenshot({ path: `${SHOTS}/picker-keyboard-panel-1280.png` });
   await page.locator('.scene').screenshot({ path: `${SHOTS}/picker-keyboard-scene-1280.png` });
 

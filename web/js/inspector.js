@@ -114,7 +114,9 @@ export function createInspector(app) {
       const answer = await app.engine.request({ type: 'inspect-row', state, arm, loaded: ins.source === 'loaded' });
       if (answer.error) return say(`Inspector: ${answer.error.message}`, true);
       shown = { state, arm, chosen: null, values: answer.row, after: null };
-      title = `${b.prefix}: picked state S with ${stateWords(state, arm)}`;
+      // A row still all zeros is worth saying: every cell ties, nothing has been learned there.
+      const untouched = answer.row.every((v) => v === 0) ? ' (every value still 0: nothing learned for this state yet)' : '';
+      title = `${b.prefix}: picked state S with ${stateWords(state, arm)}${untouched}`;
     }
     ins.active = true;
     views.animator.clear();
