@@ -180,7 +180,10 @@ export function createInspector(app) {
       app.picker.sync(null);
       return ins.active ? redraw() : Promise.resolve();
     }
-    if (!app.validation.canStart()) return Promise.resolve();
+    if (!app.validation.canStart()) {
+      app.picker.sync(null);
+      return Promise.resolve();
+    }
     return queue(async () => {
       if (!(await ensureSource())) return app.picker.sync(null);
       const { shown } = base();

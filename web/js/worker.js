@@ -36,6 +36,7 @@
 //                                            the episode `{terminated, steps, reward, distance}`, or null
 //   { type: 'inspect-row', id, state, arm, loaded } → { type: 'row', id, row, error }  Q(state,·) of the
 //                                            inspected run, or of the loaded table with `loaded: true`
+//                                            ({ type: 'error', id, message } when there is none)
 //   { type: 'save-q', id }                   → { type: 'saved-q', id, text }  the run's Q-table file (qsd train --save-q)
 //   { type: 'load-q', id, text }             → { type: 'loaded-q', id, config, play, start, row, text, error }
 //                                            play: what qsd play --format json prints; row: Q at `start`
