@@ -287,6 +287,29 @@ test('Show greedy tour draws the core’s greedy tour: one number per step, each
   await page.close();
 });
 
+test('a start cell: badge 0 there, the first move’s arrow from it, and the sentence says so', async () => {
+  const settings = { ...QSD, start: '2' };
+  const config = await configOf(settings);
+  assert.equal(config.start, 2);
+  const ins = new core.qsd.Inspector(config, 0);
+  ins.finish();
+  const seq = Array.from(ins.greedy_tour().sequence);
+  ins.free();
+  const { page, errors } = await openLab(env, hashOf(settings));
+  await page.getByRole('button', { name: 'Finish this run' }).click();
+  await page.waitForFunction(() => window.qsdLab.inspect?.position.finished);
+  await page.getByLabel('Show greedy tour').check();
+  await page.waitForFunction(() => window.qsdLab.tourDrawn);
+  const drawn = await drawnTour(page);
+  assert.deepEqual(drawn.cells, seq);
+  const zero = await page.evaluate(() => window.qsdLab.tourBadges.filter((b) => b.text === '0').map((b) => window.qsdLab.cellAt(b.x, b.y)));
+  assert.deepEqual(zero, [2], 'one badge 0, on G3');
+  assert.match(await page.locator('#tour-text').textContent(), /from the arm's start over G3 \(badge 0\): /);
+  await page.locator('.scene').screenshot({ path: `${SHOTS}/tour-start-G3-1280.png` });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('a loaded Q-table: its greedy tour (LoadedQ.play) drawn, and a picked state shows its row', async () => {
   const config = await configOf(QSD);
   const ins = new core.qsd.Inspector(config, 4);

@@ -121,7 +121,8 @@ export function createInspector(app) {
     ins.active = true;
     views.animator.clear();
     const [, cols] = b.config.grid.split('x').map(Number);
-    const start = b.config.start ?? null;
+    // A fixed start cell (badge 0); none, or "stay" (the greedy episode then starts free), has no badge.
+    const start = Number.isInteger(b.config.start) ? b.config.start : null;
     const showTour = $('show-tour').checked;
     const tour = showTour ? { sequence: b.tour.sequence, start } : null;
     drawShown(views, shown, { showQ: $('show-q').checked, cols, title, tour });

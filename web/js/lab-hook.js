@@ -36,6 +36,7 @@ export function installLabHook(app) {
     /** The picked state ({state, arm}) or null, and where each step of the drawn greedy tour is numbered. */
     get pick() { return session.inspect.pick; },
     get tourDrawn() { return views.table.tourDrawn; },
+    get tourBadges() { return views.table.tourBadges; },
     /** The cell under a point of the table picture (CSS pixels from its top-left), a cell's centre, a cell's side. */
     cellAt: (x, y) => views.table.cellAt(x, y),
     cellCentre: (g) => views.table.centreOf(g),

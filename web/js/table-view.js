@@ -28,6 +28,8 @@ export class TableView {
     this.inspect = null;
     /** @type {{step: number, cell: number, x: number, y: number}[]|null} where each step of the drawn tour is numbered */
     this.tourDrawn = null;
+    /** @type {{text: string, cell: number, x: number, y: number}[]|null} the drawn tour's badges (the start's is "0") */
+    this.tourBadges = null;
     new ResizeObserver(() => this.draw()).observe(canvas.parentElement);
   }
 
@@ -162,6 +164,7 @@ export class TableView {
     ctx.fillText('robot base', width / 2 + 18, top - 12);
 
     this.tourDrawn = null;
+    this.tourBadges = null;
     delete this.canvas.dataset.tourSteps;
     if (ins) this.drawInspect(ctx, ins, centre, size);
     else this.drawPath(ctx, frame, visited, centre, size);
@@ -189,6 +192,7 @@ export class TableView {
     if (tour) {
       drawTourBadges(ctx, tour);
       this.tourDrawn = tour.steps;
+      this.tourBadges = tour.badges.map(({ text, cell, x, y }) => ({ text, cell, x, y }));
       this.canvas.dataset.tourSteps = String(tour.steps.length);
     }
   }
