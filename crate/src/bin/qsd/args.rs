@@ -11,7 +11,9 @@ use qsd::ConfigError;
 /// How the table rows and the episode count are computed (also in the README).
 pub const RULES: &str = "\
 Table rules (the paper's wording is loose; these are exact):
-  max success (%)       maximum over episodes of the success-rate curve (Tables III/IV)
+  max success (%)       maximum over episodes of the success-rate curve (Tables III/IV):
+                        success_rate (--success terminated: every free cell cleaned) or
+                        clean_success_rate (--success clean: and no object cell tried)
   success ep.           first episode from which the success rate stays within a band of
                         that maximum for every later episode; the band is 2 points or
                         3 standard errors, 3*sqrt(p(1-p)/runs), whichever is wider
