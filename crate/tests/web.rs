@@ -159,8 +159,21 @@ fn links_resolve_like_the_command_line() {
 #[wasm_bindgen_test]
 fn the_schema_lists_every_field_and_preset() {
     let s = qsd::web::schema().unwrap();
-    assert_eq!(js_sys::Array::from(&prop(&s, "fields")).length(), 20);
-    assert_eq!(js_sys::Array::from(&prop(&s, "presets")).length(), 2);
+    let length = |key: &str| js_sys::Array::from(&prop(&s, key)).length() as usize;
+    assert_eq!(length("fields"), qsd::schema::FIELDS.len());
+    assert_eq!(length("presets"), qsd::presets::Preset::ALL.len());
+    assert_eq!(
+        length("presets"),
+        4,
+        "paper-3x3, paper-4x4, replica-3x3, replica-4x4"
+    );
+    let success = js_sys::Array::from(&prop(&s, "success_definitions"));
+    assert_eq!(success.length(), 2);
+    let clean = success.get(1);
+    assert_eq!(
+        prop(&clean, "curve").as_string().unwrap(),
+        "clean_success_rate"
+    );
 }
 
 #[wasm_bindgen_test]
