@@ -16,15 +16,15 @@ after(async () => { await env?.close(); });
 test('the page loads with no console error and names every control', async () => {
   const { page, errors } = await openLab(env);
   await waitForStatus(page, 'Ready');
-  for (const label of ['Scale factor s', 'Scale factor s (exact)', 'Learning rate α', 'Discount γ', 'Exploration ε', 'Max steps', 'Episodes', 'Runs', 'Seed', 'Scales', 'Animation speed']) {
+  for (const label of ['Scale factor s', 'Scale factor s (exact)', 'Learning rate α', 'Discount γ', 'Exploration ε', 'Max steps', 'Episodes', 'Runs', 'Seed', 'Scales', 'Animation speed', 'Success means', 'Start cell']) {
     assert.equal(await page.getByLabel(label, { exact: true }).count(), 1, `one control labelled "${label}"`);
   }
   assert.equal(await page.getByLabel('Scale factor s', { exact: true }).getAttribute('type'), 'range');
   const preset = page.getByLabel('Preset', { exact: true });
   // The core's presets, plus a disabled "None" shown only for a link that names none.
   const choosable = preset.locator('option:not([disabled])');
-  assert.deepEqual(await choosable.allTextContents(), ['Paper 3×3', 'Paper 4×4']);
-  assert.deepEqual(await choosable.evaluateAll((os) => os.map((o) => o.value)), ['paper-3x3', 'paper-4x4']);
+  assert.deepEqual(await choosable.allTextContents(), ['Paper 3×3', 'Paper 4×4', 'Replica 3×3 (Tables III, V)', 'Replica 4×4 (Tables IV, VI)']);
+  assert.deepEqual(await choosable.evaluateAll((os) => os.map((o) => o.value)), ['paper-3x3', 'paper-4x4', 'replica-3x3', 'replica-4x4']);
   // Hints state the core's ranges, with the page's own limit where it is tighter.
   assert.match(await page.locator('#h-alpha').textContent(), /\(0, 1\]/);
   assert.match(await page.locator('#h-runs').textContent(), /1 to 100000 in the page \(qsd: up to 1000000\)/);
