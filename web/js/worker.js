@@ -36,6 +36,7 @@
 //                                            the episode `{terminated, steps, reward, distance}`, or null
 //   { type: 'inspect-row', id, state, arm, loaded } → { type: 'row', id, row, error }  Q(state,·) of the
 //                                            inspected run, or of the loaded table with `loaded: true`
+//                                            ({ type: 'error', id, message } when there is none)
 //   { type: 'save-q', id }                   → { type: 'saved-q', id, text }  the run's Q-table file (qsd train --save-q)
 //   { type: 'load-q', id, text }             → { type: 'loaded-q', id, config, play, start, row, text, error }
 //                                            play: what qsd play --format json prints; row: Q at `start`
@@ -161,7 +162,8 @@ function postProgress() {
   const raw = lab.curves();
   const curves = {};
   const transfer = [];
-  for (const key of ['success_rate', 'mean_reward', 'mean_steps', 'mean_episode_distance', 'mean_step_distance']) {
+  // Every curve the core reports, by its own names (`success_rate`, `clean_success_rate`, …).
+  for (const key of raw instanceof Map ? raw.keys() : Object.keys(raw)) {
     curves[key] = own(raw instanceof Map ? raw.get(key) : raw[key], Float64Array);
     transfer.push(curves[key].buffer);
   }
