@@ -1,12 +1,15 @@
 //! The hot loop: a run's episodes of Algorithm 1 under a [`Fast`] rule (Q-learning, Eq. 1, and
 //! Q-SD, Eq. 3) on the sparse table of [`super::table`], step by step.
 //!
-//! Most steps are greedy on a visited row whose maximum is unique: they draw once, read one
-//! summary and one Q value, and their summary update asks one question. Everything else
-//! (exploring, a tie, a first visit) takes a second path that is complete in itself, so the
-//! one hard-to-predict branch of a step is taken early, right after the ε draw, and nothing
-//! decided on one side is carried to the other (carried flags cost registers, and the loop has
-//! few to spare).
+//! Most steps are on a settled row (visited, its maximum unique): a greedy step draws once and
+//! its summary update asks one question (is the moved maximum still above the row's bound on
+//! the rest?); an exploring one draws its cell, and when that is not the maximum and stays below
+//! it, only the bound can change. Tied and new rows take a second path, complete in itself, with
+//! a branch-free summary update. The choice between the two is made once, right after the ε
+//! draw, and nothing decided on one side is carried to the other (carried flags cost registers,
+//! and the loop has few to spare). Two runs interleaved step by step, a branch-free ε choice and
+//! a copy of the loop per layout as a function of its own were all measured slower (README,
+//! Speed).
 //!
 //! The loop is specialised per rule, per action count (9 and 16, the paper's grids) and per
 //! "record a trace or not", and runs many episodes per call so that the per-episode work joins

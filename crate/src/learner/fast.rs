@@ -9,7 +9,8 @@ use super::table::QTable;
 use super::{Episode, Model};
 use crate::rng::RunRng;
 
-/// One run of a [`Fast`] rule: its own Q-table (zero-initialised) and its own generator.
+/// One run of a [`Fast`](crate::rules::Fast) rule: its own Q-table (zero-initialised) and its
+/// own generator.
 #[derive(Debug, Clone)]
 pub struct Learner {
     pub(super) table: QTable,
@@ -23,7 +24,8 @@ impl Learner {
     /// Run `run` of the experiment described by `model`.
     ///
     /// # Panics
-    /// If the model's rule is not a [`Fast`] one ([`Algorithm::fast`]); the others run on
+    /// If the model's rule is not a [`Fast`](crate::rules::Fast) one
+    /// ([`Algorithm::fast`](crate::rules::Algorithm::fast)); the others run on
     /// [`super::RivalLearner`].
     pub fn new(model: &Model, states: usize, run: u64) -> Self {
         let algorithm = model.algorithm();

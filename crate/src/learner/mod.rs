@@ -4,10 +4,11 @@
 //!
 //! * `model.rs`: what every run of an experiment shares ([`Model`], precomputed once) and what
 //!   an episode did ([`Episode`]).
-//! * `table.rs`: the sparse Q-table layout of the fast loop, with cached row summaries and tie
-//!   masks.
-//! * `fast.rs`: the hot loop ([`Learner`]) for the [`Fast`](crate::rules::Fast) rules, Q-learning
-//!   and Q-SD.
+//! * `table.rs`: the sparse Q-table layout of the fast loop, with cached row summaries, tie
+//!   masks and bounds on the values below each maximum.
+//! * `fast.rs`: one run ([`Learner`]) of the [`Fast`](crate::rules::Fast) rules, Q-learning and
+//!   Q-SD, and the tests that hold it to the dense loop.
+//! * `episodes.rs`: the hot loop those runs train with.
 //! * [`rivals`] (`rivals.rs`): the plain dense loop ([`RivalLearner`]) for the rival rules; it runs any rule by
 //!   the book, and the fast loop's results equal its own bit for bit.
 //! * `greedy.rs`: the greedy evaluation walk both loops share.

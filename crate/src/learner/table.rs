@@ -15,14 +15,16 @@
 //!   values (a row takes `actions + 1` floats).
 //!   When the unique maximum drops (at `s > 0` about one step in five, as the penalty pulls the
 //!   chosen value down), it stays the maximum whenever it is still above that bound, and only
-//!   otherwise does the row need a pass (about one step in a hundred).
+//!   otherwise does the row need a pass (at `s = 0.1` on 0.002% of a 3×3 run's steps and 0.4%
+//!   of a 4×4 one's, where it was 19% and 14%; 1–5% at `s ≥ 0.15`).
 //! * **The table is sparse**: a row gets storage when its state is first visited; until then
 //!   it is the shared all-zero row, as in a zero-initialised dense table. A 4×4 run visits about
 //!   140 of its 4096 states, and zeroing a dense 256 KiB table per run cost over 4 ns per step.
 //!
-//! The summary update ([`Entry::after_write`]) is branch-free apart from that rare pass: which
-//! case a step falls in (a new maximum, a dropped one, a tie joined or left) depends on the
-//! float result of the update and was the loop's most frequent misprediction.
+//! When the action was not the row's only maximum, the summary update
+//! ([`Entry::after_write_beside`]) is branch-free: which case a step falls in (a new maximum, a
+//! tie joined or left) depends on the float result of the update and was the loop's most
+//! frequent misprediction.
 
 use crate::policy::{max_value, nth_set_bit, tie_mask};
 use crate::rng::RunRng;
