@@ -44,12 +44,31 @@ export function progressText(p, verb) {
   return `${verb}: episode ${p.episode} of ${p.episodes}${blocked}`;
 }
 
-/** How far the greedy policy is from the shortest tour, as a sentence ('' when the result has no optimum). */
-export function gapText(g) {
-  if (!g || !Number.isFinite(g.optimal_tour_length)) return '';
-  const best = g.optimal_tour_length.toFixed(2);
-  if (g.gap === null || g.gap === undefined || !Number.isFinite(g.gap)) return `The greedy policy does not clean the table, so it cannot be compared with the shortest tour (${best}).`;
+/**
+ * What run 1's greedy policy (the report's `greedy.sequence`: run 0 of the CLI) does, against the
+ * shortest tour, as a sentence ('' without a greedy result). It names the run: the summary over
+ * all runs (greedy-summary.js, allRunsText) gives other numbers. `moves` adds the tour's moves
+ * and distance (the status says them; the curves' heading does not).
+ */
+export function gapText(g, { moves = false } = {}) {
+  if (!g) return '';
+  const who = 'Run\u00a01’s greedy policy';
+  const tour = moves ? ` in ${g.sequence.length} moves (distance ${Number(g.sequence_distance).toFixed(2)})` : '';
+  const hasBest = Number.isFinite(g.optimal_tour_length);
+  const best = hasBest ? g.optimal_tour_length.toFixed(2) : '';
+  if (!g.terminated) {
+    if (!hasBest) return moves ? `${who} does not clean the table${tour}.` : '';
+    return `${who} does not clean the table${tour}, so it cannot be compared with the shortest tour (${best}).`;
+  }
+  if (!hasBest || !Number.isFinite(g.gap)) return moves ? `${who} cleans the table${tour}.` : '';
   const pct = Math.round(g.gap * 100);
-  if (pct <= 0) return `The greedy policy moves as little as the shortest tour (${best}).`;
-  return `The greedy policy moves ${pct}% further than the shortest tour (${best}).`;
+  const cleans = moves ? `cleans the table${tour} and ` : '';
+  if (pct <= 0) return `${who} ${cleans}moves as little as the shortest tour (${best}).`;
+  return `${who} ${cleans}moves ${pct}% further than the shortest tour (${best}).`;
+}
+
+/** What every run's greedy policy does, in a sentence ('' without the spread): "Over all 1000 runs, 80.5% of greedy policies clean the table." */
+export function allRunsText(g, runs) {
+  if (!g || !Number.isFinite(g.success_rate)) return '';
+  return `Over all ${runs} runs, ${(g.success_rate * 100).toFixed(1)}% of greedy policies clean the table.`;
 }

@@ -5,7 +5,7 @@
 
 import { toConfig } from './state.js';
 import { say, showRunError } from './notices.js';
-import { gapText, progressText, runLabel, runNames } from './labels.js';
+import { allRunsText, gapText, progressText, runLabel, runNames } from './labels.js';
 import { focusFor } from './core-fields.js';
 import { createMeter } from './meter.js';
 
@@ -182,13 +182,12 @@ export function createTraining(app) {
     const parsed = JSON.parse(msg.json);
     session.result = { json: msg.json, config: run.config, parsed, runId: run.id };
     const g = parsed.greedy;
-    const greedy = g
-      ? ` Greedy policy: ${g.terminated ? 'cleans the table' : 'does not clean the table'} in ${g.sequence.length} moves, distance ${Number(g.sequence_distance).toFixed(2)}.`
-      : '';
     const gap = gapText(g);
     $('gap-text').textContent = gap;
     $('gap-text').hidden = !gap;
-    say(`Finished: ${run.config.runs} runs × ${run.config.episodes} episodes.${greedy}${gap ? ` ${gap}` : ''}`, true);
+    const greedy = gapText(g, { moves: true });
+    const all = allRunsText(g, run.config.runs);
+    say(`Finished: ${run.config.runs} runs × ${run.config.episodes} episodes.${greedy ? ` ${greedy}` : ''}${all ? ` ${all}` : ''}`, true);
     app.greedySummary.update();
     app.reload.save();
     app.buttons.update();
