@@ -63,6 +63,9 @@ export function engineEvents(app) {
         break;
       case 'reset-done':
         break;
+      case 'warm-up':
+        app.session.engine.warmUp = { ms: msg.ms, finished: msg.finished, error: msg.error };
+        break;
       case 'error':
         showEngineError(`The training engine reported an error: ${msg.message}`);
         break;

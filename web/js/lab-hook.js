@@ -16,6 +16,8 @@ export function installLabHook(app) {
     get keptCount() { return session.kept.length; },
     /** The engine is loaded and the link has been read into the settings. */
     get engineReady() { return app.engine.ready && session.engine.linkRead; },
+    /** How the worker's idle warm-up of the training loops ended ({ms, finished, error}), or null before. */
+    get warmUp() { return session.engine.warmUp ?? null; },
     /** The core's config of the current settings (what Train would send). */
     get config() { return toConfig(session.state); },
     /** The chart panel (the chart tests inject curves and read its draw counters). */

@@ -80,6 +80,8 @@ export function createSession(state) {
       linkRead: false,
       /** restarts after a crash of a loaded engine */
       restarts: 0,
+      /** how the worker's idle warm-up ended ({ms, finished, error}), null until it has */
+      warmUp: null,
     },
     /** The inspector (inspector.js): one run stepped move by move in the engine worker. */
     inspect: {

@@ -44,6 +44,8 @@
 // Worker → page, unprompted:
 //   { type: 'ready', schema }                after the wasm has loaded: the core's schema()
 //   { type: 'load-error', message }          the wasm failed to load
+//   { type: 'warm-up', ms, finished, error } the idle warm-up of the training loops ended (warm-up.js):
+//                                            finished, or stopped early by real work or an error
 //   { type: 'progress', run, progress, curves, stderr, live, running, finished, steps_per_second }
 //                                            steps_per_second: environment steps per second of the
 //                                            engine's own time (inside advance()) in this training, 0
@@ -56,6 +58,7 @@
 
 import init, * as qsd from '../pkg/qsd.js';
 import { createInspectHandler } from './worker-inspect.js';
+import { warmUp } from './warm-up.js';
 
 const SLICE_MS = 16;      // target duration of one advance() at full pace
 const REPORT_MS = 100;    // how often progress goes to the page
@@ -410,6 +413,8 @@ const ready = init({ module_or_path: new URL('../pkg/qsd_bg.wasm', import.meta.u
   (exports) => {
     wasmMemory = exports.memory ?? null;
     self.postMessage({ type: 'ready', schema: plain(qsd.schema()) });
+    // While idle, get the training loops optimised before the first Train (warm-up.js).
+    warmUp(qsd, () => train.running || job.lab !== null, (end) => self.postMessage({ type: 'warm-up', ...end }));
     return true;
   },
   (e) => {
