@@ -31,6 +31,15 @@ impl Agent {
         }
     }
 
+    /// Brings a run's table back into cache before it trains again, when it has trained
+    /// before: the fast loop's sparse table (a rival's dense one is left as it is).
+    pub fn warm(&self) {
+        match self {
+            Agent::Fast(l) if l.episodes_done() > 0 => l.warm(),
+            _ => {}
+        }
+    }
+
     /// The most memory one run's table may take (for sizing blocks of runs side by side).
     pub fn max_bytes(m: &Model, states: usize) -> u64 {
         if m.algorithm().fast() {

@@ -246,6 +246,9 @@ impl Trainer {
             let mut pass = 0u64;
             for (i, slot) in self.block.iter_mut().enumerate() {
                 let run = self.block_start + i as u64;
+                if let Some(l) = slot {
+                    l.warm();
+                }
                 let learner = slot.get_or_insert_with(|| self.exp.learner(run));
                 let trace = (i == 0).then_some(&mut self.trace);
                 let live = &mut self.live;

@@ -47,6 +47,11 @@ impl Learner {
         self.rest = model.first_start();
     }
 
+    /// Brings this run's table back into cache before it trains again (see `warm.rs`).
+    pub fn warm(&self) {
+        super::warm::warm(&self.table);
+    }
+
     /// How many episodes this run has learned from.
     pub fn episodes_done(&self) -> usize {
         self.next_episode

@@ -12,6 +12,8 @@
 //! * [`rivals`] (`rivals.rs`): the plain dense loop ([`RivalLearner`]) for the rival rules; it runs any rule by
 //!   the book, and the fast loop's results equal its own bit for bit.
 //! * `greedy.rs`: the greedy evaluation walk both loops share.
+//! * `warm.rs`: reading a run's table back into cache before it trains again (the page's
+//!   `Lab` trains runs a window of episodes at a time).
 //! * `stepper.rs`: the dense loop cut at each move ([`Stepper`]), with every update's numbers,
 //!   for the inspector; batch training never runs it.
 //!
@@ -25,6 +27,7 @@ mod model;
 pub mod rivals;
 mod stepper;
 mod table;
+mod warm;
 
 pub use fast::Learner;
 pub use model::{Episode, Model};
