@@ -234,15 +234,26 @@ impl Trainer {
     /// The rounds go in passes, each of as many rounds as the budget left allows at the last
     /// pass's pace: a pass trains each run of the block for all its rounds before the next
     /// run, so the curves still grow in whole episodes. A budget of one step is one round.
+    ///
+    /// A pass costs more than its steps: it brings every table of the block back into cache,
+    /// and a block left unfinished at the end of a call holds all its tables at once, each
+    /// made in memory that is no longer in cache. So a call may run up to a quarter of its
+    /// budget over or under to avoid a pass: it finishes the block when the rest of it fits
+    /// in a quarter of the budget, and starts no other pass with less than a quarter left.
     pub fn advance(&mut self, step_budget: u64) -> bool {
         let episodes = self.exp.model.episodes();
+        let slack = step_budget / 4;
         let mut steps = 0u64;
         while !self.block.is_empty() {
             let left = step_budget.saturating_sub(steps);
-            let window = usize::try_from(left / self.round_steps.max(1))
+            let rest = episodes - self.episode;
+            let mut window = usize::try_from(left / self.round_steps.max(1))
                 .unwrap_or(usize::MAX)
-                .clamp(1, episodes - self.episode);
-            let last = self.episode + window == episodes;
+                .clamp(1, rest);
+            if ((rest - window) as u64).saturating_mul(self.round_steps) <= slack {
+                window = rest;
+            }
+            let last = window == rest;
             let mut pass = 0u64;
             for (i, slot) in self.block.iter_mut().enumerate() {
                 let run = self.block_start + i as u64;
@@ -268,10 +279,10 @@ impl Trainer {
             self.episode += window;
             steps += pass;
             self.steps += pass;
-            if self.episode == episodes {
+            if last {
                 self.finish_block();
             }
-            if steps >= step_budget {
+            if step_budget.saturating_sub(steps) <= slack {
                 break;
             }
         }
@@ -407,6 +418,40 @@ mod tests {
         assert_eq!(t.steps_done(), steps.round() as u64);
         while !t.advance(1000) {}
         assert_eq!(t.report().unwrap(), exp(30, false).train());
+    }
+
+    #[test]
+    fn a_call_finishes_a_block_whose_rest_fits_in_a_quarter_of_its_budget() {
+        // 10 runs of at most 10 steps an episode: the first pass's pace is 100 steps a round.
+        let e = exp(10, false);
+        assert_eq!(e.checked().config().max_steps, 10);
+        let mut t = Trainer::new(e.clone());
+        // 24 rounds fit; the other 6 take at most 600 steps, a quarter of the budget.
+        assert!(t.advance(2400));
+        assert_eq!(t.report().unwrap(), e.train());
+        // 20 rounds fit, and the other 10 may take more than a quarter of the budget.
+        let mut t = Trainer::new(e);
+        assert!(!t.advance(2000));
+        assert_eq!(t.progress().episode, 20);
+    }
+
+    #[test]
+    fn a_call_starts_no_pass_with_less_than_a_quarter_of_its_budget_left() {
+        let e = exp(20, false);
+        let first_block = e.run_range(0..10).totals.total_steps();
+        let mut t = Trainer::new(e.clone());
+        t.block_runs = 10;
+        t.start_block(0);
+        // The first block in one pass, then a tenth of it left: not worth a pass of the next.
+        t.advance(first_block + first_block / 10);
+        let p = t.progress();
+        assert_eq!(
+            (p.runs_done, p.block_start, p.episode),
+            (10, 10, 0),
+            "{p:?}"
+        );
+        while !t.advance(first_block) {}
+        assert_eq!(t.report().unwrap(), e.train());
     }
 
     #[test]
