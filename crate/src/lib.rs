@@ -3,7 +3,7 @@
 //! The core of Q-SD Lab: the table-cleaning MDP of Rajamohan & Jagatheesaperumal, Q-learning
 //! (Eq. 1) and Q-SD (Eq. 3), many-run experiments, the paper's Tables III–VI and the UR10's
 //! kinematics. It knows nothing about the browser or the terminal: the `qsd` command line and
-//! the wasm bindings ([`web`], wasm32 only) are two thin front doors onto [`Experiment`].
+//! the wasm bindings (`web`, wasm32 only) are two thin front doors onto [`Experiment`].
 //!
 //! ```
 //! use qsd::{Experiment, presets::Preset};
