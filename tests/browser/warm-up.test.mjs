@@ -42,7 +42,7 @@ test('left alone, the worker warms its loops up to the end, and a Train then giv
 test('a Train at once cuts the warm-up short or follows it, and its numbers are the CLI’s', async () => {
   const { page, errors } = await openLab(env, `auto=0&${new URLSearchParams(SETTINGS)}`);
   const json = await trainedJson(page);
-  // Cut short at its next slice, or (when the training was over first) resumed to its end.
+  // Cut short at its next slice (a lab exists from the Train on), or finished before the Train.
   await page.waitForFunction(() => window.qsdLab.warmUp !== null, null, { timeout: 30_000 });
   const warm = await page.evaluate(() => window.qsdLab.warmUp);
   assert.equal(warm.error, null);

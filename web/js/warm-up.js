@@ -23,7 +23,8 @@ const WARM_RULES = ['qsd', 'q'];
 /**
  * Start warming up in the background.
  * @param {any} qsd the wasm core's bindings (resolve_config, Lab)
- * @param {() => boolean} busy true while real work runs (then the warm-up stops)
+ * @param {() => boolean} busy true once real work has started (a training's lab or a sweep job
+ *   exists): the warm-up then stops for good
  * @param {(end: { ms: number, finished: boolean, error: string | null }) => void} [onEnd] told how it
  *   ended: `finished`, or stopped early by real work or by an `error` (the tests check there is none)
  */

@@ -414,7 +414,7 @@ const ready = init({ module_or_path: new URL('../pkg/qsd_bg.wasm', import.meta.u
     wasmMemory = exports.memory ?? null;
     self.postMessage({ type: 'ready', schema: plain(qsd.schema()) });
     // While idle, get the training loops optimised before the first Train (warm-up.js).
-    warmUp(qsd, () => train.running || job.lab !== null, (end) => self.postMessage({ type: 'warm-up', ...end }));
+    warmUp(qsd, () => train.lab !== null || job.lab !== null, (end) => self.postMessage({ type: 'warm-up', ...end }));
     return true;
   },
   (e) => {
