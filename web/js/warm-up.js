@@ -7,8 +7,9 @@
 // three to four times as long as the next one (paper-3x3 in Node: 179 ms, then 34-53 ms;
 // the first slice alone 57 ms for 200 000 steps, against 12 ms once optimised).
 //
-// So, once the engine is ready, the worker trains two small labs, one per rule with a loop of
-// its own (Q-SD and Q-learning; the other rules share the dense loop, and are rarely chosen),
+// So, once the engine is ready, the worker trains two small labs, one per rule of the fast loop
+// (Q-SD and Q-learning, each with its own copy; the other rules run on the dense loop of
+// learner/rivals.rs, and are rarely chosen),
 // in short slices, each its own task: a message from the page is handled between two slices,
 // and real work (a training or a sweep job) ends the warm-up, since it warms the loops itself.
 // The core has no global state: nothing a warm-up trains can change another lab's numbers.
