@@ -167,7 +167,9 @@ export function createTraining(app) {
     const p = msg.progress;
     if (!msg.finished) say(progressText(p, run.status === 'running' ? 'Training' : 'Paused'), run.status !== 'running');
     if (msg.live && msg.live.length) {
-      const meta = { kind: run.stepping ? 'step' : 'live', label: `Live ε-greedy episode ${p.episode} of run ${p.block_start + 1}` };
+      // Named as a training episode, not "live": the animation may still be playing it after
+      // the training has finished.
+      const meta = { kind: run.stepping ? 'step' : 'live', label: `Training episode ${p.episode} of run ${p.block_start + 1} (ε-greedy)` };
       if (run.stepping) views.animator.play(msg.live, meta);
       else views.animator.offer(msg.live, meta);
     }
