@@ -2,8 +2,9 @@
 //! name, its CLI flag (which is also its URL key), its kind, allowed range, unit and one-line
 //! help. The CLI builds its flags and `--help` from [`FIELDS`]; the page gets the same table
 //! through the wasm binding and builds its controls, option lists, hints and URL handling from
-//! it. Checking a value ([`Field::check`]) and reading a value from text ([`Field::parse_real`] and its siblings) live
-//! here too, so a number means the same thing on the command line, in JSON and in a link.
+//! it. Checking a value ([`Field::check`]) and reading a value from text ([`Field::parse_real`]
+//! and its siblings) live here too, so a number means the same thing on the command line, in
+//! JSON and in a link.
 //! [`crate::resolve()`] turns a preset plus the fields given into a [`crate::Config`].
 
 use crate::distance::DistanceModel;
