@@ -6,7 +6,7 @@
 // so links keep their length mid-move instead of shrinking as a straight
 // blend of the end points would.
 
-import { COLORS, ease, fitCanvas } from './canvas-util.js';
+import { COLORS, ease, fitCanvas, font } from './canvas-util.js';
 
 const CHAIN = ['base', 'shoulder', 'elbow', 'wrist', 'tool'];
 const DEG = 180 / Math.PI;
@@ -111,7 +111,7 @@ export class ArmView {
     ctx.clearRect(0, 0, width, height);
     if (!this.poses || !this.table) {
       ctx.fillStyle = COLORS.muted;
-      ctx.font = '13px system-ui, sans-serif';
+      ctx.font = font(13);
       ctx.textAlign = 'center';
       ctx.fillText('Loading the arm geometry…', width / 2, height / 2);
       return;
@@ -131,7 +131,7 @@ export class ArmView {
 
   caption(ctx, text, x, y) {
     ctx.fillStyle = COLORS.muted;
-    ctx.font = '600 12px system-ui, sans-serif';
+    ctx.font = font(12, 600);
     ctx.textAlign = 'left';
     ctx.textBaseline = 'top';
     ctx.fillText(text, x, y);
@@ -206,7 +206,10 @@ export class ArmView {
     const sx = (r, z) => [ox + r * scale, oy - z * scale];
 
     // The long caption only where it fits (a phone's half-width box has room for two words).
-    this.caption(ctx, box.w >= 200 ? 'Side view (in the arm’s plane)' : 'Side view', box.x + 4, 4);
+    // The long caption only where it fits (presenter mode draws it larger).
+    ctx.font = font(12, 600);
+    const long = 'Side view (in the arm’s plane)';
+    this.caption(ctx, ctx.measureText(long).width <= box.w - 8 ? long : 'Side view', box.x + 4, 4);
     // Table: a slab at z = 0 over the cells' span, with legs.
     const near = Math.min(...toolR) - cs / 2;
     const far = Math.max(...toolR) + cs / 2;
@@ -233,7 +236,7 @@ export class ArmView {
     // Joint angles, for students matching the picture to the numbers.
     const j = arm.joints;
     ctx.fillStyle = COLORS.muted;
-    ctx.font = '11px system-ui, sans-serif';
+    ctx.font = font(11);
     ctx.textAlign = 'center';
     ctx.textBaseline = 'bottom';
     const deg = (v) => `${(v * DEG).toFixed(0)}°`;

@@ -26,37 +26,63 @@ export const COLORS = {
 /** Distinct, colour-blind-friendly colours for kept curves (Okabe–Ito). */
 export const SERIES_COLORS = ['#0072b2', '#e69f00', '#009e73', '#cc79a7', '#56b4e9', '#d55e00', '#8c6d1f', '#999999'];
 
-/** Each drawn canvas's CSS width, kept by one observer (made on first use: Node has none). */
-const widths = new WeakMap();
+/** Each drawn canvas's CSS box, kept by one observer (made on first use: Node has none). */
+const boxes = new WeakMap();
 let resizes = null;
 function observe(canvas) {
   resizes ??= new ResizeObserver((entries) => {
-    for (const e of entries) if (e.contentRect.width > 0) widths.set(e.target, e.contentRect.width);
+    for (const e of entries) if (e.contentRect.width > 0) boxes.set(e.target, { width: e.contentRect.width, height: e.contentRect.height });
   });
   resizes.observe(canvas);
+}
+
+/**
+ * Where the stage fills the window (css/lab.css: wide and tall enough), its canvases take
+ * their height from their box; elsewhere from their width and an aspect ratio.
+ */
+const FILL_QUERY = '(min-width: 1100px) and (min-height: 640px)';
+let fillMedia = null;
+function stageFills(canvas) {
+  if (!canvas.closest?.('.stage')) return false;
+  fillMedia ??= window.matchMedia(FILL_QUERY);
+  return fillMedia.matches;
+}
+
+/**
+ * The page's text scale for canvas text (presenter mode: every label at least 18 px).
+ * Views multiply their font sizes by `TEXT.scale`; exported figures do not.
+ */
+export const TEXT = { scale: 1 };
+
+/** A canvas font string at `px` CSS pixels times the page's text scale. */
+export function font(px, weight = 'normal') {
+  return `${weight} ${Math.round(px * TEXT.scale * 10) / 10}px system-ui, sans-serif`;
 }
 
 /**
  * Size a canvas's backing store to its CSS box times devicePixelRatio and
  * return a context whose units are CSS pixels.
  * @param {HTMLCanvasElement} canvas
- * @param {number} aspect height / width, used when the canvas has no CSS height
+ * @param {number} aspect height / width, used when the canvas's height is not set by the stage
  * @returns {{ ctx: CanvasRenderingContext2D, width: number, height: number }}
  */
 export function fitCanvas(canvas, aspect) {
   const dpr = window.devicePixelRatio || 1;
-  // The box's width comes from a ResizeObserver after the first frame: reading clientWidth
+  // The box comes from a ResizeObserver after the first frame: reading clientWidth
   // in every animation frame would force a layout of the whole page each time.
-  if (!widths.has(canvas)) {
-    widths.set(canvas, canvas.clientWidth || canvas.parentElement.clientWidth || 400);
+  if (!boxes.has(canvas)) {
+    boxes.set(canvas, { width: canvas.clientWidth || canvas.parentElement.clientWidth || 400, height: canvas.clientHeight });
     observe(canvas);
   }
-  const width = Math.max(100, Math.round(widths.get(canvas)));
-  const height = Math.round(width * aspect);
+  const box = boxes.get(canvas);
+  const width = Math.max(100, Math.round(box.width));
+  const fill = stageFills(canvas) && box.height > 40;
+  const height = fill ? Math.round(box.height) : Math.round(width * aspect);
+  if (fill && canvas.style.height) canvas.style.height = '';
   if (canvas.width !== Math.round(width * dpr) || canvas.height !== Math.round(height * dpr)) {
     canvas.width = Math.round(width * dpr);
     canvas.height = Math.round(height * dpr);
-    canvas.style.height = `${height}px`;
+    if (!fill) canvas.style.height = `${height}px`;
   }
   const ctx = canvas.getContext('2d');
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);

@@ -2,7 +2,7 @@
 // `greedy.tours`): how many clean the table, their mean tour, the inspected
 // run's own tour, and a histogram of the tours' gaps to the shortest tour.
 
-import { COLORS, fitCanvas } from './canvas-util.js';
+import { COLORS, fitCanvas, font } from './canvas-util.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -64,7 +64,7 @@ function drawHistogram(canvas, greedy, mine) {
   ctx.stroke();
   ctx.setLineDash([]);
   ctx.fillStyle = COLORS.muted;
-  ctx.font = '11px system-ui, sans-serif';
+  ctx.font = font(11);
   ctx.textAlign = 'right';
   ctx.textBaseline = 'middle';
   ctx.fillText(String(max), m.l - 4, m.t + 4);

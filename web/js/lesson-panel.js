@@ -110,6 +110,10 @@ export function createLessonPanel(app) {
       }
       await settle();
       if (s.question) say(`Ask the class: ${s.question}`, true);
+      // Bring what the question is about into view: the sweep's tables, else the stage's curves
+      // (on a wide screen the stage is always in view; on a phone it is above the lesson).
+      const about = s.do.includes('sweep') ? $('panel-sweep') : s.do.some((a) => a.startsWith('show-')) ? $('table-canvas') : $('charts-heading').parentElement;
+      about.scrollIntoView({ block: 'nearest' });
     } finally {
       button.setAttribute('aria-disabled', 'false');
     }

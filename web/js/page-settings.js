@@ -2,6 +2,10 @@
 // and the distance chart's view with its caption in the distance model's unit.
 
 import { DISTANCE_MODELS, PRESETS, SUCCESS_DEFINITIONS } from './state.js';
+import { TEXT } from './canvas-util.js';
+
+/** Canvas text in presenter mode: 11 px labels become 18 px (css/lab.css does the same for HTML). */
+const PRESENTER_TEXT = 1.65;
 
 const $ = (id) => document.getElementById(id);
 
@@ -14,6 +18,13 @@ export function applyPageSettings({ session, views }) {
   const { state } = session;
   document.body.classList.toggle('classroom', Boolean(state.classroom));
   document.body.classList.toggle('presenter', Boolean(state.presenter));
+  const scale = state.presenter ? PRESENTER_TEXT : 1;
+  if (TEXT.scale !== scale) {
+    TEXT.scale = scale;
+    views.table.draw();
+    views.arm.draw();
+    views.charts.redraw();
+  }
   views.charts.setPlainLabels(Boolean(state.classroom));
   views.charts.setBands(state.bands !== false);
   views.animator.setSpeed(state.speed);
@@ -29,7 +40,7 @@ export function applyPageSettings({ session, views }) {
   const success = SUCCESS_DEFINITIONS[state.success] ?? Object.values(SUCCESS_DEFINITIONS)[0];
   if (success) {
     views.charts.setSuccessCurve(success.curve);
-    $('success-what').textContent = `the share of runs whose episode succeeded: ${success.words} (the Success means setting).`;
+    $('success-what').textContent = `share of runs: ${success.words}`;
   }
-  $('distance-what').textContent = perEpisode ? `${unit} in a whole episode; the dashed line is the shortest tour.` : `${unit} per step (the paper’s measure). A larger s should push it down.`;
+  $('distance-what').textContent = perEpisode ? `${unit} in a whole episode; dashed: the shortest tour` : `${unit} per step (Fig. 7); dashed: the shortest tour`;
 }

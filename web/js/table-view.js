@@ -2,7 +2,7 @@
 // the sponge takes through the episode being animated; or, for the inspector,
 // one state S with the move chosen from it and Q(S,·) on the cells (q-values.js).
 
-import { COLORS, ease, fitCanvas } from './canvas-util.js';
+import { COLORS, ease, fitCanvas, font } from './canvas-util.js';
 import { cellPlaces } from './layout.js';
 import { drawQValues, valueBox } from './q-values.js';
 import { badgeRadius, drawTourArrows, drawTourBadges, tourLayout } from './tour-path.js';
@@ -105,9 +105,14 @@ export class TableView {
       return [left + (p.col + 0.5) * size, top + (p.row + 0.5) * size];
     };
 
-    const frame = this.frame ?? { sequence: [], reached: 0, from: null, to: null, t: 1 };
+    // A frame or inspected state of another grid (the settings changed under it) is not drawn:
+    // its cells do not exist on this table.
+    const n = this.places.length;
+    const fits = (cells) => cells.every((c) => c === null || c === undefined || (c >= 0 && c < n));
+    const empty = { sequence: [], reached: 0, from: null, to: null, t: 1 };
+    const frame = this.frame && fits([...this.frame.sequence, this.frame.from, this.frame.to]) ? this.frame : empty;
     const visited = frame.sequence.slice(0, frame.reached);
-    const ins = this.inspect;
+    const ins = this.inspect && this.inspect.state.length === n ? this.inspect : null;
     const cleaned = ins
       ? new Set([...ins.state].flatMap((c, g) => (c === '1' ? [g] : [])))
       : new Set(visited.filter((c) => !this.objects.has(c)));
@@ -146,7 +151,7 @@ export class TableView {
       // Small cells under Q-values carry no name (their numbers need the room; the legend says so).
       if (ins?.values && valueBox(size, false, false).compact) continue;
       ctx.fillStyle = this.objects.has(p.cell) ? '#fff' : COLORS.muted;
-      ctx.font = `600 ${Math.max(10, size * 0.13)}px system-ui, sans-serif`;
+      ctx.font = font(Math.max(10, size * 0.13), 600);
       ctx.textAlign = 'left';
       ctx.textBaseline = 'top';
       ctx.fillText(`G${p.cell + 1}`, x + pad + 4, y + pad + 3);
@@ -158,7 +163,7 @@ export class TableView {
     ctx.arc(width / 2, top - 12, 12, 0, 2 * Math.PI);
     ctx.fill();
     ctx.fillStyle = COLORS.muted;
-    ctx.font = '11px system-ui, sans-serif';
+    ctx.font = font(11);
     ctx.textAlign = 'left';
     ctx.textBaseline = 'middle';
     ctx.fillText('robot base', width / 2 + 18, top - 12);
@@ -182,7 +187,7 @@ export class TableView {
       this.canvas.dataset.qDigits = compact ? '2' : '3';
       if (!compact) {
         ctx.fillStyle = COLORS.ink;
-        ctx.font = `600 ${Math.max(10, size * 0.13)}px system-ui, sans-serif`;
+        ctx.font = font(Math.max(10, size * 0.13), 600);
         ctx.textAlign = 'left';
         ctx.textBaseline = 'top';
         for (const p of this.places) ctx.fillText(`G${p.cell + 1}`, this.box.left + p.col * size + 9, this.box.top + p.row * size + 8);
@@ -280,7 +285,7 @@ export class TableView {
     // Step numbers, grouped per cell ("2·6" when a cell was chosen twice).
     const steps = new Map();
     visited.forEach((cell, i) => steps.set(cell, [...(steps.get(cell) ?? []), i + 1]));
-    ctx.font = `600 ${Math.max(10, size * 0.12)}px system-ui, sans-serif`;
+    ctx.font = font(Math.max(10, size * 0.12), 600);
     ctx.textAlign = 'right';
     ctx.textBaseline = 'bottom';
     for (const [cell, list] of steps) {
