@@ -2,19 +2,19 @@
 // success rate and average distance per episode, drawn live while training,
 // with kept curves from earlier runs drawn underneath for comparison.
 
-import { COLORS, SERIES_COLORS, fitCanvas } from './canvas-util.js';
-import { CanvasPainter, SvgPainter, drawChartFrame, drawChartLines, drawLineChart, layoutChart } from './plot.js';
+import { COLORS, SERIES_COLORS, TEXT, fitCanvas } from './canvas-util.js';
+import { CanvasPainter, SvgPainter, drawChartFrame, drawChartLines, drawLineChart, layoutChart, placeLabels } from './plot.js';
 
 /** The distance chart's two views: per step (the paper's Fig. 7) or per episode. */
 const DISTANCE_VIEWS = {
-  step: { curve: 'mean_step_distance', yLabel: 'Distance / step', exportLabel: 'Average distance per step', title: 'Average distance per step', reference: 'perStep' },
-  episode: { curve: 'mean_episode_distance', yLabel: 'Distance / episode', exportLabel: 'Average distance per episode', title: 'Average distance per episode', reference: 'perEpisode' },
+  step: { curve: 'mean_step_distance', yLabel: 'Distance / step', yShort: 'Dist.', exportLabel: 'Average distance per step', title: 'Average distance per step', reference: 'perStep' },
+  episode: { curve: 'mean_episode_distance', yLabel: 'Distance / episode', yShort: 'Dist.', exportLabel: 'Average distance per episode', title: 'Average distance per episode', reference: 'perEpisode' },
 };
 
 /** The charts: which curve each shows and how. */
 export const CHARTS = [
   { id: 'reward', curve: 'mean_reward', yLabel: 'Reward', exportLabel: 'Average reward', title: 'Average reward per episode' },
-  { id: 'success', curve: 'success_rate', yLabel: 'Success (%)', exportLabel: 'Success rate (%)', title: 'Success rate per episode', yScale: 100, yRange: [0, 100] },
+  { id: 'success', curve: 'success_rate', yLabel: 'Success (%)', yShort: '%', exportLabel: 'Success rate (%)', title: 'Success rate per episode', yScale: 100, yRange: [0, 100] },
   { id: 'distance', ...DISTANCE_VIEWS.step },
 ];
 
@@ -99,8 +99,8 @@ export class ChartPanel {
    * Show (or clear, with null) the run before the current one as a faint ghost,
    * so a change of settings reads as before / after.
    */
-  setGhost(curves, label, plain = label, stderr = null) {
-    this.ghost = curves ? { label: `before: ${label}`, plain: `before: ${plain}`, color: GHOST_COLOR, curves, ghost: true, bands: bandsOf(curves, stderr) } : null;
+  setGhost(curves, label, plain = label, stderr = null, key = '') {
+    this.ghost = curves ? { label: `before: ${label}`, plain: `before: ${plain}`, color: GHOST_COLOR, curves, ghost: true, key, bands: bandsOf(curves, stderr) } : null;
     this.keptVersion += 1;
     this.renderLegend();
     this.redraw();
@@ -214,9 +214,11 @@ export class ChartPanel {
 
   spec(chart, width, height, forExport = false, pixelRatio = 1) {
     return {
-      width, height, pixelRatio, snapY: true, xLabel: 'Episode', episodes: this.episodes, yLabel: forExport ? chart.exportLabel : chart.yLabel, series: this.series(chart),
+      // The three charts share their x axis: on the page only the last one names it.
+      width, height, pixelRatio, snapY: true, xLabel: forExport || chart === CHARTS[CHARTS.length - 1] ? 'Episode' : '', episodes: this.episodes, yLabel: forExport ? chart.exportLabel : chart.yLabel, yShort: chart.yShort, series: this.series(chart),
       yScale: chart.yScale, yRange: chart.yRange, empty: 'Press Train to draw the learning curve',
       title: forExport ? chart.title : undefined,
+      font: forExport ? 1 : TEXT.scale,
       reference: chart.reference && Number.isFinite(this.reference?.[chart.reference])
         ? { y: this.reference[chart.reference], label: this.reference.label, color: REFERENCE_COLOR }
         : undefined,
@@ -271,14 +273,17 @@ export class ChartPanel {
   keptLayer(chart, layout, canvas, dpr) {
     const { spec } = layout;
     const key = [canvas.width, canvas.height, dpr, layout.xMin, layout.xMax, layout.yMin, layout.yMax,
-      layout.count > 0, this.keptVersion, chart.curve, spec.yLabel, layout.ref?.y, layout.ref?.label].join(' ');
+      layout.count > 0, this.keptVersion, chart.curve, spec.yLabel, layout.ref?.y, layout.ref?.label, spec.font].join(' ');
     if (!this.layers[chart.id]) {
       const off = document.createElement('canvas');
       off.dataset.layer = chart.id; // never in the page; named for the tests that count what is drawn
       this.layers[chart.id] = { canvas: off, key: null };
     }
     const layer = this.layers[chart.id];
-    if (layer.key === key) return layer.canvas;
+    if (layer.key === key) {
+      layout.labels = [...layer.labels];
+      return layer.canvas;
+    }
     layer.key = key;
     this.layerDraws += 1;
     layer.canvas.width = canvas.width;
@@ -289,18 +294,21 @@ export class ChartPanel {
     drawChartFrame(p, layout);
     drawChartLines(p, layout, 0, this.frozen().length);
     this.endLabels(p, layout, 0, this.frozen().length);
+    layer.labels = [...layout.labels];
     return layer.canvas;
   }
 
   /**
    * Name lines `from`..`to` at their right ends, in plain words ("s = 0.20"), just above
-   * the last point; a label that would overlap one already placed on this chart is left
-   * out (the legend and the readout name every line).
+   * their last point, placed so that no label overlaps another (plot.js placeLabels): the
+   * shortest tour's label first, then these. A label that cannot fit is left out (the legend
+   * and the readout name every line). The boxes are kept in `layout.labels` for the tests.
    */
   endLabels(p, layout, from, to) {
-    const { margin, plotW, xMin, xMax, yMin, yMax, spec } = layout;
+    const { margin, plotW, plotH, xMin, xMax, yMin, yMax, spec } = layout;
     const yScale = spec.yScale ?? 1;
-    const placed = from === 0 ? (layout.placed = []) : (layout.placed ??= []);
+    const size = 11 * (spec.font ?? 1);
+    const wanted = [];
     for (let i = from; i < to; i++) {
       const line = layout.lines[i];
       const s = spec.series[i];
@@ -309,12 +317,14 @@ export class ChartPanel {
       if (k < 0) continue;
       const x = margin.left + ((line.xy[2 * k] - xMin) / (xMax - xMin)) * plotW;
       const v = Math.min(yMax, Math.max(yMin, line.xy[2 * k + 1] * yScale));
-      const y = margin.top + (1 - (v - yMin) / (yMax - yMin)) * layout.plotH - 6;
-      if (placed.some((q) => Math.abs(q - y) < 12)) continue;
-      placed.push(y);
+      const y = margin.top + (1 - (v - yMin) / (yMax - yMin)) * plotH;
       const text = (s.plain ?? s.label).replace(/ \((current|partial)\)/g, '');
-      p.text(text, x - 2, y, { align: 'right', baseline: 'bottom', size: 11, color: s.color, weight: 'bold' });
+      wanted.push({ text, x: x - 2, want: y - 4 - Math.ceil(size * 1.25), size, color: s.color });
     }
+    const fixed = layout.labels ?? [];
+    const placed = placeLabels(wanted, margin.top, margin.top + plotH, fixed);
+    layout.labels = [...fixed, ...placed];
+    for (const b of placed) p.text(b.text, b.x, b.top + b.h, { align: 'right', baseline: 'bottom', size, color: b.color, weight: 'bold' });
   }
 
   /** A sentence for screen readers: the last value of each line. */

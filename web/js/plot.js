@@ -30,6 +30,8 @@ import { Decimated, decimate } from './decimate.js';
  * @property {string} [title]             drawn above the plot (exported figures)
  * @property {[number, number]} [xRange]  x range used while there is no data
  * @property {number} [pixelRatio]        device pixels per unit: lines keep ≤ 4 points per device pixel column
+ * @property {string} [yShort]           the y label where the plot is too low for `yLabel`
+ * @property {number} [font]             text scale (1: the page's own sizes; presenter mode more)
  * @property {boolean} [snapY]            round a fitted y range out a little, so a curve that moves a
  *                                        little leaves the axes (and what is cached under them) alone
  */
@@ -127,7 +129,9 @@ function pairExtent(seriesList) {
  */
 export function layoutChart(spec) {
   const { width, height, yScale = 1 } = spec;
-  const margin = { left: 52, right: 14, top: spec.title ? 30 : 12, bottom: 38 };
+  // Margins grow with the text (presenter mode draws every label larger).
+  const fs = spec.font ?? 1;
+  const margin = { left: Math.round(52 * fs), right: Math.round(16 * fs), top: Math.round((spec.title ? 30 : 12) * fs), bottom: Math.round((spec.xLabel ? 38 : 24) * fs) };
   const plotW = width - margin.left - margin.right;
   const plotH = height - margin.top - margin.bottom;
 
@@ -210,39 +214,52 @@ export function scales({ margin, plotW, plotH, xMin, xMax, yMin, yMax }) {
 export function drawChartFrame(p, layout) {
   const { spec, margin, plotW, plotH, xMin, xMax, yMin, yMax, count, ref } = layout;
   const { width, height, yScale = 1 } = spec;
+  const fs = spec.font ?? 1;
   const { xs, ys } = scales(layout);
+  layout.labels = [];
   p.rect(0, 0, width, height, { fill: COLORS.paper });
-  if (spec.title) p.text(spec.title, margin.left, 18, { size: 14, weight: 'bold' });
+  if (spec.title) p.text(spec.title, margin.left, 18, { size: 14 * fs, weight: 'bold' });
 
   // Grid and axes; an empty chart shows no ticks, so it claims no range it has not seen.
-  for (const t of count ? niceTicks(yMin, yMax, 5) : []) {
+  // As many ticks as fit: a tick label every ~2.2 line heights up the axis, ~70 px along it.
+  const yTicks = Math.max(2, Math.min(5, Math.floor(plotH / (26 * fs))));
+  const xTicks = Math.max(2, Math.min(6, Math.floor(plotW / (70 * fs))));
+  for (const t of count ? niceTicks(yMin, yMax, yTicks) : []) {
     if (t < yMin || t > yMax) continue;
     p.line([[margin.left, ys(t)], [margin.left + plotW, ys(t)]], { color: COLORS.grid });
-    p.text(formatTick(t), margin.left - 6, ys(t), { align: 'right', baseline: 'middle', size: 11, color: COLORS.muted });
+    p.text(formatTick(t), margin.left - 6, ys(t), { align: 'right', baseline: 'middle', size: 11 * fs, color: COLORS.muted });
   }
-  for (const t of count ? niceTicks(xMin, xMax, 6) : []) {
+  for (const t of count ? niceTicks(xMin, xMax, xTicks) : []) {
     if (t < xMin || t > xMax) continue;
     p.line([[xs(t), margin.top + plotH], [xs(t), margin.top + plotH + 4]], { color: COLORS.axis });
-    p.text(formatTick(t), xs(t), margin.top + plotH + 7, { align: 'center', baseline: 'top', size: 11, color: COLORS.muted });
+    p.text(formatTick(t), xs(t), margin.top + plotH + 7, { align: 'center', baseline: 'top', size: 11 * fs, color: COLORS.muted });
   }
   p.line([[margin.left, margin.top], [margin.left, margin.top + plotH], [margin.left + plotW, margin.top + plotH]], { color: COLORS.axis });
-  p.text(spec.xLabel, margin.left + plotW / 2, height - 6, { align: 'center', size: 12, color: COLORS.muted });
-  p.text(spec.yLabel, 13, margin.top + plotH / 2, { align: 'center', baseline: 'middle', size: 12, color: COLORS.muted, rotate: -Math.PI / 2 });
+  if (spec.xLabel) p.text(spec.xLabel, margin.left + plotW / 2, height - 6, { align: 'center', size: 12 * fs, color: COLORS.muted });
+  // The y label runs along the axis: a short form where the plot is too low for the long one.
+  const yLabel = labelWidth(spec.yLabel, 12 * fs) <= plotH || !spec.yShort ? spec.yLabel : spec.yShort;
+  p.text(yLabel, 13 * fs, margin.top + plotH / 2, { align: 'center', baseline: 'middle', size: 12 * fs, color: COLORS.muted, rotate: -Math.PI / 2 });
 
   if (spec.marker && Number.isFinite(spec.marker.x)) {
     const x = xs(spec.marker.x);
     p.line([[x, margin.top], [x, margin.top + plotH]], { color: COLORS.warn, width: 1.5, dash: [4, 3] });
-    p.text(spec.marker.label, Math.min(x + 4, margin.left + plotW - 4), margin.top + 4, { align: x + 4 > margin.left + plotW - 90 ? 'right' : 'left', baseline: 'top', size: 11, color: COLORS.warn, weight: 'bold' });
+    p.text(spec.marker.label, Math.min(x + 4, margin.left + plotW - 4), margin.top + 4, { align: x + 4 > margin.left + plotW - 90 ? 'right' : 'left', baseline: 'top', size: 11 * fs, color: COLORS.warn, weight: 'bold' });
   }
 
   if (ref && count) {
     const y = ys(ref.y * yScale);
     p.line([[margin.left, y], [margin.left + plotW, y]], { color: ref.color ?? COLORS.warn, width: 1.5, dash: [6, 4] });
-    p.text(ref.label, margin.left + plotW - 4, y - 3, { align: 'right', baseline: 'bottom', size: 11, color: ref.color ?? COLORS.warn, weight: 'bold' });
+    // The reference's label is the first box every other label must avoid.
+    const size = 11 * fs;
+    const h = Math.ceil(size * 1.25);
+    const top = y - 3 - h < margin.top ? y + 3 : y - 3 - h;
+    const box = { text: ref.label, x: margin.left + plotW - 4, top, w: labelWidth(ref.label, size), h, size };
+    layout.labels = [box];
+    p.text(ref.label, box.x, box.top + box.h, { align: 'right', baseline: 'bottom', size, color: ref.color ?? COLORS.warn, weight: 'bold' });
   }
 
   if (!count && spec.empty) {
-    p.text(spec.empty, margin.left + plotW / 2, margin.top + plotH / 2, { align: 'center', baseline: 'middle', color: COLORS.muted });
+    p.text(spec.empty, margin.left + plotW / 2, margin.top + plotH / 2, { align: 'center', baseline: 'middle', size: 12 * fs, color: COLORS.muted });
   }
 }
 
@@ -321,4 +338,97 @@ export function drawLineChart(p, spec) {
   const layout = layoutChart(spec);
   drawChartFrame(p, layout);
   drawChartLines(p, layout);
+}
+
+/**
+ * @typedef {object} LabelBox  a label's text and where it is drawn (right-aligned at `x`, its
+ *   box `left`..`x` × `top`..`top + h`), in drawing units
+ * @property {string} text
+ * @property {number} x
+ * @property {number} top
+ * @property {number} w
+ * @property {number} h
+ * @property {string} [color]
+ */
+
+/** A label's width as the layout reckons it (system-ui averages about 0.58 em a character). */
+export function labelWidth(text, size) {
+  return Math.ceil(text.length * size * 0.58) + 2;
+}
+
+/** Whether two label boxes overlap. */
+export function labelsOverlap(a, b) {
+  return a.x - a.w < b.x && b.x - b.w < a.x && a.top < b.top + b.h && b.top < a.top + a.h;
+}
+
+/**
+ * Place labels that want to sit at `want` (their box's top), right-aligned at `x`, inside
+ * [minTop, maxBottom]: place each, then push apart (downwards in order of `want`, then back up
+ * from the bottom), so no two overlap. A label that cannot fit is left out (the legend and the
+ * readout name every line). Pure: the returned boxes are what is drawn and what tests check.
+ * @param {{ text: string, x: number, want: number, size: number, color?: string }[]} wanted
+ * @param {number} minTop
+ * @param {number} maxBottom
+ * @param {LabelBox[]} [fixed] boxes already drawn, which the new ones must avoid
+ * @returns {LabelBox[]}
+ */
+export function placeLabels(wanted, minTop, maxBottom, fixed = []) {
+  const boxes = wanted
+    .map((l) => ({ text: l.text, x: l.x, top: l.want, w: labelWidth(l.text, l.size), h: Math.ceil(l.size * 1.25), size: l.size, color: l.color }))
+    .sort((a, b) => a.top - b.top);
+  const gap = 1;
+  for (let i = 0; i < boxes.length; i++) {
+    const b = boxes[i];
+    b.top = Math.max(minTop, b.top);
+    for (let moved = true, n = 0; moved && n < 50; n++) {
+      moved = false;
+      for (const o of [...fixed, ...boxes.slice(0, i)]) {
+        if (labelsOverlap(b, o)) {
+          b.top = o.top + o.h + gap;
+          moved = true;
+        }
+      }
+    }
+  }
+  for (let i = boxes.length - 1; i >= 0; i--) {
+    const b = boxes[i];
+    const below = boxes.slice(i + 1).filter((o) => o.x - o.w < b.x && b.x - b.w < o.x);
+    const limit = Math.min(maxBottom, ...below.map((o) => o.top - gap));
+    if (b.top + b.h > limit) b.top = limit - b.h;
+  }
+  const kept = [];
+  for (const b of boxes) {
+    if (b.top < minTop || b.top + b.h > maxBottom) continue;
+    if ([...fixed, ...kept].some((o) => labelsOverlap(b, o))) continue;
+    kept.push(b);
+  }
+  return kept;
+}
+
+/**
+ * Label points (a scatter's dots): each label tries the four corners around its point (right
+ * above, left above, right below, left below) and takes the first inside `bounds` that overlaps
+ * no label placed before it and no other point; a label with no free corner is left out.
+ * Boxes are returned as LabelBox (right edge `x`), what is drawn and what tests check.
+ * @param {{ text: string, x: number, y: number }[]} points
+ * @param {{ left: number, top: number, right: number, bottom: number }} bounds
+ * @param {number} size font size
+ * @returns {LabelBox[]}
+ */
+export function placePointLabels(points, bounds, size) {
+  const h = Math.ceil(size * 1.25);
+  const dot = (pt) => ({ x: pt.x + 4, top: pt.y - 4, w: 8, h: 8 });
+  const placed = [];
+  for (const pt of points) {
+    const w = labelWidth(pt.text, size);
+    const corners = [[pt.x + 6 + w, pt.y - 6 - h], [pt.x - 6, pt.y - 6 - h], [pt.x + 6 + w, pt.y + 6], [pt.x - 6, pt.y + 6]];
+    for (const [x, top] of corners) {
+      const box = { text: pt.text, x, top, w, h, size };
+      const inside = x - w >= bounds.left && x <= bounds.right && top >= bounds.top && top + h <= bounds.bottom;
+      if (!inside || placed.some((o) => labelsOverlap(box, o)) || points.some((o) => labelsOverlap(box, dot(o)))) continue;
+      placed.push(box);
+      break;
+    }
+  }
+  return placed;
 }

@@ -5,7 +5,7 @@
 // distance scatter with the Pareto front.
 
 import { COLORS, SERIES_COLORS, fitCanvas } from './canvas-util.js';
-import { CanvasPainter, SvgPainter, drawChartFrame, drawChartLines, drawLineChart, layoutChart, scales } from './plot.js';
+import { CanvasPainter, SvgPainter, drawChartFrame, drawChartLines, drawLineChart, layoutChart, placePointLabels, scales } from './plot.js';
 import { DISTANCE_MODELS, SUCCESS_DEFINITIONS } from './state.js';
 
 const NORMALISED = [
@@ -195,12 +195,12 @@ export class SweepView {
       if (near) near.scales.push(r.scale);
       else groups.push({ x, y, scales: [r.scale] });
     }
-    const right = layout.margin.left + layout.plotW;
-    for (const g of groups) {
-      const text = `s = ${g.scales.map((s) => fmt(s)).join(', ')}`;
-      const left = g.x > right - 7 * text.length;
-      p.text(text, left ? g.x - 8 : g.x + 8, g.y - 8, { size: 11, color: COLORS.muted, align: left ? 'right' : 'left' });
-    }
+    // Each label takes a free corner of its point inside the plot; none overlaps another.
+    const { margin, plotW, plotH } = layout;
+    const bounds = { left: margin.left + 2, top: margin.top, right: margin.left + plotW - 2, bottom: margin.top + plotH };
+    const labels = placePointLabels(groups.map((g) => ({ text: `s = ${g.scales.map((s) => fmt(s)).join(', ')}`, x: g.x, y: g.y })), bounds, 11);
+    for (const b of labels) p.text(b.text, b.x, b.top + b.h, { size: 11, color: COLORS.muted, align: 'right', baseline: 'bottom' });
+    this.tradeoffLabels = labels;
   }
 
   drawCharts() {
