@@ -95,6 +95,8 @@ export function engineEvents(app) {
 
   function onRestart() {
     app.session.geometry.clear();
+    app.session.geometryAsked.clear();
+    app.session.drawnLayout = '';
     showGrid(app);
     app.buttons.update();
   }

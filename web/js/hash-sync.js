@@ -12,6 +12,9 @@ const $ = (id) => document.getElementById(id);
 /** @param {object} app the page (main.js) */
 export function createHashSync(app) {
   const { session } = app;
+  /** Links read so far, and edited links still being read. */
+  let loads = 0;
+  let pending = 0;
 
   /** Put the settings in the hash (without a history entry). */
   function writeHash() {
@@ -26,7 +29,10 @@ export function createHashSync(app) {
    * pasted or edited link): its config keys through the core's rule.
    */
   async function loadHash(hash, { warn = true } = {}) {
+    const seq = ++loads;
     const { state: parsed, warnings } = await parseHash(hash, app.core.resolve);
+    // A newer link (a quick second edit) is being read: the last one wins, in order.
+    if (seq !== loads) return false;
     const { state } = session;
     for (const key of Object.keys(state)) delete state[key];
     Object.assign(state, parsed);
@@ -36,13 +42,24 @@ export function createHashSync(app) {
     showGrid(app);
     app.validation.requestValidation();
     app.lessons.show();
+    return true;
   }
 
   window.addEventListener('hashchange', async () => {
     if (!session.engine.schemaLoaded || location.hash.replace(/^#/, '') === session.writtenHash) return;
-    await loadHash(location.hash);
+    pending += 1;
+    session.hashPending = true;
+    let latest = false;
+    try {
+      latest = await loadHash(location.hash);
+    } finally {
+      pending -= 1;
+      session.hashPending = pending > 0;
+    }
+    if (!latest) return;
     writeHash();
     app.training.settingsChanged();
+    app.store.changed();
   });
 
   $('copy-link').addEventListener('click', async () => {

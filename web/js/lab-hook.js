@@ -46,5 +46,32 @@ export function installLabHook(app) {
     cellCentre: (g) => views.table.centreOf(g),
     get cellSize() { return views.table.box?.size ?? null; },
     get armPoseCount() { return session.geometry.get(session.state.grid)?.poses?.length ?? 0; },
+    /** The store's render passes so far (a test waits for one after an action settles). */
+    get renders() { return app.store.renders; },
+    /** What each picture and caption describes now, for the model-based test (tests/browser/stage-model.test.mjs). */
+    get views() {
+      return {
+        tableGrid: `${views.table.rows}x${views.table.cols}`,
+        tableObjects: [...views.table.objects].sort((a, b) => a - b),
+        armCells: views.arm.poses?.length ?? 0,
+        armObjects: [...views.arm.objects].sort((a, b) => a - b),
+        currentLabel: document.getElementById('current-label').textContent,
+        ghostKey: views.charts.ghost?.key ?? null,
+        keptKeys: session.kept.map((k) => k.key),
+        legend: [...document.querySelectorAll('#legend li > span:nth-child(2)')].map((e) => e.textContent),
+        runKey: session.run.key,
+        runStatus: session.run.status,
+        inspectKey: session.inspect.key,
+        inspectActive: session.inspect.active,
+        optimumKey: session.optimum?.key ?? null,
+        warnings: session.warnings,
+      };
+    },
+    /** Every chart's drawn label boxes (plot.js placeLabels), by chart id; the trade-off chart's as `tradeoff`. */
+    get labelBoxes() {
+      const out = Object.fromEntries(Object.entries(views.charts.layouts).map(([id, l]) => [id, l.labels ?? []]));
+      out.tradeoff = views.sweep.tradeoffLabels ?? [];
+      return out;
+    },
   };
 }

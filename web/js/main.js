@@ -3,8 +3,8 @@
 // draws what the worker reports, so the page stays responsive.
 //
 // `app` is what the controllers share: the session (the only mutable state),
-// the views, the engine, and each controller's small API. A controller calls
-// another through `app` when an event arrives, so no module imports a sibling.
+// the store that redraws every derived view from it (store.js), the views, the
+// engine, and each controller's small API.
 
 import { EpisodeAnimator } from './animator.js';
 import { ArmView } from './arm-view.js';
@@ -16,6 +16,8 @@ import { GridEditor } from './grid-editor.js';
 import { SweepView } from './sweep-view.js';
 import { TableView } from './table-view.js';
 import { createSession } from './session.js';
+import { createStore } from './store.js';
+import { registerDerivedViews } from './derived-views.js';
 import { PAGE_DEFAULTS } from './state.js';
 import { createButtons } from './buttons.js';
 import { createCoreFields } from './core-fields.js';
@@ -37,6 +39,8 @@ import { createInspector } from './inspector.js';
 import { createGreedySummary } from './greedy-summary.js';
 import { createQFile } from './q-file.js';
 import { createStatePicker } from './state-picker.js';
+import { createWarnings } from './warnings.js';
+import { createCompare } from './compare.js';
 
 const $ = (id) => document.getElementById(id);
 const WORKER_URL = new URL('./worker.js', import.meta.url);
@@ -44,7 +48,8 @@ const WORKER_URL = new URL('./worker.js', import.meta.url);
 // The settings are read from the link once the core's schema has arrived
 // (engine-events.js); until then only the page's own settings exist.
 const session = createSession({ ...PAGE_DEFAULTS });
-const app = { session, workerUrl: WORKER_URL };
+const store = createStore(session);
+const app = { session, store, workerUrl: WORKER_URL };
 
 // ---------------------------------------------------------------- views --
 
@@ -106,8 +111,22 @@ Object.assign(app, {
   picker: createStatePicker(app),
   greedySummary: createGreedySummary(app),
   qFile: createQFile(app),
+  warnings: createWarnings(app),
+  compare: createCompare(app),
 });
 app.engine = new Engine(WORKER_URL, engineEvents(app));
+
+// Every view that describes the settings or the run is drawn again from the session after
+// anything that can change it: a user's event, an engine message, an answer to a request.
+registerDerivedViews(app);
+for (const type of ['click', 'input', 'change', 'keydown', 'hashchange', 'pointerup']) window.addEventListener(type, () => store.changed());
+const { onMessage } = app.engine.events;
+app.engine.events.onMessage = (msg) => {
+  onMessage(msg);
+  store.changed();
+};
+const { request } = app.engine;
+app.engine.request = (msg) => request.call(app.engine, msg).finally(() => store.changed());
 
 // ------------------------------------------------------------ start up --
 

@@ -5,9 +5,7 @@
 
 import { say } from './notices.js';
 import { createPersistence } from './persist.js';
-import { gapText, runLabel } from './labels.js';
-
-const $ = (id) => document.getElementById(id);
+import { runLabel } from './labels.js';
 
 /** A report's curves as the typed arrays the charts draw (JSON's null, "no value", as NaN). */
 function typed(curves) {
@@ -28,9 +26,6 @@ export function createReload(app) {
     Object.assign(run, { key: JSON.stringify(config), config, status: 'finished', curves: typed(parsed.curves), stderr, progress: null });
     session.result = { json, config, parsed, runId: run.id };
     app.training.showCurrent(run.curves, true, run.stderr);
-    const gap = gapText(parsed.greedy);
-    $('gap-text').textContent = gap;
-    $('gap-text').hidden = !gap;
     app.greedySummary.update();
   }
 

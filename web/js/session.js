@@ -65,6 +65,10 @@ export function createSession(state) {
     geometry: new Map(),
     /** the grid the pictures show (an episode of another grid is cleared) */
     shownGrid: null,
+    /** grid, objects and poses the pictures were last drawn for (grid-sync.js) */
+    drawnLayout: '',
+    /** grids whose arm poses were asked of the worker and have not arrived */
+    geometryAsked: new Set(),
     /** @type {{field: string, allowed: string|null, got: string|null, message: string}|null} the core's objection to the settings, typed, or null */
     coreError: null,
     /** the pending retrain after a settings change (training.js) */
@@ -107,5 +111,15 @@ export function createSession(state) {
     },
     /** @type {string|null} the hash the page last wrote (its own hashchange is ignored) */
     writtenHash: null,
+    /** an edited link is being read: the link view must not write the old settings over it */
+    hashPending: false,
+    /** @type {Result|null} the result the current edit started from: the "before" ghost (settings.js) */
+    ghostBase: null,
+    /** @type {{ field: string, at: number }} the last edit of a config field (a drag is one edit) */
+    lastEdit: { field: '', at: -Infinity },
+    /** @type {string|null} the config key the status's "Finished" sentence describes */
+    statusAbout: null,
+    /** a settings change could not retrain by itself (a problem, a long run, a sweep) */
+    retrainBlocked: false,
   };
 }

@@ -7,6 +7,9 @@ import { showRunError } from './notices.js';
 import { applyPageSettings } from './page-settings.js';
 import { showGrid } from './grid-sync.js';
 
+/** An edit of the same field within this long of the last one continues it (ms). */
+const EDIT_PAUSE_MS = 1500;
+
 /** @param {object} app the page (main.js) */
 export function createSettings(app) {
   const { session, views } = app;
@@ -17,9 +20,21 @@ export function createSettings(app) {
     views.gridEditor.show();
   }
 
+  /**
+   * The "before" ghost is the result an edit started from: a change of another field, or one
+   * after a pause of EDIT_PAUSE_MS (a drag, or ArrowRight held or pressed in a row, is one
+   * edit), takes the result finished by then as the new base.
+   */
+  function noteEdit(name) {
+    const now = performance.now();
+    if (name !== session.lastEdit.field || now - session.lastEdit.at > EDIT_PAUSE_MS) session.ghostBase = session.result;
+    session.lastEdit = { field: name, at: now };
+  }
+
   /** A control (or the layout editor, or Use optimum) put a new valid value in the state. */
   function onFieldChange(name) {
     const { state } = session;
+    if (FIELDS[name]?.config) noteEdit(name);
     if (name === 'preset') {
       applyPreset(state, state.preset);
       showControls();

@@ -5,7 +5,7 @@
 
 import { toConfig } from './state.js';
 import { say, showRunError } from './notices.js';
-import { allRunsText, gapText, progressText, runLabel, runNames } from './labels.js';
+import { allRunsText, gapText, progressText, runNames } from './labels.js';
 import { focusFor } from './core-fields.js';
 import { createMeter } from './meter.js';
 
@@ -41,8 +41,9 @@ export function createTraining(app) {
       newRun(config);
       views.charts.setEpisodes(config.episodes);
       showGhost(key);
-      $('gap-text').hidden = true; // it described the run before
     }
+    session.retrainBlocked = false;
+    session.statusAbout = null;
     run.status = 'running';
     run.stepping = false;
     session.trainConfig = config;
@@ -51,12 +52,17 @@ export function createTraining(app) {
     app.buttons.update();
   }
 
-  /** The last finished run as the ghost of a new run for `key` (none when it is the same config). */
+  /**
+   * The "before" ghost of a new run for `key`: the result the user started from (the one
+   * finished when the current edit began, settings.js `ghostBase`), not the previous tick of
+   * a drag. None when it is this run's config or a kept curve already (never a curve twice).
+   */
   function showGhost(key) {
-    const { result } = session;
-    if (result && JSON.stringify(result.config) !== key) {
-      const { label, plain } = runNames(result.config, true);
-      views.charts.setGhost(result.parsed.curves, label, plain, result.parsed.curves_stderr);
+    const base = session.ghostBase ?? session.result;
+    const ghostKey = base && JSON.stringify(base.config);
+    if (base && ghostKey !== key && !session.kept.some((k) => k.key === ghostKey)) {
+      const { label, plain } = runNames(base.config, true);
+      views.charts.setGhost(base.parsed.curves, label, plain, base.parsed.curves_stderr, ghostKey);
     }
     else views.charts.setGhost(null);
   }
@@ -92,21 +98,15 @@ export function createTraining(app) {
     }, RETRAIN_DELAY_MS);
   }
 
-  /** The current run's curves, named in the legend and under the charts. */
+  /** The current run's curves on the charts (their caption is derived: derived-views.js). */
   function showCurrent(curves, finished, stderr) {
     const { label, plain } = runNames(run.config, finished);
     views.charts.setCurrent(curves, `${label} (current)`, `${plain} (current)`, stderr);
-    $('current-label').textContent = `current run: ${session.state.classroom ? plain : label}`;
-    $('current-label').title = label;
   }
 
-  /** The shown run is no longer the settings': its labels say so. */
+  /** The settings changed and no run follows by itself: the status says the numbers are the last run's. */
   function markStale() {
-    if (!run.config) return;
-    $('current-label').textContent = `last run: ${runLabel(run.config, run.status === 'finished')} (not the settings shown now; press Train)`;
-    if (!$('gap-text').hidden && !$('gap-text').textContent.startsWith('For the last run')) {
-      $('gap-text').textContent = `For the last run (${runLabel(run.config, true)}): ${$('gap-text').textContent}`;
-    }
+    session.retrainBlocked = true;
   }
 
   $('train').addEventListener('click', async () => {
@@ -141,14 +141,15 @@ export function createTraining(app) {
   $('reset').addEventListener('click', () => {
     app.engine.post({ type: 'reset' });
     if (session.sweep.active) app.sweeps.cancelSweep();
-    $('gap-text').hidden = true;
     newRun(null);
     session.result = null;
+    session.ghostBase = null;
+    session.statusAbout = null;
     app.greedySummary.update();
     app.reload.save();
     views.charts.setCurrent(null, '');
     views.animator.clear();
-    $('current-label').textContent = 'current run';
+    views.charts.setGhost(null);
     say('Reset. Press Train to start.', true);
     app.buttons.update();
   });
@@ -184,12 +185,10 @@ export function createTraining(app) {
     const parsed = JSON.parse(msg.json);
     session.result = { json: msg.json, config: run.config, parsed, runId: run.id };
     const g = parsed.greedy;
-    const gap = gapText(g);
-    $('gap-text').textContent = gap;
-    $('gap-text').hidden = !gap;
     const greedy = gapText(g, { moves: true });
     const all = allRunsText(g, run.config.runs);
     say(`Finished: ${run.config.runs} runs × ${run.config.episodes} episodes.${greedy ? ` ${greedy}` : ''}${all ? ` ${all}` : ''}`, true);
+    session.statusAbout = run.key;
     app.greedySummary.update();
     app.reload.save();
     app.buttons.update();

@@ -1,0 +1,83 @@
+// The views that describe the settings or the run, each a function of the
+// session alone, drawn again by the store (store.js) after every change: the
+// link, the pictures' grid, the buttons, the curves' caption, the greedy gap,
+// a status that outlived its settings, the core's warnings and the A/B
+// comparison. None of them remembers what it drew last time except to skip
+// redundant work, so none can be left describing an older configuration.
+
+import { showGrid } from './grid-sync.js';
+import { toConfig } from './state.js';
+import { gapText, runLabel, runNames } from './labels.js';
+import { say } from './notices.js';
+
+const $ = (id) => document.getElementById(id);
+
+/** The JSON key of the settings' config (what a run's `key` is compared with). */
+export const settingsKey = (session) => JSON.stringify(toConfig(session.state));
+
+/**
+ * The caption of the current curve: whose run it is, and whether it is still the settings'.
+ * @returns {{ text: string, title: string }}
+ */
+export function runCaption(session) {
+  const { run, state } = session;
+  if (!run.config) return { text: 'current run', title: '' };
+  const finished = run.status === 'finished';
+  const { label, plain } = runNames(run.config, finished);
+  if (run.key === settingsKey(session)) return { text: `current run: ${state.classroom ? plain : label}`, title: label };
+  return { text: `last run: ${runLabel(run.config, finished)} (not the settings shown now; press Train)`, title: label };
+}
+
+/** The sentence under the legend about run 1's greedy tour ('' when there is none to show). */
+export function gapCaption(session) {
+  const { result, run } = session;
+  if (!result || result.runId !== run.id) return '';
+  const gap = gapText(result.parsed.greedy);
+  if (!gap) return '';
+  return JSON.stringify(result.config) === settingsKey(session) ? gap : `For the last run (${runLabel(result.config, true)}): ${gap}`;
+}
+
+/** @param {object} app the page (main.js) */
+export function registerDerivedViews(app) {
+  const { store, session } = app;
+
+  // The link always states the settings (once the link the page was opened with is read,
+  // and never while an edited link is still being read: the edit would be lost).
+  store.view('link', () => {
+    if (session.engine.linkRead && !session.hashPending) app.hash.writeHash();
+  });
+
+  // The table and the arm show the settings' grid.
+  store.view('grid', () => showGrid(app));
+
+  store.view('buttons', () => app.buttons.update());
+
+  store.view('run-caption', () => {
+    const { text, title } = runCaption(session);
+    const el = $('current-label');
+    if (el.textContent !== text) el.textContent = text;
+    el.title = title;
+  });
+
+  store.view('gap', () => {
+    const text = gapCaption(session);
+    const el = $('gap-text');
+    if (el.textContent !== text) el.textContent = text;
+    el.hidden = !text;
+  });
+
+  // A finished run's status sentence describes its settings: once they change (and no new run
+  // says otherwise), the status says the numbers are the last run's.
+  store.view('status', () => {
+    const about = session.statusAbout;
+    if (!about || about === settingsKey(session) || session.run.status === 'running') return;
+    // With "Retrain on change" a new run follows at once and says so itself.
+    if (session.state.auto && !session.retrainBlocked) return;
+    session.statusAbout = null;
+    const config = JSON.parse(about);
+    say(`Settings changed: the curves and figures still show the last run (${runLabel(config, true)}). Press Train for the settings shown now.`, true);
+  });
+
+  store.view('warnings', () => app.warnings?.render());
+  store.view('compare', () => app.compare?.render());
+}
