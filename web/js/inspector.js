@@ -123,13 +123,17 @@ export function createInspector(app) {
     const [, cols] = b.config.grid.split('x').map(Number);
     // A fixed start cell (badge 0); none, or "stay" (the greedy episode then starts free), has no badge.
     const start = Number.isInteger(b.config.start) ? b.config.start : null;
-    const showTour = $('show-tour').checked;
+    // The greedy tour starts at the start state: over a picked state its path would read as
+    // that state's, so it is only drawn over the source's own state.
+    const tourAsked = $('show-tour').checked;
+    const showTour = tourAsked && !ins.pick;
     const tour = showTour ? { sequence: b.tour.sequence, start } : null;
     drawShown(views, shown, { showQ: $('show-q').checked, cols, title, tour });
     $('table-note').textContent = NOTE.state + ($('show-q').checked ? NOTE.values : '') + (tour ? NOTE.tour : '');
-    $('tour-text').hidden = !showTour;
+    $('tour-text').hidden = !tourAsked;
     const objects = new Set([...b.shown.state].flatMap((c, g) => (c === '-' ? [g] : [])));
-    $('tour-text').textContent = showTour ? tourText(b.tour, { whose: b.whose, start, objects }) : '';
+    const notOverPick = 'The greedy tour starts at the start state, so it is not drawn over a picked state: untick Pick a state to see it.';
+    $('tour-text').textContent = showTour ? tourText(b.tour, { whose: b.whose, start, objects }) : tourAsked ? notOverPick : '';
     if (ins.source === 'run') writeUpdate(ins.answer, ins.config);
     else $('update-panel').hidden = true;
     app.picker.sync(b.shown.state, cols, b.config.algorithm);

@@ -14,9 +14,16 @@ export function createKeptCurves(app) {
   $('keep').addEventListener('click', () => {
     const { run } = session;
     if (!run.curves) return say('Nothing to keep yet: train first.', true);
-    const { label, plain } = runNames(run.config, run.status === 'finished');
+    const finished = run.status === 'finished';
+    const key = run.key;
+    if (session.kept.some((k) => k.key === key && k.finished === finished)) return say('That curve is kept already.', true);
+    const { label, plain } = runNames(run.config, finished);
     const copy = (curves) => curves && Object.fromEntries(Object.entries(curves).map(([k, v]) => [k, Float64Array.from(v)]));
-    session.kept.push({ label, plain, color: keptColor(session.keptTotal++), curves: copy(run.curves), stderr: copy(run.stderr) });
+    // A finished result keeps its JSON: the comparison with the next result (compare.js) reads it.
+    const json = finished && session.result?.runId === run.id ? session.result.json : null;
+    session.kept.push({ label, plain, key, finished, json, color: keptColor(session.keptTotal++), curves: copy(run.curves), stderr: copy(run.stderr) });
+    // The ghost of the same run would list it twice.
+    if (views.charts.ghost?.key === key) views.charts.setGhost(null);
     views.charts.setKept(session.kept);
     say(`Kept the curve ${label}.`, true);
     app.reload.save();

@@ -51,7 +51,7 @@ function snapshot(session) {
   return {
     savedAt: Date.now(),
     result: session.result ? { json: session.result.json, config: session.result.config } : null,
-    kept: session.kept.map(({ label, plain, color, curves, stderr }) => ({ label, plain, color, curves, stderr })),
+    kept: session.kept.map(({ label, plain, key, finished, json, color, curves, stderr }) => ({ label, plain, key, finished, json, color, curves, stderr })),
     keptTotal: session.keptTotal,
     sweep: session.sweep.last ? { json: session.sweep.last.json } : null,
   };

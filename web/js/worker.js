@@ -11,7 +11,10 @@
 // Protocol (page → worker):
 //   { type: 'geometry', rows, cols }         → { type: 'geometry', rows, cols, table, poses }
 //   { type: 'resolve', id, pairs }           → { type: 'resolved', id, config, problems }  the core's rule on [[key, text], …]
-//   { type: 'validate', id, config }         → { type: 'validated', id, error }   (error: a typed error or null)
+//   { type: 'validate', id, config }         → { type: 'validated', id, error, warnings }  (error: a typed error or
+//                                            null; warnings: the core's [{field, message}] for a valid config)
+//   { type: 'compare', id, a, b }            → { type: 'compared', id, effect, error }  compare_effect of two
+//                                            result_json texts (B against the pinned A)
 //   { type: 'plan-sweep', id, config, scales } → { type: 'planned', id, scales, error }  (scales text; error typed or null)
 //   { type: 'train', config, pace, run }     start (or resume, if the same config is paused);
 //                                            `run` is the page's id, echoed in progress/finished
@@ -309,9 +312,26 @@ function handle(msg) {
     case 'resolve':
       self.postMessage({ type: 'resolved', id: msg.id, ...plain(qsd.resolve_config(msg.pairs)) });
       break;
-    case 'validate':
-      self.postMessage({ type: 'validated', id: msg.id, error: plain(qsd.validate_config(msg.config)) ?? null });
+    case 'validate': {
+      const error = plain(qsd.validate_config(msg.config)) ?? null;
+      // What the core says makes the settings' work impossible or meaningless (they still train).
+      const warnings = error || !qsd.config_warnings ? [] : plain(qsd.config_warnings(msg.config)); // TODO(h-core) drop the guard
+      self.postMessage({ type: 'validated', id: msg.id, error, warnings });
       break;
+    }
+    case 'compare': {
+      // The effect of B against the pinned A, from the two results' curves and stderrs (the core's).
+      let effect = null;
+      let error = null;
+      try {
+        effect = plain(qsd.compare_effect(msg.a, msg.b));
+      } catch (e) {
+        if (isFatal(e)) throw e;
+        error = errorMessage(e);
+      }
+      self.postMessage({ type: 'compared', id: msg.id, effect, error });
+      break;
+    }
     case 'plan-sweep': {
       let scales = null;
       let error = null;
