@@ -44,6 +44,9 @@ impl From<crate::TrainReport> for AlgorithmResult {
 pub struct CompareReport {
     /// The base configuration as given; each result trains it with its own `algorithm`.
     pub config: Config,
+    /// The comparison's warnings ([`crate::warnings::for_compare`]).
+    #[serde(default)]
+    pub warnings: Vec<crate::warnings::Warning>,
     /// One result per algorithm, in the order given.
     pub results: Vec<AlgorithmResult>,
 }
@@ -112,6 +115,7 @@ pub fn compare(
         .collect();
     Ok(CompareReport {
         config: base.config().clone(),
+        warnings: crate::warnings::for_compare(base),
         results,
     })
 }

@@ -103,6 +103,7 @@ impl Experiment {
         let c = self.checked.config();
         TrainReport {
             config: self.checked.config().clone(),
+            warnings: self.checked.warnings(),
             total_steps: all.totals.total_steps(),
             table: TableRow::from_curves(&curves, c.success, u64::from(c.runs)),
             curves,

@@ -48,6 +48,7 @@ pub mod success;
 pub mod sweep;
 pub mod tables;
 pub mod tradeoff;
+pub mod warnings;
 
 #[cfg(feature = "cli")]
 pub mod figures;

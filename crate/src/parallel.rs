@@ -93,7 +93,7 @@ pub fn sweep(
         .zip(&parts)
         .map(|(e, p)| e.report(p))
         .collect();
-    Ok(assemble(base.config().clone(), reports))
+    Ok(assemble(base, reports))
 }
 
 /// Threads worth starting for `exps`: no more than asked (clamped into 1 to [`MAX_THREADS`]),

@@ -3,6 +3,7 @@
 use crate::config::Config;
 use crate::metrics::Curves;
 use crate::tables::{Normalised, TableRow};
+use crate::warnings::Warning;
 use serde::{Deserialize, Serialize};
 
 /// The greedy evaluation (ε = 0) of every run's learned policy after training.
@@ -54,6 +55,10 @@ pub struct Tours {
 pub struct TrainReport {
     /// Every parameter, defaults filled in.
     pub config: Config,
+    /// What makes this configuration unable to succeed or to mean anything
+    /// ([`crate::warnings`]); empty for the paper's presets. Absent in older files: empty.
+    #[serde(default)]
+    pub warnings: Vec<Warning>,
     /// Environment steps taken during training, over all runs.
     pub total_steps: u64,
     /// The averaged curves (Fig. 5–7).
@@ -93,6 +98,9 @@ pub struct ScaleResult {
 pub struct SweepReport {
     /// The base configuration as given; each result trains it with its own `scale`.
     pub config: Config,
+    /// The sweep's warnings ([`crate::warnings::for_sweep`]).
+    #[serde(default)]
+    pub warnings: Vec<Warning>,
     /// One result per scale factor, in the order given.
     pub results: Vec<ScaleResult>,
     /// The chosen scale factor by the paper's Fig. 8 rule (see [`crate::tables`]).

@@ -54,7 +54,7 @@ pub fn experiments(base: &Checked, scales: &[f64]) -> Result<Vec<Experiment>, Co
 /// A sweep in progress: one experiment per scale factor, trained run by run.
 #[derive(Debug, Clone)]
 pub struct Sweep {
-    base: crate::Config,
+    base: Checked,
     experiments: Vec<Experiment>,
     partials: Vec<Partial>,
     scale_index: usize,
@@ -67,7 +67,7 @@ impl Sweep {
         let experiments = experiments(base, scales)?;
         let partials = experiments.iter().map(|e| e.run_range(0..0)).collect();
         Ok(Sweep {
-            base: base.config().clone(),
+            base: base.clone(),
             experiments,
             partials,
             scale_index: 0,
@@ -128,15 +128,17 @@ impl Sweep {
             .zip(&self.partials)
             .map(|(e, p)| e.report(p))
             .collect();
-        Some(assemble(self.base.clone(), reports))
+        Some(assemble(&self.base, reports))
     }
 }
 
 /// Builds the sweep report of `base` from one train report per scale factor (in sweep order).
 /// Fig. 8's pick and the balanced pick, their edge flags and the Pareto front come from the
 /// table rows ([`crate::tables`], [`crate::tradeoff`]); each result carries the paper's row
-/// for its `s` when the layout is the paper's ([`crate::paper::comparable`]).
-pub fn assemble(config: crate::Config, reports: Vec<TrainReport>) -> SweepReport {
+/// for its `s` when the layout is the paper's ([`crate::paper::comparable`]); the warnings are
+/// [`crate::warnings::for_sweep`]'s.
+pub fn assemble(base: &Checked, reports: Vec<TrainReport>) -> SweepReport {
+    let config = base.config().clone();
     let rows: Vec<_> = reports.iter().map(|r| r.table.clone()).collect();
     let scales: Vec<f64> = reports.iter().map(|r| r.config.scale).collect();
     let (normalised, best) = normalise_rows(&rows);
@@ -157,6 +159,7 @@ pub fn assemble(config: crate::Config, reports: Vec<TrainReport>) -> SweepReport
         })
         .collect();
     SweepReport {
+        warnings: crate::warnings::for_sweep(base, &scales),
         config,
         results,
         optimum_scale: scales[best],
