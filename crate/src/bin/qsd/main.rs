@@ -53,6 +53,15 @@ fn say(msg: &str) {
     let _ = writeln!(std::io::stderr(), "qsd: {msg}");
 }
 
+/// One `warning: FIELD: MESSAGE` line on stderr per warning ([`qsd::warnings`]): the work
+/// goes ahead and the exit code is unchanged.
+fn warn(warnings: &[qsd::warnings::Warning]) {
+    let mut err = std::io::stderr().lock();
+    for w in warnings {
+        let _ = writeln!(err, "warning: {w}");
+    }
+}
+
 /// Says how long a run of `experiments` experiments of `c` may take, if that is long.
 fn estimate(c: &qsd::Config, experiments: usize, threads: usize) {
     let steps = qsd::budget::steps_bound(c.runs, c.episodes, c.max_steps, experiments);
@@ -103,6 +112,7 @@ fn sweep(
     let scales = args.scales(scales)?;
     let threads = args::threads(threads.count)?;
     ready()?;
+    warn(&qsd::warnings::for_sweep(&checked, &scales));
     estimate(checked.config(), scales.len(), threads);
     let bar = Mutex::new(progress::Bar::new("sweep"));
     let report = parallel::sweep(&checked, &scales, threads, |done, total| {
@@ -143,6 +153,7 @@ fn reproduce(
     let threads = args::threads(threads.count)?;
     let mut out = Vec::new();
     for (checked, published) in plans {
+        warn(&qsd::warnings::for_sweep(&checked, published.scales));
         estimate(checked.config(), published.scales.len(), threads);
         let bar = Mutex::new(progress::Bar::new("reproduce"));
         let sweep = parallel::sweep(&checked, published.scales, threads, |done, total| {
@@ -220,6 +231,7 @@ fn run(command: Command) -> Result<(), Failure> {
                 _ => None,
             };
             let threads = args::threads(threads.count)?;
+            warn(&exp.checked().warnings());
             estimate(exp.checked().config(), 1, threads);
             let bar = Mutex::new(progress::Bar::new("train"));
             let report =
@@ -252,6 +264,8 @@ fn run(command: Command) -> Result<(), Failure> {
             let names = algorithms.as_deref().unwrap_or(compare::ALL_NAMES);
             let algorithms = compare::parse_algorithms(names)?;
             let threads = args::threads(threads.count)?;
+            compare::experiments(&checked, &algorithms)?;
+            warn(&qsd::warnings::for_compare(&checked));
             estimate(checked.config(), algorithms.len(), threads);
             let report = compare::compare(&checked, &algorithms, |e| parallel::train(e, threads))?;
             emit(Report::Compare(&report), output.format)?;
