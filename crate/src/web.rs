@@ -174,20 +174,39 @@ pub fn schema() -> Result<JsValue, JsValue> {
 struct ResolvedOut<'a> {
     config: Config,
     problems: Vec<TypedError<'a>>,
+    warnings: Vec<crate::warnings::Warning>,
 }
 
 /// The core's resolution rule on a link's keys: `pairs` is `[[key, text], …]` (URL keys are
-/// the CLI's flags). Returns `{config, problems: [{field, allowed, got, message}]}`; a field
-/// with a problem keeps the preset's value. Exactly what `qsd` does with the same flags.
+/// the CLI's flags). Returns `{config, problems: [{field, allowed, got, message}], warnings:
+/// [{field, message}]}`; a field with a problem keeps the preset's value. Exactly what `qsd`
+/// does with the same flags. `warnings` are the resolved configuration's
+/// ([`crate::Checked::warnings`]; empty when it does not pass [`Config::check`]).
 #[wasm_bindgen]
 pub fn resolve_config(pairs: JsValue) -> Result<JsValue, JsValue> {
     let pairs: Vec<(String, String)> = serde_wasm_bindgen::from_value(pairs)
         .map_err(|e| js_error(format!("pairs: expected [[key, text], ...]: {e}")))?;
     let r = crate::resolve(pairs.iter().map(|(k, v)| (k.as_str(), v.as_str())));
+    let warnings = r
+        .config
+        .clone()
+        .check()
+        .map(|c| c.warnings())
+        .unwrap_or_default();
     to_js(&ResolvedOut {
         config: r.config,
         problems: r.problems.iter().map(typed).collect(),
+        warnings,
     })
+}
+
+/// What makes `config` (the object [`validate_config`] takes) unable to succeed or to mean
+/// anything, before any training: `[{field, message}]`, possibly empty, exactly the
+/// `warnings` of its train result ([`crate::warnings`]). Throws the typed error of a config
+/// that does not validate.
+#[wasm_bindgen]
+pub fn config_warnings(config: JsValue) -> Result<JsValue, JsValue> {
+    to_js(&config_from(config)?.warnings())
 }
 
 /// `null` when `config` is valid, else `{field, allowed, got, message}` for its first problem.
@@ -255,7 +274,7 @@ pub fn optimum(config: JsValue) -> Result<JsValue, JsValue> {
 /// Returns exactly what `qsd sweep --format json` prints for those scales.
 #[wasm_bindgen]
 pub fn assemble_sweep(config: JsValue, reports: Vec<JsValue>) -> Result<String, JsValue> {
-    let base = config_from(config)?.config().clone();
+    let base = config_from(config)?;
     if reports.is_empty() {
         return Err(js_error("reports: give at least one train result"));
     }
@@ -264,7 +283,7 @@ pub fn assemble_sweep(config: JsValue, reports: Vec<JsValue>) -> Result<String, 
         .map(serde_wasm_bindgen::from_value::<crate::TrainReport>)
         .collect::<Result<Vec<_>, _>>()
         .map_err(|e| js_error(format!("reports: not a train result: {e}")))?;
-    Ok(to_json(&crate::sweep::assemble(base, parsed)))
+    Ok(to_json(&crate::sweep::assemble(&base, parsed)))
 }
 
 /// One training experiment, trained a slice at a time (see [`Trainer`]).
