@@ -19,6 +19,7 @@ pub mod budget;
 pub mod compare;
 pub mod config;
 pub mod distance;
+pub mod effect;
 pub mod env;
 pub mod error;
 pub mod evaluation;
