@@ -131,6 +131,19 @@ pub enum Command {
         #[arg(long, allow_hyphen_values = true)]
         out: std::path::PathBuf,
     },
+    /// The effect of B against A, from two `train --format json` results: one sentence.
+    ///
+    /// Over the last half of the episodes both have, the difference B - A of distance per step
+    /// (also in % of A), success and reward, each with a 95% CI (conservative: see the README).
+    Effect {
+        /// The baseline result A (e.g. s = 0), JSON as `train --format json` prints it.
+        a: std::path::PathBuf,
+        /// The new result B, the same way.
+        b: std::path::PathBuf,
+        /// Output format: table (the sentence and its notes) or json (every number).
+        #[arg(long, default_value = "table", value_parser = table_or_json(), allow_hyphen_values = true)]
+        format: Format,
+    },
 }
 
 /// `--threads`, shared by every command that trains.

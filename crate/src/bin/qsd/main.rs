@@ -288,6 +288,19 @@ fn run(command: Command) -> Result<(), Failure> {
             let agent = qsd::inspect::qfile::parse(&text)?;
             emit(Report::Play(&agent.play()), format)?;
         }
+        Command::Effect { a, b, format } => {
+            use qsd::effect::{parse_result, Effect, Side};
+            let read = |path: &std::path::Path, side: Side| {
+                let text = std::fs::read_to_string(path).map_err(|e| {
+                    let name = side.name();
+                    Failure::Usage(format!("{name}: cannot read {}: {e}", path.display()))
+                })?;
+                parse_result(&text, side).map_err(|e| Failure::Usage(e.to_string()))
+            };
+            let (a, b) = (read(&a, Side::A)?, read(&b, Side::B)?);
+            let effect = Effect::between(&a, &b).map_err(|e| Failure::Usage(e.to_string()))?;
+            emit(Report::Effect(&effect), format)?;
+        }
         Command::Reproduce {
             config,
             threads,

@@ -31,6 +31,8 @@ pub enum Report<'a> {
     Play(&'a PlayReport),
     /// `qsd reproduce` (table, json or markdown).
     Reproduce(&'a Reproduction),
+    /// `qsd effect` (table or json only).
+    Effect(&'a qsd::effect::Effect),
     /// The files `qsd figures` wrote, one path a line (whatever the format).
     Written(&'a [PathBuf]),
 }
@@ -77,6 +79,18 @@ pub fn render(out: &mut impl Write, report: Report, format: Format) -> Result<()
                 "format: optimum prints table or json, not csv",
             ));
         }
+        (Report::Effect(_), Format::Csv) => {
+            return Err(Failure::Unsupported(
+                "format: effect prints table or json, not csv",
+            ));
+        }
+        (Report::Effect(e), Format::Table) => {
+            writeln!(out, "{}", e.sentence)?;
+            for note in &e.notes {
+                writeln!(out, "note: {note}")?;
+            }
+        }
+        (Report::Effect(e), Format::Json) => json(out, e)?,
         (Report::Play(_), Format::Csv) => {
             return Err(Failure::Unsupported(
                 "format: play prints table or json, not csv",
