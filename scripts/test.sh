@@ -30,6 +30,8 @@ qsd="$ROOT/target/release/qsd"
 "$qsd" train --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --algorithm aware --format json >"$ref/train-3x3-aware.json"
 "$qsd" train --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --algorithm expected-sarsa --format json >"$ref/train-3x3-expected-sarsa.json"
 "$qsd" sweep --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --scales 0,0.1,0.2 --format json >"$ref/sweep-3x3.json"
+"$qsd" train --preset paper-3x3 --scale 0 --runs 50 --seed 7 --format json >"$ref/train-3x3-s0.json"
+"$qsd" effect "$ref/train-3x3-s0.json" "$ref/train-3x3.json" --format json >"$ref/effect-3x3.json" # B: s = 0.1
 "$qsd" train --preset replica-3x3 --scale 0.1 --runs 50 --seed 7 --format json >"$ref/train-replica-3x3.json"
 "$qsd" train --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --start stay --success clean --format json >"$ref/train-3x3-stay.json"
 for a in q qsd sarsa expected-sarsa shaped aware; do # the inspector's Q-table file of run 7

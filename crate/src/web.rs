@@ -1,7 +1,7 @@
 //! The wasm bindings: the only place that touches JavaScript (with its part `web/inspect.rs`,
 //! the inspector's bindings). Everything here converts JS values to core types and back; the
-//! work is done by [`Trainer`], [`crate::sweep::assemble`], [`crate::inspect`] and
-//! [`crate::kinematics`]. Configuration errors cross typed, as `{field, allowed, got, message}`.
+//! work is done by [`Trainer`], [`crate::sweep::assemble`], [`crate::inspect`],
+//! [`crate::effect`] and [`crate::kinematics`]. Configuration errors cross typed, as `{field, allowed, got, message}`.
 
 use crate::config::Config;
 use crate::distance::DistanceModel;
@@ -284,6 +284,21 @@ pub fn assemble_sweep(config: JsValue, reports: Vec<JsValue>) -> Result<String, 
         .collect::<Result<Vec<_>, _>>()
         .map_err(|e| js_error(format!("reports: not a train result: {e}")))?;
     Ok(to_json(&crate::sweep::assemble(&base, parsed)))
+}
+
+/// The effect of B against A ([`crate::effect::Effect::between`]): `a_json` is the pinned
+/// result, `b_json` the new one, each a `result_json()` text (what Export JSON saves and `qsd
+/// train --format json` prints). Returns `{label_a, label_b, differs, window: {first, last,
+/// episodes_a, episodes_b}, reward, success, step_distance, notes, sentence}`, each of the
+/// three `{curve, a, b, se_a, se_b, difference, ci95, relative_percent, relative_ci95}`.
+/// Throws a JS `Error` whose one-line message starts with the argument at fault (`a: …`,
+/// `b: …`).
+#[wasm_bindgen]
+pub fn compare_effect(a_json: &str, b_json: &str) -> Result<JsValue, JsValue> {
+    use crate::effect::{parse_result, Effect, Side};
+    let a = parse_result(a_json, Side::A).map_err(js_error)?;
+    let b = parse_result(b_json, Side::B).map_err(js_error)?;
+    to_js(&Effect::between(&a, &b).map_err(js_error)?)
 }
 
 /// One training experiment, trained a slice at a time (see [`Trainer`]).

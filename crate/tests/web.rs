@@ -4,7 +4,10 @@
 #![cfg(target_arch = "wasm32")]
 
 use js_sys::Reflect;
-use qsd::web::{arm_poses, load_q, plan_sweep, resolve_config, validate_config, Inspector, Lab};
+use qsd::web::{
+    arm_poses, compare_effect, config_warnings, load_q, plan_sweep, resolve_config,
+    validate_config, Inspector, Lab,
+};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen_test::*;
 
@@ -444,4 +447,71 @@ fn a_native_q_table_file_loads_and_plays_and_a_bad_one_is_refused() {
         let e = load_q(bad).err().unwrap();
         assert_eq!(prop(&e, "field").as_string().unwrap(), "q", "{bad}");
     }
+}
+
+/// The page's "Rows 3→4, then Columns 3→4": a 4×4 table, G5 its only object, 3×3's step limit.
+fn four_by_four_g5() -> JsValue {
+    let c = config("paper-3x3");
+    Reflect::set(&c, &"grid".into(), &"4x4".into()).unwrap();
+    let objects = js_sys::Array::of1(&4.into());
+    Reflect::set(&c, &"objects".into(), &objects).unwrap();
+    Reflect::set(&c, &"runs".into(), &5.into()).unwrap();
+    Reflect::set(&c, &"episodes".into(), &5.into()).unwrap();
+    c
+}
+
+#[wasm_bindgen_test]
+fn config_warnings_names_a_step_limit_below_the_free_cells_before_any_training() {
+    let warnings = js_sys::Array::from(&config_warnings(four_by_four_g5()).unwrap());
+    assert_eq!(warnings.length(), 1);
+    let w = warnings.get(0);
+    assert_eq!(prop(&w, "field").as_string().unwrap(), "max-steps");
+    assert_eq!(
+        prop(&w, "message").as_string().unwrap(),
+        "max-steps 10 is below the 15 free cells: no episode can clean the table (raise it to at least 15)"
+    );
+    // The same list as the train result's, and as the resolved link's.
+    let report = js_sys::JSON::parse(&train(four_by_four_g5(), 1e9)).unwrap();
+    assert_eq!(
+        field(&report, "warnings"),
+        String::from(js_sys::JSON::stringify(&warnings).unwrap())
+    );
+    let r = resolve(&[("preset", "paper-3x3"), ("grid", "4x4"), ("objects", "4")]);
+    assert_eq!(field(&r, "warnings"), field(&report, "warnings"));
+    // The paper's presets: an empty list; a bad config: its typed error.
+    let none = js_sys::Array::from(&config_warnings(config("paper-4x4")).unwrap());
+    assert_eq!(none.length(), 0);
+    let bad = config("paper-3x3");
+    Reflect::set(&bad, &"alpha".into(), &1.5.into()).unwrap();
+    let e = config_warnings(bad).unwrap_err();
+    assert_eq!(prop(&e, "field").as_string().unwrap(), "alpha");
+}
+
+#[wasm_bindgen_test]
+fn compare_effect_of_two_page_results_equals_the_native_effect() {
+    // A pinned at s = 0, B trained at s = 0.1: what `qsd effect` printed for the native files.
+    let a = config("paper-3x3");
+    Reflect::set(&a, &"scale".into(), &0.0.into()).unwrap();
+    let (a, b) = (train(a, 1e9), train(config("paper-3x3"), 5_000.0));
+    assert_eq!(a, native_reference("train-3x3-s0.json").trim_end());
+    let effect = compare_effect(&a, &b).unwrap();
+    let native = js_sys::JSON::parse(&native_reference("effect-3x3.json")).unwrap();
+    let text = |v: &JsValue| String::from(js_sys::JSON::stringify(v).unwrap());
+    assert_eq!(field(&effect, "sentence"), field(&native, "sentence"));
+    assert!(field(&effect, "sentence")
+        .starts_with("\"s = 0.10 vs s = 0.00, episodes 51–100: distance per step "));
+    assert_eq!(text(&effect), text(&native), "every number, bit for bit");
+}
+
+#[wasm_bindgen_test]
+fn compare_effect_names_the_bad_argument() {
+    let good = train(config("paper-3x3"), 1e9);
+    let message = |e: JsValue| prop(&e, "message").as_string().unwrap();
+    let e = compare_effect("not json", &good).unwrap_err();
+    assert!(message(e).starts_with("a: not a train result"));
+    let e = compare_effect(&good, "{\"config\": 1}").unwrap_err();
+    assert!(message(e).starts_with("b: not a train result"));
+    let short = good.replacen("\"episodes\": 100", "\"episodes\": 99", 1);
+    let e = compare_effect(&good, &short).unwrap_err();
+    assert!(message(e).starts_with("b: curves.success_rate has 100 values for config.episodes 99"));
 }
