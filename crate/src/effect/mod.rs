@@ -24,7 +24,9 @@
 //!   different seeds. With the same seed, run `i` of A and of B start from the same generator
 //!   (common random numbers), which correlates them positively when it correlates them at all,
 //!   and then the true error is smaller: the interval stays on the safe side. (A negative
-//!   correlation would make it too narrow; nothing in the training produces one.)
+//!   correlation would make it too narrow; we know of nothing in the training that would
+//!   produce one, but it is an assumption, not a bound. `se_A + se_B`, Minkowski again, would
+//!   bound it whatever the correlation, at up to √2 times the width.)
 //! - **Relative distance**, `R = (B − A)/A`: the delta method for the ratio `B/A` of two
 //!   independent means, `se(R) = √(se_B² + (B/A)²·se_A²)/|A|`, not the difference's interval
 //!   divided by A (which would ignore A's own error). `null` when A's mean is 0.

@@ -129,7 +129,7 @@ mod tests {
 
     #[test]
     fn numbers_have_one_decimal_and_the_real_minus_sign() {
-        assert_eq!(plain(-3.14), "−3.1");
+        assert_eq!(plain(-3.12), "−3.1");
         assert_eq!(plain(2.25), "2.2"); // round half to even, as format! does on this value
         assert_eq!(plain(-0.04), "0.0");
         assert_eq!(signed(0.04), "0.0");
