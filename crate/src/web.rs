@@ -230,6 +230,17 @@ pub fn plan_sweep(config: JsValue, scales: &str) -> Result<Vec<f64>, JsValue> {
     Ok(scales)
 }
 
+/// A sweep's warnings before any work, as its assembled JSON will carry them
+/// ([`crate::warnings::for_sweep`]): `[{field, message}]`; `scales` as [`plan_sweep`] takes it.
+/// Throws what [`plan_sweep`] throws.
+#[wasm_bindgen]
+pub fn sweep_warnings(config: JsValue, scales: &str) -> Result<JsValue, JsValue> {
+    let checked = config_from(config)?;
+    let text = Some(scales).filter(|t| !t.trim().is_empty());
+    let scales = crate::sweep::scales_for(checked.config(), text).map_err(config_error)?;
+    to_js(&crate::warnings::for_sweep(&checked, &scales))
+}
+
 /// The paper's published Tables III–VI for a preset (`"paper-3x3"`, `"paper-4x4"`):
 /// `{tables, scales, rows: [{max_success_rate, success_episode_count, total_distance,
 /// min_distance, distance_episode_count}], chosen_scale}`, from [`crate::paper`]; rows in the

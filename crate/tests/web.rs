@@ -488,6 +488,38 @@ fn config_warnings_names_a_step_limit_below_the_free_cells_before_any_training()
 }
 
 #[wasm_bindgen_test]
+fn sweep_warnings_are_the_assembled_sweeps() {
+    let c = config("paper-3x3");
+    Reflect::set(&c, &"algorithm".into(), &"q".into()).unwrap();
+    let before = qsd::web::sweep_warnings(c.clone(), "0, 0.1").unwrap();
+    let fields: Vec<String> = js_sys::Array::from(&before)
+        .iter()
+        .map(|w| prop(&w, "field").as_string().unwrap())
+        .collect();
+    assert_eq!(
+        fields,
+        ["algorithm"],
+        "q trains every s alike; its own scale is not trained"
+    );
+    let reports: Vec<JsValue> = [0.0, 0.1]
+        .iter()
+        .map(|&s| {
+            let one = c.clone();
+            Reflect::set(&one, &"scale".into(), &s.into()).unwrap();
+            js_sys::JSON::parse(&train(one, 1e9)).unwrap()
+        })
+        .collect();
+    let assembled = qsd::web::assemble_sweep(c, reports).unwrap();
+    let assembled = js_sys::JSON::parse(&assembled).unwrap();
+    assert_eq!(
+        field(&assembled, "warnings"),
+        String::from(js_sys::JSON::stringify(&before).unwrap())
+    );
+    let none = qsd::web::sweep_warnings(config("paper-3x3"), "").unwrap();
+    assert_eq!(js_sys::Array::from(&none).length(), 0);
+}
+
+#[wasm_bindgen_test]
 fn compare_effect_of_two_page_results_equals_the_native_effect() {
     // A pinned at s = 0, B trained at s = 0.1: what `qsd effect` printed for the native files.
     let a = config("paper-3x3");
