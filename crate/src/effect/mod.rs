@@ -14,8 +14,9 @@
 //! `Var M = (1/k²)·Σ_e Σ_f Cov(m_e, m_f) ≤ ((1/k)·Σ se_e)²` (Cauchy–Schwarz on each covariance;
 //! equality when the episodes are perfectly correlated): its standard error is **at most the
 //! mean of the per-episode standard errors**, and that bound is what [`Difference::se_a`] and
-//! [`Difference::se_b`] hold. Episodes of one run are correlated, but far from perfectly, so the
-//! interval is wider than the true one; it is never narrower on account of that correlation.
+//! [`Difference::se_b`] hold. Episodes of one run are correlated, but far from perfectly, so in
+//! practice the interval is wider than the true one; it is never narrower on account of that
+//! correlation, whatever it is.
 //!
 //! - Success's per-episode error is the binomial `√(p(1−p)/n)` ([`crate::metrics`]); it is
 //!   multiplied by `√(n/(n−1))` here, to the sample standard deviation over runs divided by
