@@ -19,6 +19,7 @@ pub mod budget;
 pub mod compare;
 pub mod config;
 pub mod distance;
+pub mod effect;
 pub mod env;
 pub mod error;
 pub mod evaluation;
@@ -48,6 +49,7 @@ pub mod success;
 pub mod sweep;
 pub mod tables;
 pub mod tradeoff;
+pub mod warnings;
 
 #[cfg(feature = "cli")]
 pub mod figures;
