@@ -297,18 +297,26 @@ pub fn assemble_sweep(config: JsValue, reports: Vec<JsValue>) -> Result<String, 
     Ok(to_json(&crate::sweep::assemble(&base, parsed)))
 }
 
-/// The effect of B against A ([`crate::effect::Effect::between`]): `a_json` is the pinned
-/// result, `b_json` the new one, each a `result_json()` text (what Export JSON saves and `qsd
-/// train --format json` prints). Returns `{label_a, label_b, differs, window: {first, last,
+/// The effect of B against A ([`crate::effect::Effect::between`]): `a` is the pinned result,
+/// `b` the new one, each a parsed `result_json()` text (what Export JSON saves and `qsd train
+/// --format json` prints). Returns `{label_a, label_b, differs, window: {first, last,
 /// episodes_a, episodes_b}, reward, success, step_distance, notes, sentence}`, each of the
 /// three `{curve, a, b, se_a, se_b, difference, ci95, relative_percent, relative_ci95}`.
 /// Throws a JS `Error` whose one-line message starts with the argument at fault (`a: …`,
-/// `b: …`).
+/// `b: …`). JavaScript's `JSON.parse` reads the texts (correctly rounded, as serde_json's
+/// `float_roundtrip` natively), so the wasm build carries no JSON parser of its own.
 #[wasm_bindgen]
-pub fn compare_effect(a_json: &str, b_json: &str) -> Result<JsValue, JsValue> {
-    use crate::effect::{parse_result, Effect, Side};
-    let a = parse_result(a_json, Side::A).map_err(js_error)?;
-    let b = parse_result(b_json, Side::B).map_err(js_error)?;
+pub fn compare_effect(a: JsValue, b: JsValue) -> Result<JsValue, JsValue> {
+    use crate::effect::{Effect, EffectError, Side};
+    let read = |v: JsValue, side: Side| {
+        serde_wasm_bindgen::from_value::<crate::report::TrainReport>(v).map_err(|e| {
+            js_error(EffectError::Result {
+                side,
+                reason: format!("not a train result (qsd train --format json): {e}"),
+            })
+        })
+    };
+    let (a, b) = (read(a, Side::A)?, read(b, Side::B)?);
     to_js(&Effect::between(&a, &b).map_err(js_error)?)
 }
 

@@ -526,7 +526,8 @@ fn compare_effect_of_two_page_results_equals_the_native_effect() {
     Reflect::set(&a, &"scale".into(), &0.0.into()).unwrap();
     let (a, b) = (train(a, 1e9), train(config("paper-3x3"), 5_000.0));
     assert_eq!(a, native_reference("train-3x3-s0.json").trim_end());
-    let effect = compare_effect(&a, &b).unwrap();
+    let parse = |t: &str| js_sys::JSON::parse(t).unwrap();
+    let effect = compare_effect(parse(&a), parse(&b)).unwrap();
     let native = js_sys::JSON::parse(&native_reference("effect-3x3.json")).unwrap();
     let text = |v: &JsValue| String::from(js_sys::JSON::stringify(v).unwrap());
     assert_eq!(field(&effect, "sentence"), field(&native, "sentence"));
@@ -539,11 +540,12 @@ fn compare_effect_of_two_page_results_equals_the_native_effect() {
 fn compare_effect_names_the_bad_argument() {
     let good = train(config("paper-3x3"), 1e9);
     let message = |e: JsValue| prop(&e, "message").as_string().unwrap();
-    let e = compare_effect("not json", &good).unwrap_err();
+    let parse = |t: &str| js_sys::JSON::parse(t).unwrap();
+    let e = compare_effect(JsValue::from_str("not a result"), parse(&good)).unwrap_err();
     assert!(message(e).starts_with("a: not a train result"));
-    let e = compare_effect(&good, "{\"config\": 1}").unwrap_err();
+    let e = compare_effect(parse(&good), parse("{\"config\": 1}")).unwrap_err();
     assert!(message(e).starts_with("b: not a train result"));
     let short = good.replacen("\"episodes\": 100", "\"episodes\": 99", 1);
-    let e = compare_effect(&good, &short).unwrap_err();
+    let e = compare_effect(parse(&good), parse(&short)).unwrap_err();
     assert!(message(e).starts_with("b: curves.success_rate has 100 values for config.episodes 99"));
 }

@@ -315,7 +315,7 @@ function handle(msg) {
     case 'validate': {
       const error = plain(qsd.validate_config(msg.config)) ?? null;
       // What the core says makes the settings' work impossible or meaningless (they still train).
-      const warnings = error || !qsd.config_warnings ? [] : plain(qsd.config_warnings(msg.config)); // TODO(h-core) drop the guard
+      const warnings = error ? [] : plain(qsd.config_warnings(msg.config));
       self.postMessage({ type: 'validated', id: msg.id, error, warnings });
       break;
     }
@@ -324,7 +324,7 @@ function handle(msg) {
       let effect = null;
       let error = null;
       try {
-        effect = plain(qsd.compare_effect(msg.a, msg.b));
+        effect = plain(qsd.compare_effect(JSON.parse(msg.a), JSON.parse(msg.b)));
       } catch (e) {
         if (isFatal(e)) throw e;
         error = errorMessage(e);
