@@ -151,7 +151,7 @@ export class TableView {
       // Small cells under Q-values carry no name (their numbers need the room; the legend says so).
       if (ins?.values && valueBox(size, false, false).compact) continue;
       ctx.fillStyle = this.objects.has(p.cell) ? '#fff' : COLORS.muted;
-      ctx.font = font(Math.max(10, size * 0.13), 600);
+      ctx.font = font(Math.max(11, size * 0.13), 600);
       ctx.textAlign = 'left';
       ctx.textBaseline = 'top';
       ctx.fillText(`G${p.cell + 1}`, x + pad + 4, y + pad + 3);
@@ -187,7 +187,7 @@ export class TableView {
       this.canvas.dataset.qDigits = compact ? '2' : '3';
       if (!compact) {
         ctx.fillStyle = COLORS.ink;
-        ctx.font = font(Math.max(10, size * 0.13), 600);
+        ctx.font = font(Math.max(11, size * 0.13), 600);
         ctx.textAlign = 'left';
         ctx.textBaseline = 'top';
         for (const p of this.places) ctx.fillText(`G${p.cell + 1}`, this.box.left + p.col * size + 9, this.box.top + p.row * size + 8);
@@ -285,7 +285,7 @@ export class TableView {
     // Step numbers, grouped per cell ("2·6" when a cell was chosen twice).
     const steps = new Map();
     visited.forEach((cell, i) => steps.set(cell, [...(steps.get(cell) ?? []), i + 1]));
-    ctx.font = font(Math.max(10, size * 0.12), 600);
+    ctx.font = font(Math.max(11, size * 0.12), 600);
     ctx.textAlign = 'right';
     ctx.textBaseline = 'bottom';
     for (const [cell, list] of steps) {
