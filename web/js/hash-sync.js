@@ -19,7 +19,8 @@ export function createHashSync(app) {
   /** Put the settings in the hash (without a history entry). */
   function writeHash() {
     const hash = serialiseHash(session.state);
-    if (hash === session.writtenHash) return;
+    // An edited link that reads as the same settings is written back in its plain form too.
+    if (hash === session.writtenHash && location.hash.replace(/^#/, '') === hash) return;
     session.writtenHash = hash;
     history.replaceState(null, '', `#${hash}`);
   }

@@ -1,7 +1,7 @@
 // window.qsdLab: a read-only look at the session for the browser tests (and
 // the curious, from the console). Every getter reads the session at call time.
 
-import { toConfig } from './state.js';
+import { serialiseHash, toConfig } from './state.js';
 
 /** @param {object} app the page (main.js) */
 export function installLabHook(app) {
@@ -46,6 +46,29 @@ export function installLabHook(app) {
     cellCentre: (g) => views.table.centreOf(g),
     get cellSize() { return views.table.box?.size ?? null; },
     get armPoseCount() { return session.geometry.get(session.state.grid)?.poses?.length ?? 0; },
+    /** The link the settings shown should have (the link view writes it). */
+    get linkOfSettings() { return serialiseHash(session.state); },
+    /**
+     * Resolves once nothing is in flight: the controls read, no retrain pending or training
+     * running, no sweep, no link being read, the core's check of these settings answered, the
+     * inspector's requests done, the grid's poses arrived; then the store has drawn every view.
+     */
+    async settled() {
+      const key = () => JSON.stringify(toConfig(session.state));
+      const busy = () => !app.engine.ready || !session.engine.linkRead || views.controls.pending.size > 0
+        || session.retrainTimer !== 0 || session.run.status === 'running' || session.sweep.active
+        || session.hashPending || (session.validated !== key() && !views.controls.firstInvalid())
+        || session.geometryAsked.size > 0;
+      for (;;) {
+        while (busy()) await new Promise((r) => setTimeout(r, 10));
+        await session.inspect.queue;
+        await new Promise((r) => setTimeout(r, 0));
+        if (!busy()) break;
+      }
+      app.store.flush();
+    },
+    /** End the current edit, as a pause of the user's does (settings.js EDIT_PAUSE_MS): the next one is new. */
+    endEdit: () => { session.lastEdit = { field: '', at: -Infinity }; session.dragging = false; },
     /** The store's render passes so far (a test waits for one after an action settles). */
     get renders() { return app.store.renders; },
     /** What each picture and caption describes now, for the model-based test (tests/browser/stage-model.test.mjs). */

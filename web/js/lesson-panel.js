@@ -75,6 +75,7 @@ export function createLessonPanel(app) {
     const params = new URLSearchParams(serialiseHash(session.state));
     for (const [k, v] of Object.entries(settings)) params.set(k, String(v));
     clearTimeout(session.retrainTimer);
+    session.retrainTimer = 0;
     await app.hash.loadHash(params.toString().replace(/%2C/gi, ','));
     app.hash.writeHash();
   }

@@ -117,6 +117,8 @@ export function createSession(state) {
     ghostBase: null,
     /** @type {{ field: string, at: number }} the last edit of a config field (a drag is one edit) */
     lastEdit: { field: '', at: -Infinity },
+    /** the s slider is held (its drag is one edit) */
+    dragging: false,
     /** @type {string|null} the config key the status's "Finished" sentence describes */
     statusAbout: null,
     /** a settings change could not retrain by itself (a problem, a long run, a sweep) */

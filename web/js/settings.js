@@ -27,9 +27,18 @@ export function createSettings(app) {
    */
   function noteEdit(name) {
     const now = performance.now();
-    if (name !== session.lastEdit.field || now - session.lastEdit.at > EDIT_PAUSE_MS) session.ghostBase = session.result;
+    const continues = name === session.lastEdit.field && (session.dragging || now - session.lastEdit.at <= EDIT_PAUSE_MS);
+    if (!continues) session.ghostBase = session.result;
     session.lastEdit = { field: name, at: now };
   }
+
+  // A drag of the s slider is one edit however long it lasts: it starts at the press.
+  document.getElementById('f-scale').addEventListener('pointerdown', () => {
+    session.ghostBase = session.result;
+    session.lastEdit = { field: 'scale', at: performance.now() };
+    session.dragging = true;
+  });
+  for (const type of ['pointerup', 'pointercancel']) window.addEventListener(type, () => { session.dragging = false; });
 
   /** A control (or the layout editor, or Use optimum) put a new valid value in the state. */
   function onFieldChange(name) {

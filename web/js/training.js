@@ -74,6 +74,7 @@ export function createTraining(app) {
    */
   function settingsChanged() {
     clearTimeout(session.retrainTimer);
+    session.retrainTimer = 0;
     app.inspector.settingsChanged();
     const config = toConfig(session.state);
     if (JSON.stringify(config) === run.key) return;
@@ -84,6 +85,7 @@ export function createTraining(app) {
       return;
     }
     session.retrainTimer = setTimeout(() => {
+      session.retrainTimer = 0;
       if (JSON.stringify(toConfig(session.state)) === run.key) return;
       if (!app.engine.ready || session.sweep.active || app.validation.configProblem()) return markStale();
       if (!app.validation.confirmLongRun(toConfig(session.state), 1, 1, { ask: false })) {

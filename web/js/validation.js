@@ -34,6 +34,7 @@ export function createValidation(app) {
         const coreError = answer.error;
         session.coreError = coreError;
         session.warnings = { key: JSON.stringify(toConfig(session.state)), list: answer.warnings ?? [] };
+        session.validated = session.warnings.key;
         // A layout problem (too large a Q-table, no free cell, …) shows next to
         // the layout editor; anything else under the settings.
         const layout = LAYOUT_FIELDS.includes(coreError?.field);
