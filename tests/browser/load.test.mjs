@@ -39,16 +39,16 @@ test('the page loads with no console error and names every control', async () =>
   await page.close();
 });
 
-test('the layout fits two columns at 1280×800 without horizontal scrolling', async () => {
+test('at 1280×800 the stage and the panels stand side by side without horizontal scrolling', async () => {
   const { page } = await openLab(env);
-  const { scrollWidth, clientWidth, controlsRight, viewsLeft } = await page.evaluate(() => ({
+  const { scrollWidth, clientWidth, stageRight, panelsLeft } = await page.evaluate(() => ({
     scrollWidth: document.documentElement.scrollWidth,
     clientWidth: document.documentElement.clientWidth,
-    controlsRight: document.querySelector('.controls').getBoundingClientRect().right,
-    viewsLeft: document.querySelector('.views').getBoundingClientRect().left,
+    stageRight: document.getElementById('stage').getBoundingClientRect().right,
+    panelsLeft: document.getElementById('panels').getBoundingClientRect().left,
   }));
   assert.ok(scrollWidth <= clientWidth, `no horizontal scroll (${scrollWidth} > ${clientWidth})`);
-  assert.ok(controlsRight <= viewsLeft, 'controls on the left, views on the right');
+  assert.ok(stageRight <= panelsLeft, 'the stage on the left, the panels on the right');
   await page.close();
 });
 

@@ -40,7 +40,7 @@ test('the meter shows the engine’s steps a second while training and after, an
   assert.match(during.text, METER);
   assert.equal(during.live, false, 'a changing figure stays out of the live region');
   if ((await page.getByRole('status').textContent()).startsWith('Training')) {
-    await page.locator('.run-panel').screenshot({ path: `${SHOTS}/meter-training-1280.png` });
+    await page.locator('.stage').screenshot({ path: `${SHOTS}/meter-training-1280.png` });
     await page.screenshot({ path: `${SHOTS}/meter-page-1280.png` });
   }
   await waitForStatus(page, 'Finished', 60_000);
@@ -52,10 +52,10 @@ test('the meter shows the engine’s steps a second while training and after, an
   assert.match(after.text, /million/);
   const rate = await page.evaluate(() => window.qsdLab.stepsPerSecond);
   assert.ok(rate > 1e6 && rate < 1e9, `${rate} steps a second`);
-  await page.locator('.run-panel').screenshot({ path: `${SHOTS}/meter-finished-1280.png` });
+  await page.locator('.stage').screenshot({ path: `${SHOTS}/meter-finished-1280.png` });
   await page.setViewportSize({ width: 390, height: 844 });
-  await page.locator('.run-panel').scrollIntoViewIfNeeded();
-  await page.locator('.run-panel').screenshot({ path: `${SHOTS}/meter-finished-390.png` });
+  await page.locator('.stage').scrollIntoViewIfNeeded();
+  await page.locator('.stage').screenshot({ path: `${SHOTS}/meter-finished-390.png` });
   await page.screenshot({ path: `${SHOTS}/meter-page-390.png` });
   await page.getByRole('button', { name: 'Reset', exact: true }).click();
   await waitForStatus(page, 'Reset');

@@ -37,7 +37,7 @@ function measure() {
     scrollWidth: document.documentElement.scrollWidth,
     clientWidth: document.documentElement.clientWidth,
     tableWidth: document.getElementById('table-canvas').getBoundingClientRect().width,
-    sceneTop: top('[aria-labelledby="scene-heading"]'),
+    sceneTop: top('.stage-scene'),
     chartsTop: top('[aria-labelledby="charts-heading"]'),
     settingsTop: top('[aria-labelledby="settings-heading"]'),
     small,
@@ -129,7 +129,7 @@ test('axe-core finds no WCAG 2.2 AA violation in the main states, on a desktop a
       await page.getByLabel('Show Q-values').check();
       await page.getByLabel('Show greedy tour').check();
       await page.getByLabel('Pick a state').check();
-      await page.waitForFunction(() => !document.getElementById('state-picker').hidden && window.qsdLab.tourDrawn);
+      await page.waitForFunction(() => !document.getElementById('state-picker').hidden && /not drawn over a picked state/.test(document.getElementById('tour-text').textContent));
       await page.getByRole('button', { name: 'G2 clean' }).click();
       await page.waitForFunction(() => window.qsdLab.tableInspect?.state[1] === '1');
     }],

@@ -190,8 +190,11 @@ test('click and shift+click on the table pick a state; it stays picked while ste
   await waitPick(page, expected, 2);
   await assertShowsRow(page, expected, Array.from(ins.row(expected, 2)), 'after 12 more moves');
   assert.match(await page.locator('#u-move').textContent(), new RegExp(`move ${ins.records(1)[0].step}:`), 'the update panel follows the live move');
+  // The greedy tour starts at the start state: over a picked state it is not drawn, and the
+  // sentence says so (a start state's path under another state's values would mislead).
   await page.getByLabel('Show greedy tour').check();
-  await page.waitForFunction(() => window.qsdLab.tourDrawn);
+  await page.waitForFunction(() => /not drawn over a picked state/.test(document.getElementById('tour-text').textContent));
+  assert.equal(await page.evaluate(() => window.qsdLab.tourDrawn), null, 'no tour drawn over the picked state');
   await page.locator('.scene').screenshot({ path: `${SHOTS}/picker-clicked-tour-1280.png` });
   await page.setViewportSize({ width: 390, height: 844 });
   await page.waitForTimeout(300);
@@ -338,16 +341,24 @@ test('a loaded Q-table: its greedy tour (LoadedQ.play) drawn, and a picked state
   await waitPick(page, '0000-0100', null);
   await assertShowsRow(page, '0000-0100', Array.from(loaded.row('0000-0100', undefined)), 'the loaded table at a picked state');
   assert.match(await page.locator('#anim-caption').textContent(), /Loaded Q-table run5\.json: picked state S with G7 clean/);
+  await page.waitForFunction(() => window.qsdLab.tourDrawn === null);
+  assert.match(await page.locator('#tour-text').textContent(), /starts at the start state, so it is not drawn over a picked state/);
+  // Back to the table's own state: its tour is drawn again, from the start.
+  await page.getByLabel('Pick a state').uncheck();
+  await page.waitForFunction(() => window.qsdLab.tourDrawn);
   drawn = await drawnTour(page);
-  assert.deepEqual(drawn.cells, seq, 'the tour stays the table’s own (from the start)');
+  assert.deepEqual(drawn.cells, seq, 'the table’s own tour, from the start');
+  await startPicking(page);
 
   // Another layout: the loaded 3×3 table no longer fits, so the picture shows the inspected 3×4 run.
   await page.getByLabel('Columns').selectOption('4');
   await page.waitForFunction(() => window.qsdLab.config.grid === '3x4');
   await page.getByLabel('Show greedy tour').uncheck();
   await page.getByLabel('Show greedy tour').check();
-  await page.waitForFunction(() => window.qsdLab.inspect?.position && window.qsdLab.tableInspect?.state.length === 12 && window.qsdLab.tourDrawn);
+  await page.waitForFunction(() => window.qsdLab.inspect?.position && window.qsdLab.tableInspect?.state.length === 12);
   assert.equal(await page.evaluate(() => window.qsdLab.pick.state.length), 12, 'the picked state starts again on the new layout');
+  await page.getByLabel('Pick a state').uncheck();
+  await page.waitForFunction(() => window.qsdLab.tourDrawn && window.qsdLab.tableInspect?.state.length === 12);
   assert.match(await page.locator('#tour-text').textContent(), /Greedy tour of run 1/);
   loaded.free();
   assert.deepEqual(errors, []);

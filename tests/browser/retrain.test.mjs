@@ -33,10 +33,16 @@ for (const preset of ['paper-3x3', 'paper-4x4']) {
     await page.getByRole('button', { name: 'Train', exact: true }).click();
     await waitForStatus(page, 'Finished');
     const times = [];
+    // Three quick moves of s are one edit: the ghost is the result it started from (s = 0),
+    // not the previous tick.
     for (const s of [0.1, 0.2, 0.05]) times.push(await moveS(page, s));
-    const legend = await page.locator('#legend').textContent();
-    assert.match(legend, /before: qsd, s = 0\.20/, 'the run before is the ghost, with its label');
+    assert.match(await page.locator('#legend').textContent(), /before: qsd, s = 0\.00/, 'the result the edit started from is the ghost, with its label');
     assert.match(await page.locator('#current-label').textContent(), /s = 0\.05/);
+    // Once the edit has ended (the user paused), the next move starts from s = 0.05.
+    await page.evaluate(() => window.qsdLab.endEdit());
+    times.push(await moveS(page, 0.15));
+    assert.match(await page.locator('#legend').textContent(), /before: qsd, s = 0\.05/, 'a new edit starts from the result shown');
+    assert.equal((await page.locator('#legend').textContent()).match(/before:/g).length, 1, 'one ghost, listed once');
     const ms = (k) => times.map((t) => Math.round(t[k])).join(', ');
     console.log(`# ${preset}, 1000 runs: first partial curve after ${ms('partial')} ms; finished after ${ms('finished')} ms (the 80 ms retrain delay included)`);
     assert.deepEqual(errors, []);
