@@ -61,14 +61,19 @@ pub fn parse_algorithms(text: &str) -> Result<Vec<Algorithm>, ConfigError> {
         let a = Algorithm::parse(name).ok_or_else(|| {
             ConfigError::invalid(
                 "algorithms",
-                format!("unknown {name:?}; allowed: {}", Algorithm::NAMES),
+                format!(
+                    "unknown {}; allowed: {}",
+                    crate::fmt::quoted(name),
+                    Algorithm::NAMES
+                ),
             )
         })?;
         if list.contains(&a) {
             return Err(ConfigError::invalid(
                 "algorithms",
                 format!(
-                    "{name:?} given twice; each of {} at most once",
+                    "{} given twice; each of {} at most once",
+                    crate::fmt::quoted(name),
                     Algorithm::NAMES
                 ),
             ));

@@ -76,7 +76,10 @@ impl Layout {
         let bad = || {
             ConfigError::invalid(
                 "grid",
-                format!("expected ROWSxCOLS with each 1 to {MAX_SIDE} (e.g. 3x3), got {text:?}"),
+                format!(
+                    "expected ROWSxCOLS with each 1 to {MAX_SIDE} (e.g. 3x3), got {}",
+                    crate::fmt::quoted(text)
+                ),
             )
         };
         let (r, c) = text.trim().split_once(['x', 'X']).ok_or_else(bad)?;

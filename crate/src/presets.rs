@@ -58,7 +58,8 @@ impl Preset {
                 ConfigError::invalid(
                     "preset",
                     format!(
-                        "unknown {name:?}; allowed: {}",
+                        "unknown {}; allowed: {}",
+                        crate::fmt::quoted(name),
                         crate::schema::field("preset").allowed
                     ),
                 )

@@ -55,7 +55,10 @@ pub fn resolve<'a>(given: impl IntoIterator<Item = (&'a str, &'a str)>) -> Resol
                 if let Some(slot) = values.iter_mut().find(|(g, _)| g.flag == f.flag) {
                     problems.push(ConfigError::invalid(
                         f.flag,
-                        format!("given more than once; the last value, {text:?}, is used"),
+                        format!(
+                            "given more than once; the last value, {}, is used",
+                            crate::fmt::quoted(text)
+                        ),
                     ));
                     slot.1 = text;
                 } else {
@@ -64,7 +67,7 @@ pub fn resolve<'a>(given: impl IntoIterator<Item = (&'a str, &'a str)>) -> Resol
             }
             None => problems.push(ConfigError::invalid(
                 "key",
-                format!("{key:?} is not recognised; ignored"),
+                format!("{} is not recognised; ignored", crate::fmt::quoted(key)),
             )),
         }
     }
@@ -134,7 +137,11 @@ fn choice<T>(
     parse(text.trim()).ok_or_else(|| {
         ConfigError::invalid(
             f.flag,
-            format!("unknown {:?}; allowed: {}", text.trim(), f.allowed),
+            format!(
+                "unknown {}; allowed: {}",
+                crate::fmt::quoted(text.trim()),
+                f.allowed
+            ),
         )
     })
 }

@@ -35,7 +35,8 @@ pub fn parse_state(layout: &Layout, text: &str, field: &'static str) -> Result<u
         return Err(ConfigError::invalid(
             field,
             format!(
-                "{text:?} has {} characters; the {grid} grid needs one per cell ({}), G1 first: 1 clean, 0 not clean, - object",
+                "{} has {} characters; the {grid} grid needs one per cell ({}), G1 first: 1 clean, 0 not clean, - object",
+                crate::fmt::quoted(text),
                 chars.len(),
                 layout.cells()
             ),
@@ -55,18 +56,20 @@ pub fn parse_state(layout: &Layout, text: &str, field: &'static str) -> Result<u
                 return Err(ConfigError::invalid(
                     field,
                     format!(
-                    "{text:?}: G{} holds an object in this layout, so write '-' there, got {c:?}",
-                    g + 1
-                ),
+                        "{}: G{} holds an object in this layout, so write '-' there, got {c:?}",
+                        crate::fmt::quoted(text),
+                        g + 1
+                    ),
                 ))
             }
             (_, false) => {
                 return Err(ConfigError::invalid(
                     field,
                     format!(
-                    "{text:?}: G{} is a free cell, so write 1 (clean) or 0 (not clean), got {c:?}",
-                    g + 1
-                ),
+                        "{}: G{} is a free cell, so write 1 (clean) or 0 (not clean), got {c:?}",
+                        crate::fmt::quoted(text),
+                        g + 1
+                    ),
                 ))
             }
         }

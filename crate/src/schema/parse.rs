@@ -32,7 +32,7 @@ impl Field {
                 .all(|c| c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e' | 'E'));
         match t.parse::<f64>() {
             Ok(v) if decimal => self.check(v),
-            _ => Err(self.out_of_range(format!("{t:?}"))),
+            _ => Err(self.out_of_range(crate::fmt::quoted(t))),
         }
     }
 
@@ -71,7 +71,11 @@ impl Field {
             Ok(cell) if !t.starts_with('+') => Ok(cell),
             _ => Err(ConfigError::invalid(
                 self.flag,
-                format!("{t:?} is not a cell; allowed: {}", self.allowed),
+                format!(
+                    "{} is not a cell; allowed: {}",
+                    crate::fmt::quoted(t),
+                    self.allowed
+                ),
             )),
         }
     }

@@ -168,7 +168,10 @@ impl SaveQ {
             (Some(_), None) => 0,
             (Some(_), Some(text)) => text.trim().parse::<u64>().map_err(|_| {
                 let last = checked.config().runs - 1;
-                ConfigError::invalid("run", format!("must be a run 0 to {last}, got {text:?}"))
+                ConfigError::invalid(
+                    "run",
+                    format!("must be a run 0 to {last}, got {}", qsd::fmt::quoted(text)),
+                )
             })?,
         };
         qsd::inspect::check_run(checked, run)?;
@@ -321,7 +324,7 @@ fn field_of(arg: &str) -> String {
 /// A clap error as one line naming the field and what it allows (clap's own are several lines).
 pub fn one_line(e: &clap::Error) -> String {
     let context = |kind| e.get(kind).map(|v| v.to_string());
-    let field = context(ContextKind::InvalidArg).map(|a| field_of(&a));
+    let field = context(ContextKind::InvalidArg).map(|a| qsd::fmt::excerpt(&field_of(&a)));
     let value = context(ContextKind::InvalidValue).unwrap_or_default();
     let commands = "train, sweep, compare, optimum, play, reproduce, figures";
     match (e.kind(), field) {
@@ -332,14 +335,20 @@ pub fn one_line(e: &clap::Error) -> String {
                 .or_else(|| schema::by_flag(&field).map(|f| f.allowed.to_string()))
                 .or_else(|| (field == "threads").then(|| "[1, 256]".to_string()))
                 .unwrap_or_else(|| "see qsd --help".to_string());
-            format!("{field}: invalid value {value:?}; allowed: {allowed}")
+            format!(
+                "{field}: invalid value {}; allowed: {allowed}",
+                qsd::fmt::quoted(&value)
+            )
         }
         (ErrorKind::MissingRequiredArgument, Some(field)) => {
             format!("{field}: required (see qsd --help)")
         }
         (ErrorKind::InvalidSubcommand, _) => {
             let name = context(ContextKind::InvalidSubcommand).unwrap_or_default();
-            format!("command: unknown {name:?}; allowed: {commands}")
+            format!(
+                "command: unknown {}; allowed: {commands}",
+                qsd::fmt::quoted(&name)
+            )
         }
         (ErrorKind::MissingSubcommand | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand, _) => {
             format!("command: missing; allowed: {commands}")
@@ -349,7 +358,8 @@ pub fn one_line(e: &clap::Error) -> String {
         }
         (ErrorKind::UnknownArgument, Some(field)) => match context(ContextKind::InvalidArg) {
             Some(arg) if !arg.starts_with('-') => format!(
-                "arguments: unexpected {arg:?}; every value follows its flag, e.g. --runs 10"
+                "arguments: unexpected {}; every value follows its flag, e.g. --runs 10",
+                qsd::fmt::quoted(&arg)
             ),
             _ => format!("{field}: unknown flag (see qsd --help)"),
         },
