@@ -21,7 +21,8 @@ pub enum Loose {
 impl fmt::Display for Loose {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Loose::Text(s) => write!(f, "{s:?}"),
+            // Quoted at most 80 characters long, control characters escaped: a file's text.
+            Loose::Text(s) => f.write_str(&crate::fmt::quoted(s)),
             Loose::Whole(n) => write!(f, "{n}"),
             Loose::Other(kind) => write!(f, "{kind}"),
         }
@@ -63,6 +64,8 @@ impl<'de> Visitor<'de> for LooseVisitor {
         // JavaScript has only doubles: a whole one is a whole number.
         if v.fract() == 0.0 && (0.0..9.007_199_254_740_992e15).contains(&v) {
             Ok(Loose::Whole(v as u64))
+        } else if v.fract() == 0.0 && v > 0.0 {
+            Ok(Loose::Other("a whole number too large for any field"))
         } else {
             Ok(Loose::Other("a number that is not a whole one from 0"))
         }

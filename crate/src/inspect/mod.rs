@@ -12,6 +12,7 @@ pub mod qfile;
 #[cfg(test)]
 mod qfile_tests;
 pub mod state;
+pub mod strict;
 #[cfg(test)]
 mod tests;
 

@@ -15,6 +15,7 @@
 
 use super::loose::Loose;
 use super::state::{parse_state, state_text};
+use super::strict;
 use super::GreedyTour;
 use crate::config::{Checked, Config};
 use crate::error::ConfigError;
@@ -141,16 +142,82 @@ pub fn not_json(reason: impl Display) -> ConfigError {
     ))
 }
 
-/// Reads a Q-table file, refusing (as `q: …`, one line) a text that is not one of ours or
-/// whose rows do not fit its own configuration's layout, saying what differs.
-pub fn parse(text: &str) -> Result<LoadedAgent, ConfigError> {
-    let value: serde_json::Value = serde_json::from_str(text).map_err(not_json)?;
-    load(Header::deserialize(&value), || QFile::deserialize(&value))
+/// The most bytes a Q-table file may have, checked before any parsing. The largest table the
+/// lab allows ([`crate::layout::MAX_Q_TABLE_BYTES`]: 8 Mi values) is at most 25 bytes a value
+/// as pretty JSON (8 spaces, up to 15 characters, `,` and a newline) plus under 2 bytes a value
+/// of row overhead: about 230 MB.
+pub const MAX_TEXT_BYTES: usize = 256 << 20;
+
+/// The refusal of a file over [`MAX_TEXT_BYTES`] (`size`: its bytes, or a lower bound).
+pub fn too_large(size: u64) -> ConfigError {
+    refuse(format!(
+        "the file has {} or more, over the {} a Q-table file of the largest table the lab allows stays under",
+        crate::layout::human_bytes(size),
+        crate::layout::human_bytes(MAX_TEXT_BYTES as u64)
+    ))
 }
 
-/// [`parse`] of a document already parsed (the page's `JSON.parse`, so the wasm build carries no
-/// JSON parser): `header` and `file` are the same document deserialized as a [`Header`] and as
-/// a [`QFile`]; the file is only read once the header says it is one of ours.
+/// [`parse`] of a file's bytes, which must be UTF-8 text: a UTF-16 file (with or without its
+/// byte-order mark) or any other bytes are refused as such, before any parsing.
+pub fn parse_bytes(bytes: &[u8]) -> Result<LoadedAgent, ConfigError> {
+    if bytes.len() > MAX_TEXT_BYTES {
+        return Err(too_large(bytes.len() as u64));
+    }
+    let utf16 = bytes.starts_with(&[0xFF, 0xFE]) || bytes.starts_with(&[0xFE, 0xFF]);
+    if utf16 || bytes.iter().take(64).any(|&b| b == 0) {
+        return Err(refuse(
+            "the file is UTF-16 text (or binary); a Q-table file is UTF-8, as qsd train --save-q writes it",
+        ));
+    }
+    let text = std::str::from_utf8(bytes).map_err(|e| {
+        refuse(format!(
+            "the file is not UTF-8 text (byte {} is not); a Q-table file is UTF-8, as qsd train --save-q writes it",
+            e.valid_up_to()
+        ))
+    })?;
+    parse(text)
+}
+
+/// serde_json's error as a refusal's reason: with the place it stopped at (`config.alpha:
+/// invalid type: null, expected f64`), made safe to print.
+fn placed(text: &str, e: &serde_json::Error) -> String {
+    let place = strict::place_at(text, strict::offset_of(text, e.line(), e.column()));
+    // serde_json appends " at line L column C"; the place says it better.
+    let msg = e.to_string();
+    let msg = msg
+        .rsplit_once(" at line ")
+        .map_or(msg.as_str(), |(m, _)| m);
+    let msg = crate::fmt::parser_message(msg);
+    if place.is_empty() {
+        msg
+    } else {
+        format!("{place}: {msg}")
+    }
+}
+
+/// Reads a Q-table file, refusing (as `q: …`, one line, naming the place in the file) a text
+/// over [`MAX_TEXT_BYTES`], one [`strict`] refuses, one that is not one of ours, or one whose
+/// rows do not fit its own configuration's layout, saying what differs. The CLI's `play --q`
+/// and the page's loader both read files through here.
+pub fn parse(text: &str) -> Result<LoadedAgent, ConfigError> {
+    if text.len() > MAX_TEXT_BYTES {
+        return Err(too_large(text.len() as u64));
+    }
+    strict::check(text).map_err(|p| refuse(p.to_string()))?;
+    // The header first (any JSON object has one); the rest only once it says the file is ours.
+    let header = match serde_json::from_str::<Header>(text) {
+        Err(e) if e.is_syntax() || e.is_eof() => return Err(not_json(placed(text, &e))),
+        header => header.map_err(|e| placed(text, &e)),
+    };
+    load(header, || {
+        serde_json::from_str::<QFile>(text).map_err(|e| placed(text, &e))
+    })
+}
+
+/// The judging half of [`parse`], for a document already deserialized: `header` and `file` are
+/// the same document read as a [`Header`] and as a [`QFile`]; the file is only read once the
+/// header says it is one of ours. Prefer [`parse`]: only it sees the text, so only it refuses
+/// what [`strict`] refuses (a key given twice, `"version": 1.0`, a byte-order mark).
 pub fn load<E: Display>(
     header: Result<Header, E>,
     file: impl FnOnce() -> Result<QFile, E>,
@@ -183,6 +250,15 @@ pub fn load<E: Display>(
         }
     }
     let file = file().map_err(|e| refuse(format!("{e}")))?;
+    if let Some(name) = &file.config.preset {
+        crate::presets::Preset::parse(name).map_err(|_| {
+            refuse(format!(
+                "config.preset: {} is not a preset; allowed: {}, or null",
+                crate::fmt::quoted(name),
+                crate::presets::Preset::ALL.map(|p| p.name()).join(", ")
+            ))
+        })?;
+    }
     let checked = file
         .config
         .clone()
