@@ -2,13 +2,19 @@
 //! average distance (Fig. 7), one line per scale factor with its 95% band over runs shaded
 //! (±1.96 standard errors, `curves_stderr`), and the normalised metrics (Fig. 8).
 //! Native only: plotters' text measuring needs a DOM on wasm, so the page draws its own charts.
+//!
+//! A chart is 800 pixels wide, so a curve of 100 000 episodes is drawn from at most
+//! [`MAX_POINTS`] points ([`thin`]: each pixel-wide bucket keeps its lowest and highest value,
+//! so the line covers the same pixels): a figure stays a few hundred kilobytes at any length,
+//! and its memory is not the episodes' concern. The files are written as one set (the CLI's
+//! `figures`): every SVG carries the set's id, and the manifest [`MANIFEST`] is written last.
 
 use crate::error::ConfigError;
 use crate::metrics::Curves;
 use crate::report::SweepReport;
 use plotters::prelude::*;
 use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 type Error = Box<dyn std::error::Error>;
 
@@ -26,6 +32,16 @@ const PALETTE: [RGBColor; 8] = [
     RGBColor(23, 190, 207),
 ];
 
+/// The most points a line (or a band's edge) is drawn from.
+pub const MAX_POINTS: usize = 2 * BUCKETS;
+
+/// The buckets a long curve is thinned into: about one per pixel of the chart's width.
+const BUCKETS: usize = 1000;
+
+/// The file naming a set of figures, written after them: its id (also in every SVG), the
+/// files and what they show. A figure whose id differs, or no manifest, is a mixed set.
+pub const MANIFEST: &str = "figures.json";
+
 /// One line of a chart, with its band (`(x, low, high)`; empty: none).
 struct Series {
     label: String,
@@ -39,6 +55,53 @@ fn band_outline(band: &[(f64, f64, f64)]) -> Vec<(f64, f64)> {
     finite()
         .map(|&(x, _, hi)| (x, hi))
         .chain(finite().rev().map(|&(x, lo, _)| (x, lo)))
+        .collect()
+}
+
+/// The consecutive runs of `n` items split into at most [`BUCKETS`] buckets.
+fn buckets(n: usize) -> impl Iterator<Item = std::ops::Range<usize>> {
+    let size = n.div_ceil(BUCKETS).max(1);
+    (0..n).step_by(size).map(move |a| a..(a + size).min(n))
+}
+
+/// `points` (in x order) as at most [`MAX_POINTS`]: unchanged when short, else each bucket's
+/// lowest and highest finite point, in x order (a NaN, an episode no run reached, is skipped).
+pub fn thin(points: &[(f64, f64)]) -> Vec<(f64, f64)> {
+    if points.len() <= MAX_POINTS {
+        return points.to_vec();
+    }
+    let mut out = Vec::with_capacity(MAX_POINTS);
+    for r in buckets(points.len()) {
+        let finite = points[r].iter().filter(|p| p.1.is_finite());
+        let lo = finite.clone().min_by(|a, b| a.1.total_cmp(&b.1));
+        let hi = finite.max_by(|a, b| a.1.total_cmp(&b.1));
+        if let (Some(&lo), Some(&hi)) = (lo, hi) {
+            let (first, second) = if lo.0 <= hi.0 { (lo, hi) } else { (hi, lo) };
+            out.push(first);
+            if second != first {
+                out.push(second);
+            }
+        }
+    }
+    out
+}
+
+/// A band `(x, low, high)` as at most [`BUCKETS`] points: each bucket's widest extent (its
+/// lowest low and highest high, at its first x), so the shaded area covers the original.
+fn thin_band(band: &[(f64, f64, f64)]) -> Vec<(f64, f64, f64)> {
+    if band.len() <= MAX_POINTS {
+        return band.to_vec();
+    }
+    buckets(band.len())
+        .filter_map(|r| {
+            let finite = band[r]
+                .iter()
+                .filter(|b| b.1.is_finite() && b.2.is_finite());
+            let x = finite.clone().next()?.0;
+            let lo = finite.clone().map(|b| b.1).fold(f64::INFINITY, f64::min);
+            let hi = finite.map(|b| b.2).fold(f64::NEG_INFINITY, f64::max);
+            Some((x, lo, hi))
+        })
         .collect()
 }
 
@@ -134,22 +197,24 @@ fn per_episode(report: &SweepReport, pick: Pick, scale_pct: bool) -> Vec<Series>
         .map(|r| {
             let (mean, se) = (pick(&r.curves), pick(&r.curves_stderr));
             let x = |e: usize| (e + 1) as f64;
+            let points: Vec<_> = mean
+                .iter()
+                .enumerate()
+                .map(|(e, &v)| (x(e), v * k))
+                .collect();
+            let band: Vec<_> = mean
+                .iter()
+                .zip(se)
+                .enumerate()
+                .map(|(e, (&v, &se))| {
+                    let (lo, hi) = ((v - 1.96 * se) * k, (v + 1.96 * se) * k);
+                    (x(e), clip(lo), clip(hi))
+                })
+                .collect();
             Series {
                 label: format!("s = {:.2}", r.scale),
-                points: mean
-                    .iter()
-                    .enumerate()
-                    .map(|(e, &v)| (x(e), v * k))
-                    .collect(),
-                band: mean
-                    .iter()
-                    .zip(se)
-                    .enumerate()
-                    .map(|(e, (&v, &se))| {
-                        let (lo, hi) = ((v - 1.96 * se) * k, (v + 1.96 * se) * k);
-                        (x(e), clip(lo), clip(hi))
-                    })
-                    .collect(),
+                points: thin(&points),
+                band: thin_band(&band),
             }
         })
         .collect()
@@ -177,28 +242,20 @@ pub fn prepare(dir: &Path) -> Result<(), ConfigError> {
     wrote.map_err(|e| refuse(format!("cannot write into the directory ({e})")))
 }
 
-/// Writes `bytes` to `path` atomically: into a temporary file in the same directory, synced,
-/// then renamed over `path`, so a full disk or a crash leaves the old file or none, never a
-/// truncated one. The temporary file is removed on failure.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    let name = path
-        .file_name()
-        .map_or_else(Default::default, |n| n.to_string_lossy());
-    let tmp = path.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
-    let result = std::fs::File::create(&tmp)
-        .and_then(|mut f| f.write_all(bytes).and_then(|()| f.sync_all()))
-        .and_then(|()| std::fs::rename(&tmp, path));
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result
-}
-
-/// Writes `reward.svg`, `success.svg`, `distance.svg` and `normalised.svg` into `dir` (check it
-/// first with [`prepare`]), each atomically ([`write_atomic`]).
-pub fn write_all(report: &SweepReport, dir: &Path) -> Result<Vec<PathBuf>, Error> {
-    std::fs::create_dir_all(dir)?;
+/// The figures of `report` as `(file name, SVG text)`: `reward.svg`, `success.svg`,
+/// `distance.svg` and `normalised.svg`, each marked with the set id `set` (an XML comment
+/// just inside the root element), ready to be written as one set with [`manifest`].
+pub fn render_all(report: &SweepReport, set: &str) -> Result<Vec<(&'static str, String)>, Error> {
     let grid = &report.config.grid;
+    // Just inside the root element, so the file still starts `<svg`.
+    let mark = |mut svg: String| {
+        let at = svg.find('>').map_or(0, |i| i + 1);
+        svg.insert_str(
+            at,
+            &format!("\n<!-- qsd figures set {set} (see {MANIFEST}) -->"),
+        );
+        svg
+    };
     let mut written = Vec::new();
     let distance = serde_json::to_value(report.config.distance).unwrap_or_default();
     let distance = distance.as_str().unwrap_or("euclidean");
@@ -234,11 +291,9 @@ pub fn write_all(report: &SweepReport, dir: &Path) -> Result<Vec<PathBuf>, Error
         ),
     ];
     for (file, title, y, pick, pct, legend) in figures {
-        let path = dir.join(file);
         let labels = (title.as_str(), "episode", y.as_str());
         let svg = line_chart(labels, legend, &per_episode(report, pick, pct))?;
-        write_atomic(&path, svg.as_bytes())?;
-        written.push(path);
+        written.push((file, mark(svg)));
     }
     let over_s = |f: fn(&crate::tables::Normalised) -> f64, label: &str| Series {
         label: label.to_string(),
@@ -254,23 +309,41 @@ pub fn write_all(report: &SweepReport, dir: &Path) -> Result<Vec<PathBuf>, Error
         over_s(|n| n.min_distance, "minimum distance"),
         over_s(|n| n.episode_count, "distance ep."),
     ];
-    let path = dir.join("normalised.svg");
     let title = format!(
         "Normalised metrics, {grid} (Fig. 8): optimum s = {}, balanced s = {}",
         report.optimum_scale, report.balanced_scale
     );
     let labels = (title.as_str(), "scale factor s", "normalised value");
     let svg = line_chart(labels, Legend::LowerLeft, &normalised)?;
-    write_atomic(&path, svg.as_bytes())?;
-    written.push(path);
+    written.push(("normalised.svg", mark(svg)));
     Ok(written)
+}
+
+/// The text of [`MANIFEST`] for the set `set` of `files`: what they show, so that a reader can
+/// tell a whole set (every SVG's id is this one) from a mixed one.
+pub fn manifest(report: &SweepReport, set: &str, files: &[&str]) -> String {
+    let c = &report.config;
+    let scales: Vec<f64> = report.results.iter().map(|r| r.scale).collect();
+    let v = serde_json::json!({
+        "set": set,
+        "files": files,
+        "grid": c.grid,
+        "objects": c.objects,
+        "algorithm": c.algorithm,
+        "distance": c.distance,
+        "episodes": c.episodes,
+        "runs": c.runs,
+        "seed": c.seed,
+        "scales": scales,
+    });
+    crate::report::to_json(&v) + "\n"
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    fn scratch(name: &str) -> PathBuf {
+    fn scratch(name: &str) -> std::path::PathBuf {
         let dir = std::env::temp_dir().join(format!("qsd-figures-{name}-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&dir);
         dir
@@ -299,23 +372,19 @@ mod tests {
     }
 
     #[test]
-    fn atomic_writes_replace_whole_files_and_leave_no_temporary() {
-        let dir = scratch("atomic");
-        std::fs::create_dir_all(&dir).unwrap();
-        let path = dir.join("f.svg");
-        std::fs::write(&path, "old and longer than the new text").unwrap();
-        write_atomic(&path, b"new").unwrap();
-        assert_eq!(std::fs::read(&path).unwrap(), b"new");
-        // A target that cannot be replaced (a non-empty directory): an error, and no leftovers.
-        let blocked = dir.join("blocked.svg");
-        std::fs::create_dir_all(blocked.join("inside")).unwrap();
-        assert!(write_atomic(&blocked, b"svg").is_err());
-        let names: Vec<String> = std::fs::read_dir(&dir)
-            .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+    fn long_curves_are_thinned_to_the_pixels_they_cover() {
+        let short: Vec<(f64, f64)> = (0..100).map(|e| (e as f64, e as f64)).collect();
+        assert_eq!(thin(&short), short);
+        let long: Vec<(f64, f64)> = (0..100_000)
+            .map(|e| (e as f64, if e == 54_321 { 9.0 } else { (e % 7) as f64 }))
             .collect();
-        assert_eq!(names.len(), 2, "{names:?}");
-        assert!(blocked.join("inside").is_dir());
-        std::fs::remove_dir_all(&dir).unwrap();
+        let thinned = thin(&long);
+        assert!(thinned.len() <= MAX_POINTS, "{}", thinned.len());
+        assert!(thinned.windows(2).all(|w| w[0].0 < w[1].0), "x order");
+        assert!(thinned.contains(&(54_321.0, 9.0)), "a spike survives");
+        let band: Vec<_> = long.iter().map(|&(x, y)| (x, y - 1.0, y + 1.0)).collect();
+        let b = thin_band(&band);
+        assert!(b.len() <= BUCKETS);
+        assert!(b.iter().any(|t| t.2 == 10.0) && b.iter().all(|t| t.1 >= -1.0));
     }
 }

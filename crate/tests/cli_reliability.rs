@@ -213,12 +213,13 @@ fn figures_are_whole_files_and_no_temporary_is_left() {
         names,
         [
             "distance.svg",
+            "figures.json",
             "normalised.svg",
             "reward.svg",
             "success.svg"
         ]
     );
-    for n in &names {
+    for n in names.iter().filter(|n| n.ends_with(".svg")) {
         let svg = std::fs::read_to_string(Path::new(&out).join(n)).unwrap();
         assert!(
             svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"),

@@ -5,9 +5,11 @@
 //! line on stderr naming the field and what it allows, always before any training.
 
 mod args;
+mod files;
 mod output;
 mod progress;
 mod reproduce_table;
+mod signals;
 mod sweep_table;
 
 use args::{Cli, Command, ConfigArgs, Format, Scales, Threads};
@@ -48,9 +50,20 @@ fn emit(report: Report, format: Format) -> Result<(), Failure> {
     Ok(output::print(report, format)?)
 }
 
-/// One line on stderr; a failing stderr is ignored (there is nowhere left to say it).
+/// The longest line [`say`] prints: every quote in a message is cut at its source to 80
+/// characters ([`qsd::fmt::excerpt`]); this is the net under them.
+const MAX_LINE_CHARS: usize = 600;
+
+/// One line on stderr, with every control character escaped ([`qsd::fmt::printable`]: nothing
+/// read from a file or a flag can drive the terminal) and at most [`MAX_LINE_CHARS`] long; a
+/// failing stderr is ignored (there is nowhere left to say it).
 fn say(msg: &str) {
-    let _ = writeln!(std::io::stderr(), "qsd: {msg}");
+    let mut line = qsd::fmt::printable(msg);
+    if let Some((cut, _)) = line.char_indices().nth(MAX_LINE_CHARS) {
+        line.truncate(cut);
+        line.push('…');
+    }
+    let _ = writeln!(std::io::stderr(), "qsd: {line}");
 }
 
 /// Says how long a run of `experiments` experiments of `c` may take, if that is long.
@@ -170,40 +183,69 @@ fn finish(bar: Mutex<progress::Bar>) {
     }
 }
 
-/// A file to be written after training (`--save-q`), created empty next to its place first,
-/// so that a path that cannot be written is refused before any work; renamed into place once
-/// written, so a reader never sees half a file.
-struct Pending {
-    path: std::path::PathBuf,
-    temp: std::path::PathBuf,
+/// Prepares `--save-q FILE` before any training ([`files::Pending`]): a place that cannot be
+/// written is refused (exit 2) naming FILE and why.
+fn prepare_save(path: &std::path::Path) -> Result<files::Pending, Failure> {
+    files::Pending::prepare(path).map_err(|e| {
+        Failure::Usage(format!(
+            "save-q: cannot write {}: {e}",
+            qsd::fmt::excerpt(&path.display().to_string())
+        ))
+    })
 }
 
-impl Pending {
-    fn prepare(path: &std::path::Path) -> Result<Pending, Failure> {
-        let refuse = |e: &dyn std::fmt::Display| {
-            Failure::Usage(format!("save-q: cannot write {}: {e}", path.display()))
-        };
-        if path.is_dir() {
-            return Err(refuse(&"it is a directory"));
+/// Reads `--q FILE`, at most [`qsd::inspect::qfile::MAX_TEXT_BYTES`] of it (one byte more is
+/// refused before any parsing: `/dev/zero` is not read to the end), and parses it.
+fn load_q(path: &std::path::Path) -> Result<qsd::inspect::LoadedAgent, Failure> {
+    use std::io::Read;
+    let limit = qsd::inspect::qfile::MAX_TEXT_BYTES as u64;
+    let shown = qsd::fmt::excerpt(&path.display().to_string());
+    let cannot = |e: std::io::Error| Failure::Usage(format!("q: cannot read {shown}: {e}"));
+    let file = std::fs::File::open(path).map_err(cannot)?;
+    if let Ok(meta) = file.metadata() {
+        if meta.is_dir() {
+            return Err(Failure::Usage(format!(
+                "q: cannot read {shown}: it is a directory"
+            )));
         }
-        let mut temp = path.as_os_str().to_owned();
-        temp.push(".qsd-partial");
-        let temp = std::path::PathBuf::from(temp);
-        std::fs::File::create(&temp).map_err(|e| refuse(&e))?;
-        Ok(Pending {
-            path: path.to_path_buf(),
-            temp,
-        })
+        if meta.is_file() && meta.len() > limit {
+            return Err(qsd::inspect::qfile::too_large(meta.len()).into());
+        }
     }
+    let mut bytes = Vec::new();
+    file.take(limit + 1)
+        .read_to_end(&mut bytes)
+        .map_err(cannot)?;
+    Ok(qsd::inspect::qfile::parse_bytes(&bytes)?)
+}
 
-    fn write(self, text: &str) -> Result<(), Failure> {
-        let written =
-            std::fs::write(&self.temp, text).and_then(|()| std::fs::rename(&self.temp, &self.path));
-        written.map_err(|e| {
-            let _ = std::fs::remove_file(&self.temp);
-            Failure::Io(format!("save-q: cannot write {}: {e}", self.path.display()))
-        })
-    }
+/// Trains run `run` again in the inspector (it equals run `run` of the training, bit for bit)
+/// and writes its Q-table file to `pending`; a failure is an I/O failure naming the file.
+fn save_q(checked: &qsd::Checked, pending: files::Pending, run: u64) -> Result<(), Failure> {
+    let mut agent = qsd::inspect::Inspector::new(checked.clone(), run)?;
+    agent.finish();
+    let shown = qsd::fmt::excerpt(&pending.shown().display().to_string());
+    pending
+        .write(agent.q_file().to_text().as_bytes())
+        .map_err(|e| Failure::Io(format!("save-q: cannot write {shown}: {e}")))
+}
+
+/// Writes the sweep's figures into `dir` as one set ([`files::write_set`]): every SVG marked
+/// with the set's id, the manifest [`qsd::figures::MANIFEST`] last.
+fn write_figures(
+    report: &qsd::SweepReport,
+    dir: &std::path::Path,
+) -> Result<Vec<std::path::PathBuf>, Box<dyn std::error::Error>> {
+    let set = files::unique();
+    let figures = qsd::figures::render_all(report, &set)?;
+    let names: Vec<&str> = figures.iter().map(|(name, _)| *name).collect();
+    let manifest = qsd::figures::manifest(report, &set, &names);
+    let bytes: Vec<(&str, Vec<u8>)> = figures
+        .into_iter()
+        .map(|(name, svg)| (name, svg.into_bytes()))
+        .collect();
+    let manifest = (qsd::figures::MANIFEST, manifest.into_bytes());
+    Ok(files::write_set(dir, &bytes, manifest)?)
 }
 
 fn run(command: Command) -> Result<(), Failure> {
@@ -216,7 +258,7 @@ fn run(command: Command) -> Result<(), Failure> {
         } => {
             let exp = Experiment::new(config.checked()?);
             let keep = match (&save.file, save.run(exp.checked())?) {
-                (Some(path), Some(run)) => Some((Pending::prepare(path)?, run)),
+                (Some(path), Some(run)) => Some((prepare_save(path)?, run)),
                 _ => None,
             };
             let threads = args::threads(threads.count)?;
@@ -225,13 +267,20 @@ fn run(command: Command) -> Result<(), Failure> {
             let report =
                 parallel::train_with_progress(&exp, threads, |done, total| show(&bar, done, total));
             finish(bar);
-            if let Some((pending, run)) = keep {
-                // The inspector's run equals run `run` of the training above, bit for bit.
-                let mut agent = qsd::inspect::Inspector::new(exp.checked().clone(), run)?;
-                agent.finish();
-                pending.write(&agent.q_file().to_text())?;
+            // The side file first (`--save-q -` puts it before the report), but the report is
+            // printed whether or not it could be written: a full disk there loses no report.
+            let saved = match keep {
+                Some((pending, run)) => save_q(exp.checked(), pending, run),
+                None => Ok(()),
+            };
+            let printed = emit(Report::Train(&report), output.format);
+            match (saved, printed) {
+                (Err(Failure::Io(side)), Err(Failure::Io(out))) => {
+                    return Err(Failure::Io(format!("{side}; and {out}")))
+                }
+                (Err(side), _) => return Err(side),
+                (Ok(()), printed) => printed?,
             }
-            emit(Report::Train(&report), output.format)?;
         }
         Command::Sweep {
             config,
@@ -269,9 +318,7 @@ fn run(command: Command) -> Result<(), Failure> {
             emit(Report::Optimum(&report), format)?;
         }
         Command::Play { file, format } => {
-            let text = std::fs::read_to_string(&file)
-                .map_err(|e| Failure::Usage(format!("q: cannot read {}: {e}", file.display())))?;
-            let agent = qsd::inspect::qfile::parse(&text)?;
+            let agent = load_q(&file)?;
             emit(Report::Play(&agent.play()), format)?;
         }
         Command::Reproduce {
@@ -286,10 +333,10 @@ fn run(command: Command) -> Result<(), Failure> {
             out,
         } => {
             let report = sweep(&config, &scales, &threads, || qsd::figures::prepare(&out))?;
-            let written = qsd::figures::write_all(&report, &out).map_err(|e| {
+            let written = write_figures(&report, &out).map_err(|e| {
                 Failure::Io(format!(
                     "out: cannot write figures to {}: {e}",
-                    out.display()
+                    qsd::fmt::excerpt(&out.display().to_string())
                 ))
             })?;
             emit(Report::Written(&written), Format::Table)?;
