@@ -10,6 +10,14 @@ pub const MAX_SIDE: usize = 8;
 /// enough that the tab neither freezes nor runs out of memory. 4×4 needs 256 KiB.
 pub const MAX_Q_TABLE_BYTES: u64 = 32 << 20;
 
+/// The most free cells a grid of `cells` cells may have within [`MAX_Q_TABLE_BYTES`].
+pub fn max_free(cells: usize) -> usize {
+    (0..=cells)
+        .take_while(|&f| q_table_bytes(f, cells) <= MAX_Q_TABLE_BYTES)
+        .last()
+        .unwrap_or(0)
+}
+
 /// A validated table layout: its shape and which cells hold objects.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Layout {
@@ -55,11 +63,13 @@ impl Layout {
             return Err(ConfigError::invalid(
                 "grid",
                 format!(
-                    "a {rows}x{cols} grid with {} free cells needs a {} Q-table (2^{} states x {cells} actions x 4 bytes); the limit is {} (at most about 18 free cells)",
+                    "a {rows}x{cols} grid with {} free cells needs a {} Q-table (2^{} states x {cells} actions x 4 bytes); the limit is {}, so a {rows}x{cols} grid may have at most {} free cells (give it at least {} objects)",
                     free.len(),
                     human_bytes(bytes),
                     free.len(),
-                    human_bytes(MAX_Q_TABLE_BYTES)
+                    human_bytes(MAX_Q_TABLE_BYTES),
+                    max_free(cells),
+                    cells - max_free(cells)
                 ),
             ));
         }

@@ -110,7 +110,7 @@ fn a_layout_the_paper_did_not_study_or_a_bad_format_is_refused() {
         ),
         (
             &["reproduce", "--distance", "metres"][..],
-            "qsd: grid: reproduce needs a layout",
+            "qsd: distance: reproduce compares with the paper's tables, whose distances are in cells",
         ),
         (
             &["reproduce", "--format", "csv"][..],

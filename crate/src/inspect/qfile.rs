@@ -148,11 +148,10 @@ pub fn not_json(reason: impl Display) -> ConfigError {
 /// of row overhead: about 230 MB.
 pub const MAX_TEXT_BYTES: usize = 256 << 20;
 
-/// The refusal of a file over [`MAX_TEXT_BYTES`] (`size`: its bytes, or a lower bound).
-pub fn too_large(size: u64) -> ConfigError {
+/// The refusal of a file over [`MAX_TEXT_BYTES`], before any parsing.
+pub fn too_large() -> ConfigError {
     refuse(format!(
-        "the file has {} or more, over the {} a Q-table file of the largest table the lab allows stays under",
-        crate::layout::human_bytes(size),
+        "the file is larger than {}, more than the Q-table file of the largest table the lab allows can be",
         crate::layout::human_bytes(MAX_TEXT_BYTES as u64)
     ))
 }
@@ -161,7 +160,7 @@ pub fn too_large(size: u64) -> ConfigError {
 /// byte-order mark) or any other bytes are refused as such, before any parsing.
 pub fn parse_bytes(bytes: &[u8]) -> Result<LoadedAgent, ConfigError> {
     if bytes.len() > MAX_TEXT_BYTES {
-        return Err(too_large(bytes.len() as u64));
+        return Err(too_large());
     }
     let utf16 = bytes.starts_with(&[0xFF, 0xFE]) || bytes.starts_with(&[0xFE, 0xFF]);
     if utf16 || bytes.iter().take(64).any(|&b| b == 0) {
@@ -201,7 +200,7 @@ fn placed(text: &str, e: &serde_json::Error) -> String {
 /// and the page's loader both read files through here.
 pub fn parse(text: &str) -> Result<LoadedAgent, ConfigError> {
     if text.len() > MAX_TEXT_BYTES {
-        return Err(too_large(text.len() as u64));
+        return Err(too_large());
     }
     strict::check(text).map_err(|p| refuse(p.to_string()))?;
     // The header first (any JSON object has one); the rest only once it says the file is ours.

@@ -144,12 +144,23 @@ fn reproduce(
     for grid in &grids {
         let checked = grid.checked()?;
         let published = qsd::paper::comparable(checked.config()).ok_or_else(|| {
-            Failure::Usage(format!(
-                "grid: reproduce needs a layout the paper studied (3x3 with an object on G5, 4x4 with objects on G6, G7, G10, G11) and distances in cells; got {} with objects {:?}, distance {}",
-                checked.config().grid,
-                checked.config().objects,
-                checked.config().distance.name()
-            ))
+            let c = checked.config();
+            // Blame what differs from the paper: the layout first, else the distance unit.
+            let paper = qsd::paper::comparable(&qsd::Config {
+                distance: qsd::distance::DistanceModel::Euclidean,
+                ..c.clone()
+            });
+            if paper.is_some() {
+                Failure::Usage(format!(
+                    "distance: reproduce compares with the paper's tables, whose distances are in cells (euclidean or paper-literal); got {}",
+                    c.distance.name()
+                ))
+            } else {
+                Failure::Usage(format!(
+                    "grid: reproduce needs a layout the paper studied (3x3 with an object on G5, 4x4 with objects on G6, G7, G10, G11); got {} with objects {:?}",
+                    c.grid, c.objects
+                ))
+            }
         })?;
         plans.push((checked, published));
     }
@@ -209,7 +220,7 @@ fn load_q(path: &std::path::Path) -> Result<qsd::inspect::LoadedAgent, Failure> 
             )));
         }
         if meta.is_file() && meta.len() > limit {
-            return Err(qsd::inspect::qfile::too_large(meta.len()).into());
+            return Err(qsd::inspect::qfile::too_large().into());
         }
     }
     let mut bytes = Vec::new();

@@ -211,8 +211,8 @@ fn train_table(r: &TrainReport) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "grid {} objects {:?}  algorithm {:?}  alpha {} gamma {} epsilon {} max-steps {} episodes {} runs {} scale {} seed {}",
-        c.grid, c.objects, c.algorithm, c.alpha, c.gamma, c.epsilon, c.max_steps, c.episodes, c.runs, c.scale, c.seed
+        "grid {} objects {:?}  algorithm {}  alpha {} gamma {} epsilon {} max-steps {} episodes {} runs {} scale {} seed {}",
+        c.grid, c.objects, c.algorithm.name(), c.alpha, c.gamma, c.epsilon, c.max_steps, c.episodes, c.runs, c.scale, c.seed
     );
     let header = row_header(c.distance.unit());
     let _ = writeln!(
@@ -264,10 +264,10 @@ fn train_table(r: &TrainReport) -> String {
 /// `qsd optimum --format table`.
 fn optimum_table(r: &OptimumReport) -> String {
     format!(
-        "grid {} objects {:?} distance {:?} start {}\nshortest tour {:.3} in {} steps: {:?}\n",
+        "grid {} objects {:?} distance {} start {}\nshortest tour {:.3} in {} steps: {:?}\n",
         r.grid,
         r.objects,
-        r.distance,
+        r.distance.name(),
         r.start.text(),
         r.optimum.optimal_tour_length,
         r.optimum.optimal_steps,
