@@ -2,26 +2,35 @@
 //! the thread count is capped, or the run refused, instead of aborting half-way) and a rough
 //! time bound (so a long run can say so up front).
 //!
-//! Memory counts everything that grows with the input, not only the Q-tables: per worker, one
-//! run's table, its own per-episode sums for every experiment it may touch and the sums of the
-//! unit it is training; shared, the merged sums and the reports' curves.
+//! Memory counts everything that grows with the input, at the sizes the types really have on
+//! this target (not a guess that drifts when a field joins them):
+//! - per worker, one run's Q-table and its own per-episode sums
+//!   ([`crate::metrics::Totals::BYTES_PER_EPISODE`]) for every experiment it may touch (work
+//!   stealing crosses experiments); a unit of work adds into them, so there is no second set;
+//! - shared, the reports' curves and standard errors ([`CURVES_BYTES_PER_EPISODE`]); the merged
+//!   sums are the first worker's, the others freed one by one as they are added in.
+//!
+//! The output is not counted because it is never held: the CLI streams JSON and CSV to stdout
+//! as it renders them, and a figure draws a curve from at most [`crate::figures`]' 2000 points
+//! whatever its length, so neither grows with the episodes.
 
 use crate::error::ConfigError;
 use crate::experiment::Experiment;
 use crate::layout::human_bytes;
 
 /// Memory one training may take in all (tables, per-episode sums, reports). 3 GiB: the largest
-/// sweep the limits allow (64 scale factors × 100 000 episodes) needs about 2.2 GB on one
-/// worker since the sums of squares and the standard errors joined the sums and curves.
+/// sweep the limits allow (64 scale factors × 100 000 episodes) needs about 1.9 GB on one
+/// worker (1.28 GB of sums, 0.61 GB of curves).
 pub const MEMORY_BUDGET: u64 = 3 << 30;
 
 /// Bytes of one experiment's per-episode sums ([`crate::metrics::Totals`]): four `u64` and
-/// six `i128` per episode (the sums and the sums of squares behind the standard errors).
-pub const SUMS_BYTES_PER_EPISODE: u64 = 4 * 8 + 6 * 16;
+/// six `i128` sums (and the sums of squares behind the standard errors), their 64-bit
+/// companions, with this target's alignment.
+pub const SUMS_BYTES_PER_EPISODE: u64 = crate::metrics::Totals::BYTES_PER_EPISODE;
 
 /// Bytes of one experiment's averaged curves and their standard errors
-/// ([`crate::metrics::Curves`], twice): ten `f64` per episode.
-pub const CURVES_BYTES_PER_EPISODE: u64 = 10 * 8;
+/// ([`crate::metrics::Curves`], twice): one `f64` per curve and episode, each.
+pub const CURVES_BYTES_PER_EPISODE: u64 = 2 * crate::metrics::CURVE_NAMES.len() as u64 * 8;
 
 /// A conservative cost of one environment step on one thread, in nanoseconds: the README's
 /// speed section measures 10–16 ns natively (Q and Q-SD); the rivals' dense loop is slower.
@@ -39,19 +48,12 @@ pub fn bytes_needed(exps: &[Experiment], workers: usize) -> u64 {
         .iter()
         .map(|e| episodes(e) * SUMS_BYTES_PER_EPISODE)
         .sum();
-    let unit_sums = exps
-        .iter()
-        .map(|e| episodes(e) * SUMS_BYTES_PER_EPISODE)
-        .max()
-        .unwrap_or(0);
     let curves: u64 = exps
         .iter()
         .map(|e| episodes(e) * CURVES_BYTES_PER_EPISODE)
         .sum();
-    // A worker may end up with sums for every experiment (work stealing crosses them).
-    let per_worker = table + all_sums + unit_sums;
-    let shared = all_sums + curves;
-    shared.saturating_add(per_worker.saturating_mul(workers as u64))
+    let per_worker = table + all_sums;
+    curves.saturating_add(per_worker.saturating_mul(workers as u64))
 }
 
 /// The most workers, at most `threads` (and at least 1), that train `exps` within `budget`
@@ -125,9 +127,17 @@ mod tests {
         let e = exps(100_000, 64);
         let one = bytes_needed(&e, 1);
         let two = bytes_needed(&e, 2);
-        // Each worker keeps 128 bytes per episode for each of the 64 scales (and one unit's).
+        // Each worker keeps its sums for each of the 64 scales; the curves are shared.
         assert!(two - one >= 64 * 100_000 * SUMS_BYTES_PER_EPISODE);
-        assert!(one >= 64 * 100_000 * (2 * SUMS_BYTES_PER_EPISODE + CURVES_BYTES_PER_EPISODE));
+        assert!(one >= 64 * 100_000 * (SUMS_BYTES_PER_EPISODE + CURVES_BYTES_PER_EPISODE));
+    }
+
+    #[test]
+    fn the_sizes_are_the_types_sizes() {
+        // Natively: five u64 and six i128 (16-aligned) = 144 bytes, and 56 of 64-bit sums.
+        #[cfg(target_arch = "x86_64")]
+        assert_eq!(SUMS_BYTES_PER_EPISODE, 144 + 56);
+        assert_eq!(CURVES_BYTES_PER_EPISODE, 12 * 8);
     }
 
     #[test]
@@ -164,7 +174,7 @@ mod tests {
     #[test]
     fn one_experiment_within_the_config_limits_always_fits() {
         // The largest sums (100000 episodes) and a table at the layout limit.
-        let worst = 100_000 * (3 * SUMS_BYTES_PER_EPISODE + CURVES_BYTES_PER_EPISODE)
+        let worst = 100_000 * (SUMS_BYTES_PER_EPISODE + CURVES_BYTES_PER_EPISODE)
             + 2 * crate::layout::MAX_Q_TABLE_BYTES;
         assert!(worst < MEMORY_BUDGET);
         assert_eq!(workers(&exps(100_000, 1), 1, "episodes"), Ok(1));

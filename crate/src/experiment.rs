@@ -76,8 +76,15 @@ impl Experiment {
 
     /// Trains runs `runs` one after another (run-major: one Q-table in memory at a time).
     pub fn run_range(&self, runs: Range<u64>) -> Partial {
+        let mut part = Partial::new(self.model.episodes());
+        self.run_range_into(&mut part, runs);
+        part
+    }
+
+    /// [`Self::run_range`] added into `part` (sums of other runs of this experiment): a
+    /// worker keeps one set of sums per experiment instead of one more per unit of work.
+    pub fn run_range_into(&self, part: &mut Partial, runs: Range<u64>) {
         let episodes = self.model.episodes();
-        let mut part = Partial::new(episodes);
         let states = self.checked.layout().states();
         let mut learner: Option<Agent> = None;
         for run in runs {
@@ -94,7 +101,6 @@ impl Experiment {
             let (ep, seq) = learner.greedy_episode(&self.model);
             part.greedy.add(run, ep, seq, self.optimal_tour_length());
         }
-        part
     }
 
     /// Turns the merged results of all runs into the report that `qsd train` prints.

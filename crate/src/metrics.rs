@@ -207,6 +207,11 @@ fn stderr_binomial(successes: u64, n: u64) -> f64 {
 }
 
 impl Totals {
+    /// The bytes [`Totals::new`] allocates per episode: the 128-bit sums and the 64-bit ones
+    /// beside them, as laid out on this target (the memory budget counts these, not a guess).
+    pub const BYTES_PER_EPISODE: u64 =
+        (std::mem::size_of::<Sums>() + std::mem::size_of::<Small>()) as u64;
+
     /// Empty sums for `episodes` episodes.
     pub fn new(episodes: usize) -> Self {
         Totals {

@@ -132,11 +132,9 @@ fn run_all(exps: &[Experiment], n: usize, progress: &(dyn Fn(u64, u64) + Sync)) 
     let work = || {
         let mut mine: Vec<Option<Partial>> = vec![None; exps.len()];
         while let Some((e, range)) = units.get(next.fetch_add(1, Ordering::Relaxed)) {
-            let part = exps[*e].run_range(range.clone());
-            match &mut mine[*e] {
-                Some(p) => p.merge(part),
-                slot => *slot = Some(part),
-            }
+            // Straight into this worker's sums of the experiment: no second set per unit.
+            let part = mine[*e].get_or_insert_with(|| exps[*e].run_range(0..0));
+            exps[*e].run_range_into(part, range.clone());
             // A poisoned lock only means another worker panicked; that panic is re-raised below.
             if let Ok(mut d) = done.lock() {
                 *d += range.end - range.start;
@@ -156,15 +154,24 @@ fn run_all(exps: &[Experiment], n: usize, progress: &(dyn Fn(u64, u64) + Sync)) 
                 .collect()
         })
     };
-    let mut merged: Vec<Partial> = exps.iter().map(|e| e.run_range(0..0)).collect();
+    // Merged into the first worker's sums, each other worker's freed once added: no third set.
+    let mut per_worker = per_worker.into_iter();
+    let mut merged = per_worker.next().unwrap_or_default();
     for mine in per_worker {
         for (all, part) in merged.iter_mut().zip(mine) {
-            if let Some(p) = part {
-                all.merge(p);
+            match (all, part) {
+                (Some(all), Some(p)) => all.merge(p),
+                (all @ None, part) => *all = part,
+                (Some(_), None) => {}
             }
         }
     }
+    merged.resize_with(exps.len(), || None);
     merged
+        .into_iter()
+        .zip(exps)
+        .map(|(p, e)| p.unwrap_or_else(|| e.run_range(0..0)))
+        .collect()
 }
 
 #[cfg(test)]
