@@ -23,6 +23,11 @@ use crate::layout::human_bytes;
 /// worker (1.28 GB of sums, 0.61 GB of curves).
 pub const MEMORY_BUDGET: u64 = 3 << 30;
 
+/// What the program takes besides the training's data: its code and libraries, the threads'
+/// stacks and the allocator's own books (measured: about 10 MB at 256 threads). Kept out of
+/// [`MEMORY_BUDGET`] before the workers are counted.
+pub const PROCESS_BYTES: u64 = 16 << 20;
+
 /// Bytes of one experiment's per-episode sums ([`crate::metrics::Totals`]): four `u64` and
 /// six `i128` sums (and the sums of squares behind the standard errors), their 64-bit
 /// companions, with this target's alignment.
@@ -85,13 +90,23 @@ pub fn workers_within(
     Ok(threads.min(fit).max(1))
 }
 
-/// [`workers_within`] the [`MEMORY_BUDGET`].
+/// [`workers_within`] the [`MEMORY_BUDGET`], less [`PROCESS_BYTES`] and `held`: what the
+/// command already holds beside this training (e.g. `compare`'s reports of the rules before).
 pub fn workers(
     exps: &[Experiment],
     threads: usize,
+    held: u64,
     field: &'static str,
 ) -> Result<usize, ConfigError> {
-    workers_within(exps, threads, MEMORY_BUDGET, field)
+    let budget = MEMORY_BUDGET.saturating_sub(PROCESS_BYTES.saturating_add(held));
+    workers_within(exps, threads, budget, field)
+}
+
+/// What the reports of `experiments` experiments of `episodes` episodes hold: their curves.
+pub fn reports_bytes(experiments: usize, episodes: u32) -> u64 {
+    (experiments as u64)
+        .saturating_mul(u64::from(episodes))
+        .saturating_mul(CURVES_BYTES_PER_EPISODE)
 }
 
 /// An upper bound of the environment steps of `experiments` experiments of `runs` runs of
@@ -148,13 +163,13 @@ mod tests {
     #[test]
     fn threads_are_capped_by_memory() {
         let e = exps(100_000, 64);
-        let n = workers(&e, 256, "scales").unwrap();
+        let n = workers(&e, 256, 0, "scales").unwrap();
         assert!((1..=3).contains(&n), "{n}");
-        assert!(bytes_needed(&e, n) <= MEMORY_BUDGET);
-        assert!(bytes_needed(&e, n + 1) > MEMORY_BUDGET);
+        assert!(bytes_needed(&e, n) + PROCESS_BYTES <= MEMORY_BUDGET);
+        assert!(bytes_needed(&e, n + 1) + PROCESS_BYTES > MEMORY_BUDGET);
         // Small experiments get every thread asked for.
-        assert_eq!(workers(&exps(100, 13), 256, "scales"), Ok(256));
-        assert_eq!(workers(&exps(100, 1), 0, "scales"), Ok(1));
+        assert_eq!(workers(&exps(100, 13), 256, 0, "scales"), Ok(256));
+        assert_eq!(workers(&exps(100, 1), 0, 0, "scales"), Ok(1));
     }
 
     #[test]
@@ -177,7 +192,7 @@ mod tests {
         let worst = 100_000 * (SUMS_BYTES_PER_EPISODE + CURVES_BYTES_PER_EPISODE)
             + 2 * crate::layout::MAX_Q_TABLE_BYTES;
         assert!(worst < MEMORY_BUDGET);
-        assert_eq!(workers(&exps(100_000, 1), 1, "episodes"), Ok(1));
+        assert_eq!(workers(&exps(100_000, 1), 1, 0, "episodes"), Ok(1));
     }
 
     #[test]

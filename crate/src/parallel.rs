@@ -65,12 +65,20 @@ pub fn train_with_progress(
     threads: usize,
     progress: impl Fn(u64, u64) + Sync,
 ) -> TrainReport {
+    train_beside(exp, threads, 0, progress)
+}
+
+/// [`train_with_progress`] while the caller holds `held` bytes the budget must leave room for
+/// (`compare`: the reports of every rule, [`crate::budget::reports_bytes`]).
+pub fn train_beside(
+    exp: &Experiment,
+    threads: usize,
+    held: u64,
+    progress: impl Fn(u64, u64) + Sync,
+) -> TrainReport {
     let exps = std::slice::from_ref(exp);
-    let parts = run_all(
-        exps,
-        workers(exps, threads, "episodes").unwrap_or(1),
-        &progress,
-    );
+    let n = workers(exps, threads, held, "episodes").unwrap_or(1);
+    let parts = run_all(exps, n, &progress);
     exp.report(&parts[0])
 }
 
@@ -86,7 +94,7 @@ pub fn sweep(
     progress: impl Fn(u64, u64) + Sync,
 ) -> Result<SweepReport, ConfigError> {
     let experiments = crate::sweep::experiments(base, scales)?;
-    let n = workers(&experiments, threads, "scales")?;
+    let n = workers(&experiments, threads, 0, "scales")?;
     let parts = run_all(&experiments, n, &progress);
     let reports = experiments
         .iter()
@@ -99,10 +107,15 @@ pub fn sweep(
 /// Threads worth starting for `exps`: no more than asked (clamped into 1 to [`MAX_THREADS`]),
 /// than there are units of work, or than [`MEMORY_BUDGET`] has room for; refused, naming
 /// `field`, when not even one worker fits.
-fn workers(exps: &[Experiment], threads: usize, field: &'static str) -> Result<usize, ConfigError> {
+fn workers(
+    exps: &[Experiment],
+    threads: usize,
+    held: u64,
+    field: &'static str,
+) -> Result<usize, ConfigError> {
     let threads = threads.clamp(1, MAX_THREADS);
     let units = units(exps, threads).len();
-    crate::budget::workers(exps, threads.min(units), field)
+    crate::budget::workers(exps, threads.min(units), held, field)
 }
 
 /// The work units of `exps` for `threads` threads: a few runs of one experiment each.
@@ -196,18 +209,21 @@ mod tests {
     fn workers_are_capped_by_work_and_memory() {
         let small = Experiment::new(crate::presets::Preset::Paper3x3.config().check().unwrap());
         let one = std::slice::from_ref(&small);
-        assert_eq!(workers(one, 0, "runs"), Ok(1));
-        assert_eq!(workers(one, 1000, "runs"), Ok(MAX_THREADS));
+        assert_eq!(workers(one, 0, 0, "runs"), Ok(1));
+        assert_eq!(workers(one, 1000, 0, "runs"), Ok(MAX_THREADS));
         let mut c = crate::presets::Preset::Paper3x3.config();
         c.runs = 3;
         let three_runs = Experiment::new(c.check().unwrap());
-        assert_eq!(workers(std::slice::from_ref(&three_runs), 7, "runs"), Ok(3));
+        assert_eq!(
+            workers(std::slice::from_ref(&three_runs), 7, 0, "runs"),
+            Ok(3)
+        );
         // 18 free cells of 20: ~25 MB a table, so 3 GiB holds about 128 of them, not 256.
         let mut c = crate::presets::Preset::Paper3x3.config();
         c.grid = "4x5".to_string();
         c.objects = vec![0, 19];
         let big = Experiment::new(c.check().unwrap());
-        let n = workers(std::slice::from_ref(&big), 256, "grid").unwrap();
+        let n = workers(std::slice::from_ref(&big), 256, 0, "grid").unwrap();
         assert!((120..=135).contains(&n), "{n}");
     }
 
@@ -222,7 +238,7 @@ mod tests {
         let base = c.check().unwrap();
         let scales: Vec<f64> = (0..64).map(|i| f64::from(i) * 0.01).collect();
         let exps = crate::sweep::experiments(&base, &scales).unwrap();
-        let n = workers(&exps, 256, "scales").unwrap();
+        let n = workers(&exps, 256, 0, "scales").unwrap();
         assert!((1..=3).contains(&n), "{n}");
     }
 

@@ -4,7 +4,9 @@
 #![cfg(target_arch = "wasm32")]
 
 use js_sys::Reflect;
-use qsd::web::{arm_poses, load_q, plan_sweep, resolve_config, validate_config, Inspector, Lab};
+use qsd::web::{
+    arm_poses, load_q, load_q_bytes, plan_sweep, resolve_config, validate_config, Inspector, Lab,
+};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen_test::*;
 
@@ -444,4 +446,48 @@ fn a_native_q_table_file_loads_and_plays_and_a_bad_one_is_refused() {
         let e = load_q(bad).err().unwrap();
         assert_eq!(prop(&e, "field").as_string().unwrap(), "q", "{bad}");
     }
+}
+
+#[wasm_bindgen_test]
+fn the_page_refuses_the_q_table_files_the_cli_refuses() {
+    use serde_json::{json, Value};
+    let text = native_reference("q-3x3-aware-run7.json");
+    let message = |e: JsValue| prop(&e, "message").as_string().unwrap();
+    let edited = |edit: fn(&mut Value)| {
+        let mut v: Value = serde_json::from_str(&text).unwrap();
+        edit(&mut v);
+        v.to_string()
+    };
+    for (bad, want) in [
+        (
+            edited(|v| v["version"] = json!(1.0)),
+            "version: must be a whole number",
+        ),
+        (
+            edited(|v| v["config"]["runs"] = json!(1000.0)),
+            "config.runs: must be a whole number",
+        ),
+        (
+            edited(|v| v["config"]["preset"] = json!("evil")),
+            "config.preset: \"evil\" is not a preset",
+        ),
+        (format!("\u{FEFF}{text}"), "byte-order mark"),
+        (
+            text.replacen('{', "{\"format\": \"evil\",", 1),
+            "format: given twice",
+        ),
+        (
+            text.replacen("\"version\": 1", "\"version\": 18446744073709551617", 1),
+            "too large a whole number",
+        ),
+    ] {
+        let got = message(load_q(&bad).err().unwrap());
+        assert!(got.contains(want), "{got} lacks {want}");
+    }
+    let utf16: Vec<u8> = [0xFF, 0xFE]
+        .into_iter()
+        .chain(text.encode_utf16().flat_map(u16::to_le_bytes))
+        .collect();
+    assert!(message(load_q_bytes(&utf16).err().unwrap()).contains("UTF-16"));
+    assert!(load_q_bytes(text.as_bytes()).is_ok());
 }

@@ -144,3 +144,84 @@ fn an_aware_file_needs_each_rows_arm() {
     let e = parse(&v.to_string()).unwrap_err().to_string();
     assert!(e.contains("rows[0].arm: 9 is not a cell 0 to 8"), "{e}");
 }
+
+/// The saved file of a trained Q-SD run as text, edited by `edit` as text, parsed: the error.
+fn refused_text(edit: impl FnOnce(String) -> String) -> String {
+    let text = edit(trained(Algorithm::Qsd).q_file().to_text());
+    let e = parse(&text).unwrap_err();
+    assert_eq!(e.field(), "q");
+    let msg = e.to_string();
+    assert!(!msg.contains('\n') && msg.len() < 400, "{msg}");
+    msg
+}
+
+#[test]
+fn issue20_11_files_the_page_accepted_and_the_cli_refused_are_refused_by_the_one_parser() {
+    let version = refused_text(|t| t.replacen("\"version\": 1", "\"version\": 1.0", 1));
+    assert_eq!(
+        version,
+        "q: version: must be a whole number written without a fraction or exponent, got 1.0"
+    );
+    let runs = refused_text(|t| t.replacen("\"runs\": 3", "\"runs\": 3.0", 1));
+    assert!(
+        runs.starts_with("q: config.runs: must be a whole number"),
+        "{runs}"
+    );
+    let bom = refused_text(|t| format!("\u{FEFF}{t}"));
+    assert!(bom.starts_with("q: starts with a byte-order mark"), "{bom}");
+    let text = trained(Algorithm::Qsd).q_file().to_text();
+    let utf16: Vec<u8> = [0xFF, 0xFE]
+        .into_iter()
+        .chain(text.encode_utf16().flat_map(u16::to_le_bytes))
+        .collect();
+    let e = super::qfile::parse_bytes(&utf16).unwrap_err().to_string();
+    assert!(e.contains("UTF-16"), "{e}");
+    let bare: Vec<u8> = text.encode_utf16().flat_map(u16::to_le_bytes).collect();
+    assert!(super::qfile::parse_bytes(&bare).is_err());
+    let latin1 = super::qfile::parse_bytes(b"{\"format\": \"\xe9\"}").unwrap_err();
+    assert!(
+        latin1.to_string().contains("not UTF-8 text (byte 12"),
+        "{latin1}"
+    );
+    assert!(super::qfile::parse_bytes(text.as_bytes()).is_ok());
+}
+
+#[test]
+fn issue20_13_loose_checks_are_strict_and_every_message_names_its_place() {
+    let preset = refused(|v| v["config"]["preset"] = json!("evil"));
+    assert!(
+        preset.starts_with("q: config.preset: \"evil\" is not a preset; allowed: paper-3x3"),
+        "{preset}"
+    );
+    let twice = refused_text(|t| {
+        t.replacen(
+            "\"format\": \"qsd-q-table\"",
+            "\"format\":\"evil\",\"format\":\"qsd-q-table\"",
+            1,
+        )
+    });
+    assert_eq!(
+        twice,
+        "q: format: given twice in one object; give each key once"
+    );
+    let null = refused(|v| v["config"]["alpha"] = Value::Null);
+    assert_eq!(null, "q: config.alpha: invalid type: null, expected f64");
+    let q = refused(|v| v["rows"][2]["q"][3] = json!("x"));
+    assert!(
+        q.starts_with("q: rows[2].q[3]: invalid type: string"),
+        "{q}"
+    );
+    let deep = refused_text(|t| {
+        let nest = format!("{}{}", "[".repeat(100_000), "]".repeat(100_000));
+        t.replacen("\"paper-3x3\"", &nest, 1)
+    });
+    assert!(deep.contains("nested deeper than 16 levels"), "{deep}");
+    let huge =
+        refused_text(|t| t.replacen("\"version\": 1", "\"version\": 18446744073709551617", 1));
+    assert_eq!(
+        huge,
+        "q: version: 18446744073709551617 is too large a whole number (at most 18446744073709551615)"
+    );
+    let long = refused(|v| v["format"] = json!("x".repeat(10_000_000)));
+    assert!(long.contains("… (10000000 characters)"), "{long:.200}");
+}

@@ -114,19 +114,32 @@ pub struct LoadedQ {
 }
 
 /// Reads a Q-table file's text; one that is not ours or does not fit its layout throws
-/// `{field: "q", message}` saying what differs.
+/// `{field: "q", message}` saying what differs and where. The core's one parser
+/// ([`inspect::qfile::parse`], the CLI's `play --q`), so the page refuses exactly the files
+/// the CLI refuses: a key given twice, `"version": 1.0`, a byte-order mark, a preset that is
+/// none, nesting deeper than a file of ours. A file is best handed over as bytes
+/// ([`load_q_bytes`]): text decoded by the browser has lost a UTF-8 byte-order mark, and a
+/// UTF-16 file decoded as such looks like a good one.
 #[wasm_bindgen]
 pub fn load_q(text: &str) -> Result<LoadedQ, JsValue> {
-    // JavaScript's own JSON.parse (correctly rounded, as serde_json's) reads the text, so the
-    // wasm build carries no JSON parser; the core judges the document.
-    let doc = js_sys::JSON::parse(text).map_err(|e| {
-        let reason = js_sys::Error::from(e).message();
-        config_error(inspect::qfile::not_json(String::from(reason)))
-    })?;
-    let header = serde_wasm_bindgen::from_value(doc.clone());
-    let inner = inspect::qfile::load(header, || serde_wasm_bindgen::from_value(doc));
-    let inner = inner.map_err(config_error)?;
+    let inner = inspect::qfile::parse(text).map_err(config_error)?;
     Ok(LoadedQ { inner })
+}
+
+/// [`load_q`] of a file's bytes (`new Uint8Array(await file.arrayBuffer())`), checked before
+/// any decoding: at most [`inspect::qfile::MAX_TEXT_BYTES`] (check `file.size` first, so a huge
+/// file is never read), and UTF-8 (a UTF-16 file is refused as such).
+#[wasm_bindgen]
+pub fn load_q_bytes(bytes: &[u8]) -> Result<LoadedQ, JsValue> {
+    let inner = inspect::qfile::parse_bytes(bytes).map_err(config_error)?;
+    Ok(LoadedQ { inner })
+}
+
+/// The most bytes a Q-table file may have ([`inspect::qfile::MAX_TEXT_BYTES`]), for the page
+/// to check `file.size` against before reading a file.
+#[wasm_bindgen]
+pub fn q_file_max_bytes() -> f64 {
+    inspect::qfile::MAX_TEXT_BYTES as f64
 }
 
 #[wasm_bindgen]

@@ -313,7 +313,11 @@ fn run(command: Command) -> Result<(), Failure> {
             let algorithms = compare::parse_algorithms(names)?;
             let threads = args::threads(threads.count)?;
             estimate(checked.config(), algorithms.len(), threads);
-            let report = compare::compare(&checked, &algorithms, |e| parallel::train(e, threads))?;
+            // Every rule's report is held until the table is printed: the budget leaves room.
+            let held = qsd::budget::reports_bytes(algorithms.len(), checked.config().episodes);
+            let report = compare::compare(&checked, &algorithms, |e| {
+                parallel::train_beside(e, threads, held, |_, _| {})
+            })?;
             emit(Report::Compare(&report), output.format)?;
         }
         Command::Optimum { config, format } => {
