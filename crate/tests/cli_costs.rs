@@ -142,5 +142,6 @@ fn every_distance_model_works_in_sweep_and_figures() {
         "--out",
         out,
     ]);
-    assert_eq!(printed.lines().count(), 4, "{printed}");
+    // Four SVGs and the set's manifest, figures.json.
+    assert_eq!(printed.lines().count(), 5, "{printed}");
 }
