@@ -224,7 +224,8 @@ fn per_episode(report: &SweepReport, pick: Pick, scale_pct: bool) -> Vec<Series>
 /// and writes (then removes) a probe file. A file where the directory should be, a directory
 /// that cannot be created or one that is not writable is refused, naming `out`.
 pub fn prepare(dir: &Path) -> Result<(), ConfigError> {
-    let refuse = |why: String| ConfigError::invalid("out", format!("{}: {why}", dir.display()));
+    let shown = crate::fmt::excerpt(&dir.display().to_string());
+    let refuse = |why: String| ConfigError::invalid("out", format!("{shown}: {why}"));
     if dir.as_os_str().is_empty() {
         return Err(ConfigError::invalid(
             "out",

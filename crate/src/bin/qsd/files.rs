@@ -34,8 +34,9 @@ enum Sink {
     /// Stdout (`-`, `/dev/stdout`).
     Stdout,
     /// A device, FIFO or socket, opened when the bytes are ready (opening a FIFO waits for a
-    /// reader, which must not hold up the training).
-    Direct(PathBuf),
+    /// reader, which must not hold up the training); `append` for one of this process's
+    /// descriptors (`/dev/stderr` may be the shell's `2>>log`: added to, never overwritten).
+    Direct { path: PathBuf, append: bool },
     /// A regular file replaced through its temporary.
     Replace(Temp),
 }
@@ -169,7 +170,10 @@ impl Pending {
             });
         }
         if is_descriptor(path) {
-            let sink = Sink::Direct(shown.clone());
+            let sink = Sink::Direct {
+                path: shown.clone(),
+                append: true,
+            };
             return Ok(Pending { shown, sink });
         }
         let target = resolve(path)?;
@@ -180,10 +184,11 @@ impl Pending {
             });
         }
         if is_descriptor(&target) {
-            return Ok(Pending {
-                shown,
-                sink: Sink::Direct(target),
-            });
+            let sink = Sink::Direct {
+                path: target,
+                append: true,
+            };
+            return Ok(Pending { shown, sink });
         }
         match std::fs::metadata(&target) {
             Ok(m) if m.is_dir() => Err(io::Error::new(
@@ -192,7 +197,10 @@ impl Pending {
             )),
             Ok(m) if !m.is_file() => Ok(Pending {
                 shown,
-                sink: Sink::Direct(target),
+                sink: Sink::Direct {
+                    path: target,
+                    append: false,
+                },
             }),
             _ => {
                 let sink = Sink::Replace(Temp::create(&target)?);
@@ -214,8 +222,8 @@ impl Pending {
                 out.write_all(bytes)?;
                 out.flush()
             }
-            Sink::Direct(path) => {
-                let mut f = OpenOptions::new().write(true).open(path)?;
+            Sink::Direct { path, append } => {
+                let mut f = OpenOptions::new().write(true).append(append).open(path)?;
                 f.write_all(bytes)?;
                 f.flush()
             }
