@@ -1,7 +1,7 @@
 //! The wasm bindings: the only place that touches JavaScript (with its part `web/inspect.rs`,
 //! the inspector's bindings). Everything here converts JS values to core types and back; the
-//! work is done by [`Trainer`], [`crate::sweep::assemble`], [`crate::inspect`] and
-//! [`crate::kinematics`]. Configuration errors cross typed, as `{field, allowed, got, message}`.
+//! work is done by [`Trainer`], [`crate::sweep::assemble`], [`crate::inspect`],
+//! [`crate::effect`] and [`crate::kinematics`]. Configuration errors cross typed, as `{field, allowed, got, message}`.
 
 use crate::config::Config;
 use crate::distance::DistanceModel;
@@ -174,20 +174,39 @@ pub fn schema() -> Result<JsValue, JsValue> {
 struct ResolvedOut<'a> {
     config: Config,
     problems: Vec<TypedError<'a>>,
+    warnings: Vec<crate::warnings::Warning>,
 }
 
 /// The core's resolution rule on a link's keys: `pairs` is `[[key, text], …]` (URL keys are
-/// the CLI's flags). Returns `{config, problems: [{field, allowed, got, message}]}`; a field
-/// with a problem keeps the preset's value. Exactly what `qsd` does with the same flags.
+/// the CLI's flags). Returns `{config, problems: [{field, allowed, got, message}], warnings:
+/// [{field, message}]}`; a field with a problem keeps the preset's value. Exactly what `qsd`
+/// does with the same flags. `warnings` are the resolved configuration's
+/// ([`crate::Checked::warnings`]; empty when it does not pass [`Config::check`]).
 #[wasm_bindgen]
 pub fn resolve_config(pairs: JsValue) -> Result<JsValue, JsValue> {
     let pairs: Vec<(String, String)> = serde_wasm_bindgen::from_value(pairs)
         .map_err(|e| js_error(format!("pairs: expected [[key, text], ...]: {e}")))?;
     let r = crate::resolve(pairs.iter().map(|(k, v)| (k.as_str(), v.as_str())));
+    let warnings = r
+        .config
+        .clone()
+        .check()
+        .map(|c| c.warnings())
+        .unwrap_or_default();
     to_js(&ResolvedOut {
         config: r.config,
         problems: r.problems.iter().map(typed).collect(),
+        warnings,
     })
+}
+
+/// What makes `config` (the object [`validate_config`] takes) unable to succeed or to mean
+/// anything, before any training: `[{field, message}]`, possibly empty, exactly the
+/// `warnings` of its train result ([`crate::warnings`]). Throws the typed error of a config
+/// that does not validate.
+#[wasm_bindgen]
+pub fn config_warnings(config: JsValue) -> Result<JsValue, JsValue> {
+    to_js(&config_from(config)?.warnings())
 }
 
 /// `null` when `config` is valid, else `{field, allowed, got, message}` for its first problem.
@@ -209,6 +228,17 @@ pub fn plan_sweep(config: JsValue, scales: &str) -> Result<Vec<f64>, JsValue> {
     let scales = crate::sweep::scales_for(checked.config(), text).map_err(config_error)?;
     crate::sweep::experiments(&checked, &scales).map_err(config_error)?;
     Ok(scales)
+}
+
+/// A sweep's warnings before any work, as its assembled JSON will carry them
+/// ([`crate::warnings::for_sweep`]): `[{field, message}]`; `scales` as [`plan_sweep`] takes it.
+/// Throws what [`plan_sweep`] throws.
+#[wasm_bindgen]
+pub fn sweep_warnings(config: JsValue, scales: &str) -> Result<JsValue, JsValue> {
+    let checked = config_from(config)?;
+    let text = Some(scales).filter(|t| !t.trim().is_empty());
+    let scales = crate::sweep::scales_for(checked.config(), text).map_err(config_error)?;
+    to_js(&crate::warnings::for_sweep(&checked, &scales))
 }
 
 /// The paper's published Tables III–VI for a preset (`"paper-3x3"`, `"paper-4x4"`):
@@ -255,7 +285,7 @@ pub fn optimum(config: JsValue) -> Result<JsValue, JsValue> {
 /// Returns exactly what `qsd sweep --format json` prints for those scales.
 #[wasm_bindgen]
 pub fn assemble_sweep(config: JsValue, reports: Vec<JsValue>) -> Result<String, JsValue> {
-    let base = config_from(config)?.config().clone();
+    let base = config_from(config)?;
     if reports.is_empty() {
         return Err(js_error("reports: give at least one train result"));
     }
@@ -264,7 +294,22 @@ pub fn assemble_sweep(config: JsValue, reports: Vec<JsValue>) -> Result<String, 
         .map(serde_wasm_bindgen::from_value::<crate::TrainReport>)
         .collect::<Result<Vec<_>, _>>()
         .map_err(|e| js_error(format!("reports: not a train result: {e}")))?;
-    Ok(to_json(&crate::sweep::assemble(base, parsed)))
+    Ok(to_json(&crate::sweep::assemble(&base, parsed)))
+}
+
+/// The effect of B against A ([`crate::effect::Effect::between`]): `a_json` is the pinned
+/// result, `b_json` the new one, each a `result_json()` text (what Export JSON saves and `qsd
+/// train --format json` prints). Returns `{label_a, label_b, differs, window: {first, last,
+/// episodes_a, episodes_b}, reward, success, step_distance, notes, sentence}`, each of the
+/// three `{curve, a, b, se_a, se_b, difference, ci95, relative_percent, relative_ci95}`.
+/// Throws a JS `Error` whose one-line message starts with the argument at fault (`a: …`,
+/// `b: …`).
+#[wasm_bindgen]
+pub fn compare_effect(a_json: &str, b_json: &str) -> Result<JsValue, JsValue> {
+    use crate::effect::{parse_result, Effect, Side};
+    let a = parse_result(a_json, Side::A).map_err(js_error)?;
+    let b = parse_result(b_json, Side::B).map_err(js_error)?;
+    to_js(&Effect::between(&a, &b).map_err(js_error)?)
 }
 
 /// One training experiment, trained a slice at a time (see [`Trainer`]).

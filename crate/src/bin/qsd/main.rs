@@ -66,6 +66,15 @@ fn say(msg: &str) {
     let _ = writeln!(std::io::stderr(), "qsd: {line}");
 }
 
+/// One `warning: FIELD: MESSAGE` line on stderr per warning ([`qsd::warnings`]): the work
+/// goes ahead and the exit code is unchanged.
+fn warn(warnings: &[qsd::warnings::Warning]) {
+    let mut err = std::io::stderr().lock();
+    for w in warnings {
+        let _ = writeln!(err, "warning: {w}");
+    }
+}
+
 /// Says how long a run of `experiments` experiments of `c` may take, if that is long.
 fn estimate(c: &qsd::Config, experiments: usize, threads: usize) {
     let steps = qsd::budget::steps_bound(c.runs, c.episodes, c.max_steps, experiments);
@@ -116,6 +125,7 @@ fn sweep(
     let scales = args.scales(scales)?;
     let threads = args::threads(threads.count)?;
     ready()?;
+    warn(&qsd::warnings::for_sweep(&checked, &scales));
     estimate(checked.config(), scales.len(), threads);
     let bar = Mutex::new(progress::Bar::new("sweep"));
     let report = parallel::sweep(&checked, &scales, threads, |done, total| {
@@ -167,6 +177,7 @@ fn reproduce(
     let threads = args::threads(threads.count)?;
     let mut out = Vec::new();
     for (checked, published) in plans {
+        warn(&qsd::warnings::for_sweep(&checked, published.scales));
         estimate(checked.config(), published.scales.len(), threads);
         let bar = Mutex::new(progress::Bar::new("reproduce"));
         let sweep = parallel::sweep(&checked, published.scales, threads, |done, total| {
@@ -273,6 +284,7 @@ fn run(command: Command) -> Result<(), Failure> {
                 _ => None,
             };
             let threads = args::threads(threads.count)?;
+            warn(&exp.checked().warnings());
             estimate(exp.checked().config(), 1, threads);
             let bar = Mutex::new(progress::Bar::new("train"));
             let report =
@@ -312,6 +324,8 @@ fn run(command: Command) -> Result<(), Failure> {
             let names = algorithms.as_deref().unwrap_or(compare::ALL_NAMES);
             let algorithms = compare::parse_algorithms(names)?;
             let threads = args::threads(threads.count)?;
+            compare::experiments(&checked, &algorithms)?;
+            warn(&qsd::warnings::for_compare(&checked));
             estimate(checked.config(), algorithms.len(), threads);
             // Every rule's report is held until the table is printed: the budget leaves room.
             let held = qsd::budget::reports_bytes(algorithms.len(), checked.config().episodes);
@@ -335,6 +349,19 @@ fn run(command: Command) -> Result<(), Failure> {
         Command::Play { file, format } => {
             let agent = load_q(&file)?;
             emit(Report::Play(&agent.play()), format)?;
+        }
+        Command::Effect { a, b, format } => {
+            use qsd::effect::{parse_result, Effect, Side};
+            let read = |path: &std::path::Path, side: Side| {
+                let text = std::fs::read_to_string(path).map_err(|e| {
+                    let name = side.name();
+                    Failure::Usage(format!("{name}: cannot read {}: {e}", path.display()))
+                })?;
+                parse_result(&text, side).map_err(|e| Failure::Usage(e.to_string()))
+            };
+            let (a, b) = (read(&a, Side::A)?, read(&b, Side::B)?);
+            let effect = Effect::between(&a, &b).map_err(|e| Failure::Usage(e.to_string()))?;
+            emit(Report::Effect(&effect), format)?;
         }
         Command::Reproduce {
             config,
