@@ -273,6 +273,12 @@ fn issue20_3_play_reads_a_bounded_amount() {
         .unwrap();
     let out = qsd(&["play", "--q", big.to_str().unwrap()]);
     one_line(&out, 2, "q: the file is larger than 256 MiB");
+    // `effect` reads two results the same way.
+    let (status, peak) = peak_memory(&["effect", "/dev/zero", "/dev/zero"]);
+    assert_eq!(status.code(), Some(2));
+    assert!(peak < 200 << 20, "read {peak} bytes of /dev/zero");
+    let out = qsd(&["effect", big.to_str().unwrap(), "/dev/zero"]);
+    one_line(&out, 2, "a: the file is larger than 64 MiB");
     assert!(start.elapsed() < Duration::from_secs(30));
 }
 

@@ -323,11 +323,31 @@ fn difference(
     })
 }
 
+/// The most bytes a result's text may have, checked before parsing: a train result of the
+/// longest run the limits allow (100 000 episodes, twelve curves, one pretty-printed number of
+/// at most ~32 bytes a line) is under 40 MB.
+pub const MAX_RESULT_BYTES: usize = 64 << 20;
+
+/// The refusal of a result over [`MAX_RESULT_BYTES`].
+pub fn too_large(side: Side) -> EffectError {
+    EffectError::Result {
+        side,
+        reason: "the file is larger than 64 MiB, more than a train result can be".to_string(),
+    }
+}
+
 /// Parses a result's JSON text (what `qsd train --format json` prints and the page exports)
-/// for [`Effect::between`]; the error names the argument.
+/// for [`Effect::between`]; the error names the argument, and quotes at most 80 characters of
+/// what the file holds, control characters escaped ([`crate::fmt::parser_message`]).
 pub fn parse_result(text: &str, side: Side) -> Result<TrainReport, EffectError> {
+    if text.len() > MAX_RESULT_BYTES {
+        return Err(too_large(side));
+    }
     serde_json::from_str(text).map_err(|e| EffectError::Result {
         side,
-        reason: format!("not a train result (qsd train --format json): {e}"),
+        reason: format!(
+            "not a train result (qsd train --format json): {}",
+            crate::fmt::parser_message(&e.to_string())
+        ),
     })
 }

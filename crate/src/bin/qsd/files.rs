@@ -1,4 +1,5 @@
-//! Files the user names, written the way the file system expects (`--save-q`, `figures`):
+//! Files the user names: read with a limit ([`read_bounded`]: `play --q`, `effect`), and
+//! written the way the file system expects (`--save-q`, `figures`):
 //!
 //! - a regular file, or a path where none exists yet, is replaced atomically: the bytes go to
 //!   a temporary file with a name no other run shares (`.NAME.qsd-partial-PID-RANDOM`, in the
@@ -143,6 +144,27 @@ fn is_descriptor(path: &Path) -> bool {
     path.starts_with("/dev/fd")
         || path.starts_with("/proc/self/fd")
         || path == Path::new("/dev/stderr")
+}
+
+/// Reads at most `limit` bytes of `path`: `Ok(None)` when it holds more, found from a regular
+/// file's size before reading, else (a device, a FIFO) by reading one byte past the limit, so
+/// `/dev/zero` costs `limit` bytes, not all memory. A directory is an error.
+pub fn read_bounded(path: &Path, limit: usize) -> io::Result<Option<Vec<u8>>> {
+    use std::io::Read;
+    let file = File::open(path)?;
+    let meta = file.metadata()?;
+    if meta.is_dir() {
+        return Err(io::Error::new(
+            io::ErrorKind::IsADirectory,
+            "it is a directory",
+        ));
+    }
+    if meta.is_file() && meta.len() > limit as u64 {
+        return Ok(None);
+    }
+    let mut bytes = Vec::new();
+    file.take(limit as u64 + 1).read_to_end(&mut bytes)?;
+    Ok((bytes.len() <= limit).then_some(bytes))
 }
 
 /// A file to write once the command's work is done, prepared (and so checked) before it.

@@ -219,26 +219,12 @@ fn prepare_save(path: &std::path::Path) -> Result<files::Pending, Failure> {
 /// Reads `--q FILE`, at most [`qsd::inspect::qfile::MAX_TEXT_BYTES`] of it (one byte more is
 /// refused before any parsing: `/dev/zero` is not read to the end), and parses it.
 fn load_q(path: &std::path::Path) -> Result<qsd::inspect::LoadedAgent, Failure> {
-    use std::io::Read;
-    let limit = qsd::inspect::qfile::MAX_TEXT_BYTES as u64;
     let shown = qsd::fmt::excerpt(&path.display().to_string());
-    let cannot = |e: std::io::Error| Failure::Usage(format!("q: cannot read {shown}: {e}"));
-    let file = std::fs::File::open(path).map_err(cannot)?;
-    if let Ok(meta) = file.metadata() {
-        if meta.is_dir() {
-            return Err(Failure::Usage(format!(
-                "q: cannot read {shown}: it is a directory"
-            )));
-        }
-        if meta.is_file() && meta.len() > limit {
-            return Err(qsd::inspect::qfile::too_large().into());
-        }
+    match files::read_bounded(path, qsd::inspect::qfile::MAX_TEXT_BYTES) {
+        Ok(Some(bytes)) => Ok(qsd::inspect::qfile::parse_bytes(&bytes)?),
+        Ok(None) => Err(qsd::inspect::qfile::too_large().into()),
+        Err(e) => Err(Failure::Usage(format!("q: cannot read {shown}: {e}"))),
     }
-    let mut bytes = Vec::new();
-    file.take(limit + 1)
-        .read_to_end(&mut bytes)
-        .map_err(cannot)?;
-    Ok(qsd::inspect::qfile::parse_bytes(&bytes)?)
 }
 
 /// Trains run `run` again in the inspector (it equals run `run` of the training, bit for bit)
@@ -353,10 +339,19 @@ fn run(command: Command) -> Result<(), Failure> {
         Command::Effect { a, b, format } => {
             use qsd::effect::{parse_result, Effect, Side};
             let read = |path: &std::path::Path, side: Side| {
-                let text = std::fs::read_to_string(path).map_err(|e| {
-                    let name = side.name();
-                    Failure::Usage(format!("{name}: cannot read {}: {e}", path.display()))
-                })?;
+                let limit = qsd::effect::MAX_RESULT_BYTES;
+                let shown = qsd::fmt::excerpt(&path.display().to_string());
+                let cannot = |why: String| {
+                    Failure::Usage(format!("{}: cannot read {shown}: {why}", side.name()))
+                };
+                let bytes = match files::read_bounded(path, limit) {
+                    Ok(Some(bytes)) => bytes,
+                    Ok(None) => {
+                        return Err(Failure::Usage(qsd::effect::too_large(side).to_string()))
+                    }
+                    Err(e) => return Err(cannot(e.to_string())),
+                };
+                let text = String::from_utf8(bytes).map_err(|_| cannot("not UTF-8 text".into()))?;
                 parse_result(&text, side).map_err(|e| Failure::Usage(e.to_string()))
             };
             let (a, b) = (read(&a, Side::A)?, read(&b, Side::B)?);
