@@ -328,6 +328,7 @@ mod tests {
     }
 
     #[test]
+    #[cfg(unix)]
     fn a_symlink_is_followed_and_kept() {
         let dir = scratch("link");
         std::fs::write(dir.join("target.json"), "old").unwrap();
