@@ -65,12 +65,20 @@ pub fn train_with_progress(
     threads: usize,
     progress: impl Fn(u64, u64) + Sync,
 ) -> TrainReport {
+    train_beside(exp, threads, 0, progress)
+}
+
+/// [`train_with_progress`] while the caller holds `held` bytes the budget must leave room for
+/// (`compare`: the reports of every rule, [`crate::budget::reports_bytes`]).
+pub fn train_beside(
+    exp: &Experiment,
+    threads: usize,
+    held: u64,
+    progress: impl Fn(u64, u64) + Sync,
+) -> TrainReport {
     let exps = std::slice::from_ref(exp);
-    let parts = run_all(
-        exps,
-        workers(exps, threads, "episodes").unwrap_or(1),
-        &progress,
-    );
+    let n = workers(exps, threads, held, "episodes").unwrap_or(1);
+    let parts = run_all(exps, n, &progress);
     exp.report(&parts[0])
 }
 
@@ -86,7 +94,7 @@ pub fn sweep(
     progress: impl Fn(u64, u64) + Sync,
 ) -> Result<SweepReport, ConfigError> {
     let experiments = crate::sweep::experiments(base, scales)?;
-    let n = workers(&experiments, threads, "scales")?;
+    let n = workers(&experiments, threads, 0, "scales")?;
     let parts = run_all(&experiments, n, &progress);
     let reports = experiments
         .iter()
@@ -99,10 +107,15 @@ pub fn sweep(
 /// Threads worth starting for `exps`: no more than asked (clamped into 1 to [`MAX_THREADS`]),
 /// than there are units of work, or than [`MEMORY_BUDGET`] has room for; refused, naming
 /// `field`, when not even one worker fits.
-fn workers(exps: &[Experiment], threads: usize, field: &'static str) -> Result<usize, ConfigError> {
+fn workers(
+    exps: &[Experiment],
+    threads: usize,
+    held: u64,
+    field: &'static str,
+) -> Result<usize, ConfigError> {
     let threads = threads.clamp(1, MAX_THREADS);
     let units = units(exps, threads).len();
-    crate::budget::workers(exps, threads.min(units), field)
+    crate::budget::workers(exps, threads.min(units), held, field)
 }
 
 /// The work units of `exps` for `threads` threads: a few runs of one experiment each.
@@ -132,11 +145,9 @@ fn run_all(exps: &[Experiment], n: usize, progress: &(dyn Fn(u64, u64) + Sync)) 
     let work = || {
         let mut mine: Vec<Option<Partial>> = vec![None; exps.len()];
         while let Some((e, range)) = units.get(next.fetch_add(1, Ordering::Relaxed)) {
-            let part = exps[*e].run_range(range.clone());
-            match &mut mine[*e] {
-                Some(p) => p.merge(part),
-                slot => *slot = Some(part),
-            }
+            // Straight into this worker's sums of the experiment: no second set per unit.
+            let part = mine[*e].get_or_insert_with(|| exps[*e].run_range(0..0));
+            exps[*e].run_range_into(part, range.clone());
             // A poisoned lock only means another worker panicked; that panic is re-raised below.
             if let Ok(mut d) = done.lock() {
                 *d += range.end - range.start;
@@ -156,15 +167,24 @@ fn run_all(exps: &[Experiment], n: usize, progress: &(dyn Fn(u64, u64) + Sync)) 
                 .collect()
         })
     };
-    let mut merged: Vec<Partial> = exps.iter().map(|e| e.run_range(0..0)).collect();
+    // Merged into the first worker's sums, each other worker's freed once added: no third set.
+    let mut per_worker = per_worker.into_iter();
+    let mut merged = per_worker.next().unwrap_or_default();
     for mine in per_worker {
         for (all, part) in merged.iter_mut().zip(mine) {
-            if let Some(p) = part {
-                all.merge(p);
+            match (all, part) {
+                (Some(all), Some(p)) => all.merge(p),
+                (all @ None, part) => *all = part,
+                (Some(_), None) => {}
             }
         }
     }
+    merged.resize_with(exps.len(), || None);
     merged
+        .into_iter()
+        .zip(exps)
+        .map(|(p, e)| p.unwrap_or_else(|| e.run_range(0..0)))
+        .collect()
 }
 
 #[cfg(test)]
@@ -189,18 +209,21 @@ mod tests {
     fn workers_are_capped_by_work_and_memory() {
         let small = Experiment::new(crate::presets::Preset::Paper3x3.config().check().unwrap());
         let one = std::slice::from_ref(&small);
-        assert_eq!(workers(one, 0, "runs"), Ok(1));
-        assert_eq!(workers(one, 1000, "runs"), Ok(MAX_THREADS));
+        assert_eq!(workers(one, 0, 0, "runs"), Ok(1));
+        assert_eq!(workers(one, 1000, 0, "runs"), Ok(MAX_THREADS));
         let mut c = crate::presets::Preset::Paper3x3.config();
         c.runs = 3;
         let three_runs = Experiment::new(c.check().unwrap());
-        assert_eq!(workers(std::slice::from_ref(&three_runs), 7, "runs"), Ok(3));
+        assert_eq!(
+            workers(std::slice::from_ref(&three_runs), 7, 0, "runs"),
+            Ok(3)
+        );
         // 18 free cells of 20: ~25 MB a table, so 3 GiB holds about 128 of them, not 256.
         let mut c = crate::presets::Preset::Paper3x3.config();
         c.grid = "4x5".to_string();
         c.objects = vec![0, 19];
         let big = Experiment::new(c.check().unwrap());
-        let n = workers(std::slice::from_ref(&big), 256, "grid").unwrap();
+        let n = workers(std::slice::from_ref(&big), 256, 0, "grid").unwrap();
         assert!((120..=135).contains(&n), "{n}");
     }
 
@@ -215,7 +238,7 @@ mod tests {
         let base = c.check().unwrap();
         let scales: Vec<f64> = (0..64).map(|i| f64::from(i) * 0.01).collect();
         let exps = crate::sweep::experiments(&base, &scales).unwrap();
-        let n = workers(&exps, 256, "scales").unwrap();
+        let n = workers(&exps, 256, 0, "scales").unwrap();
         assert!((1..=3).contains(&n), "{n}");
     }
 

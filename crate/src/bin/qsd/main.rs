@@ -5,9 +5,11 @@
 //! line on stderr naming the field and what it allows, always before any training.
 
 mod args;
+mod files;
 mod output;
 mod progress;
 mod reproduce_table;
+mod signals;
 mod sweep_table;
 
 use args::{Cli, Command, ConfigArgs, Format, Scales, Threads};
@@ -48,9 +50,20 @@ fn emit(report: Report, format: Format) -> Result<(), Failure> {
     Ok(output::print(report, format)?)
 }
 
-/// One line on stderr; a failing stderr is ignored (there is nowhere left to say it).
+/// The longest line [`say`] prints: every quote in a message is cut at its source to 80
+/// characters ([`qsd::fmt::excerpt`]); this is the net under them.
+const MAX_LINE_CHARS: usize = 600;
+
+/// One line on stderr, with every control character escaped ([`qsd::fmt::printable`]: nothing
+/// read from a file or a flag can drive the terminal) and at most [`MAX_LINE_CHARS`] long; a
+/// failing stderr is ignored (there is nowhere left to say it).
 fn say(msg: &str) {
-    let _ = writeln!(std::io::stderr(), "qsd: {msg}");
+    let mut line = qsd::fmt::printable(msg);
+    if let Some((cut, _)) = line.char_indices().nth(MAX_LINE_CHARS) {
+        line.truncate(cut);
+        line.push('…');
+    }
+    let _ = writeln!(std::io::stderr(), "qsd: {line}");
 }
 
 /// One `warning: FIELD: MESSAGE` line on stderr per warning ([`qsd::warnings`]): the work
@@ -141,12 +154,23 @@ fn reproduce(
     for grid in &grids {
         let checked = grid.checked()?;
         let published = qsd::paper::comparable(checked.config()).ok_or_else(|| {
-            Failure::Usage(format!(
-                "grid: reproduce needs a layout the paper studied (3x3 with an object on G5, 4x4 with objects on G6, G7, G10, G11) and distances in cells; got {} with objects {:?}, distance {}",
-                checked.config().grid,
-                checked.config().objects,
-                checked.config().distance.name()
-            ))
+            let c = checked.config();
+            // Blame what differs from the paper: the layout first, else the distance unit.
+            let paper = qsd::paper::comparable(&qsd::Config {
+                distance: qsd::distance::DistanceModel::Euclidean,
+                ..c.clone()
+            });
+            if paper.is_some() {
+                Failure::Usage(format!(
+                    "distance: reproduce compares with the paper's tables, whose distances are in cells (euclidean or paper-literal); got {}",
+                    c.distance.name()
+                ))
+            } else {
+                Failure::Usage(format!(
+                    "grid: reproduce needs a layout the paper studied (3x3 with an object on G5, 4x4 with objects on G6, G7, G10, G11); got {} with objects {:?}",
+                    c.grid, c.objects
+                ))
+            }
         })?;
         plans.push((checked, published));
     }
@@ -181,40 +205,55 @@ fn finish(bar: Mutex<progress::Bar>) {
     }
 }
 
-/// A file to be written after training (`--save-q`), created empty next to its place first,
-/// so that a path that cannot be written is refused before any work; renamed into place once
-/// written, so a reader never sees half a file.
-struct Pending {
-    path: std::path::PathBuf,
-    temp: std::path::PathBuf,
+/// Prepares `--save-q FILE` before any training ([`files::Pending`]): a place that cannot be
+/// written is refused (exit 2) naming FILE and why.
+fn prepare_save(path: &std::path::Path) -> Result<files::Pending, Failure> {
+    files::Pending::prepare(path).map_err(|e| {
+        Failure::Usage(format!(
+            "save-q: cannot write {}: {e}",
+            qsd::fmt::excerpt(&path.display().to_string())
+        ))
+    })
 }
 
-impl Pending {
-    fn prepare(path: &std::path::Path) -> Result<Pending, Failure> {
-        let refuse = |e: &dyn std::fmt::Display| {
-            Failure::Usage(format!("save-q: cannot write {}: {e}", path.display()))
-        };
-        if path.is_dir() {
-            return Err(refuse(&"it is a directory"));
-        }
-        let mut temp = path.as_os_str().to_owned();
-        temp.push(".qsd-partial");
-        let temp = std::path::PathBuf::from(temp);
-        std::fs::File::create(&temp).map_err(|e| refuse(&e))?;
-        Ok(Pending {
-            path: path.to_path_buf(),
-            temp,
-        })
+/// Reads `--q FILE`, at most [`qsd::inspect::qfile::MAX_TEXT_BYTES`] of it (one byte more is
+/// refused before any parsing: `/dev/zero` is not read to the end), and parses it.
+fn load_q(path: &std::path::Path) -> Result<qsd::inspect::LoadedAgent, Failure> {
+    let shown = qsd::fmt::excerpt(&path.display().to_string());
+    match files::read_bounded(path, qsd::inspect::qfile::MAX_TEXT_BYTES) {
+        Ok(Some(bytes)) => Ok(qsd::inspect::qfile::parse_bytes(&bytes)?),
+        Ok(None) => Err(qsd::inspect::qfile::too_large().into()),
+        Err(e) => Err(Failure::Usage(format!("q: cannot read {shown}: {e}"))),
     }
+}
 
-    fn write(self, text: &str) -> Result<(), Failure> {
-        let written =
-            std::fs::write(&self.temp, text).and_then(|()| std::fs::rename(&self.temp, &self.path));
-        written.map_err(|e| {
-            let _ = std::fs::remove_file(&self.temp);
-            Failure::Io(format!("save-q: cannot write {}: {e}", self.path.display()))
-        })
-    }
+/// Trains run `run` again in the inspector (it equals run `run` of the training, bit for bit)
+/// and writes its Q-table file to `pending`; a failure is an I/O failure naming the file.
+fn save_q(checked: &qsd::Checked, pending: files::Pending, run: u64) -> Result<(), Failure> {
+    let mut agent = qsd::inspect::Inspector::new(checked.clone(), run)?;
+    agent.finish();
+    let shown = qsd::fmt::excerpt(&pending.shown().display().to_string());
+    pending
+        .write(agent.q_file().to_text().as_bytes())
+        .map_err(|e| Failure::Io(format!("save-q: cannot write {shown}: {e}")))
+}
+
+/// Writes the sweep's figures into `dir` as one set ([`files::write_set`]): every SVG marked
+/// with the set's id, the manifest [`qsd::figures::MANIFEST`] last.
+fn write_figures(
+    report: &qsd::SweepReport,
+    dir: &std::path::Path,
+) -> Result<Vec<std::path::PathBuf>, Box<dyn std::error::Error>> {
+    let set = files::unique();
+    let figures = qsd::figures::render_all(report, &set)?;
+    let names: Vec<&str> = figures.iter().map(|(name, _)| *name).collect();
+    let manifest = qsd::figures::manifest(report, &set, &names);
+    let bytes: Vec<(&str, Vec<u8>)> = figures
+        .into_iter()
+        .map(|(name, svg)| (name, svg.into_bytes()))
+        .collect();
+    let manifest = (qsd::figures::MANIFEST, manifest.into_bytes());
+    Ok(files::write_set(dir, &bytes, manifest)?)
 }
 
 fn run(command: Command) -> Result<(), Failure> {
@@ -227,7 +266,7 @@ fn run(command: Command) -> Result<(), Failure> {
         } => {
             let exp = Experiment::new(config.checked()?);
             let keep = match (&save.file, save.run(exp.checked())?) {
-                (Some(path), Some(run)) => Some((Pending::prepare(path)?, run)),
+                (Some(path), Some(run)) => Some((prepare_save(path)?, run)),
                 _ => None,
             };
             let threads = args::threads(threads.count)?;
@@ -237,13 +276,20 @@ fn run(command: Command) -> Result<(), Failure> {
             let report =
                 parallel::train_with_progress(&exp, threads, |done, total| show(&bar, done, total));
             finish(bar);
-            if let Some((pending, run)) = keep {
-                // The inspector's run equals run `run` of the training above, bit for bit.
-                let mut agent = qsd::inspect::Inspector::new(exp.checked().clone(), run)?;
-                agent.finish();
-                pending.write(&agent.q_file().to_text())?;
+            // The side file first (`--save-q -` puts it before the report), but the report is
+            // printed whether or not it could be written: a full disk there loses no report.
+            let saved = match keep {
+                Some((pending, run)) => save_q(exp.checked(), pending, run),
+                None => Ok(()),
+            };
+            let printed = emit(Report::Train(&report), output.format);
+            match (saved, printed) {
+                (Err(Failure::Io(side)), Err(Failure::Io(out))) => {
+                    return Err(Failure::Io(format!("{side}; and {out}")))
+                }
+                (Err(side), _) => return Err(side),
+                (Ok(()), printed) => printed?,
             }
-            emit(Report::Train(&report), output.format)?;
         }
         Command::Sweep {
             config,
@@ -267,7 +313,11 @@ fn run(command: Command) -> Result<(), Failure> {
             compare::experiments(&checked, &algorithms)?;
             warn(&qsd::warnings::for_compare(&checked));
             estimate(checked.config(), algorithms.len(), threads);
-            let report = compare::compare(&checked, &algorithms, |e| parallel::train(e, threads))?;
+            // Every rule's report is held until the table is printed: the budget leaves room.
+            let held = qsd::budget::reports_bytes(algorithms.len(), checked.config().episodes);
+            let report = compare::compare(&checked, &algorithms, |e| {
+                parallel::train_beside(e, threads, held, |_, _| {})
+            })?;
             emit(Report::Compare(&report), output.format)?;
         }
         Command::Optimum { config, format } => {
@@ -283,18 +333,25 @@ fn run(command: Command) -> Result<(), Failure> {
             emit(Report::Optimum(&report), format)?;
         }
         Command::Play { file, format } => {
-            let text = std::fs::read_to_string(&file)
-                .map_err(|e| Failure::Usage(format!("q: cannot read {}: {e}", file.display())))?;
-            let agent = qsd::inspect::qfile::parse(&text)?;
+            let agent = load_q(&file)?;
             emit(Report::Play(&agent.play()), format)?;
         }
         Command::Effect { a, b, format } => {
             use qsd::effect::{parse_result, Effect, Side};
             let read = |path: &std::path::Path, side: Side| {
-                let text = std::fs::read_to_string(path).map_err(|e| {
-                    let name = side.name();
-                    Failure::Usage(format!("{name}: cannot read {}: {e}", path.display()))
-                })?;
+                let limit = qsd::effect::MAX_RESULT_BYTES;
+                let shown = qsd::fmt::excerpt(&path.display().to_string());
+                let cannot = |why: String| {
+                    Failure::Usage(format!("{}: cannot read {shown}: {why}", side.name()))
+                };
+                let bytes = match files::read_bounded(path, limit) {
+                    Ok(Some(bytes)) => bytes,
+                    Ok(None) => {
+                        return Err(Failure::Usage(qsd::effect::too_large(side).to_string()))
+                    }
+                    Err(e) => return Err(cannot(e.to_string())),
+                };
+                let text = String::from_utf8(bytes).map_err(|_| cannot("not UTF-8 text".into()))?;
                 parse_result(&text, side).map_err(|e| Failure::Usage(e.to_string()))
             };
             let (a, b) = (read(&a, Side::A)?, read(&b, Side::B)?);
@@ -313,10 +370,10 @@ fn run(command: Command) -> Result<(), Failure> {
             out,
         } => {
             let report = sweep(&config, &scales, &threads, || qsd::figures::prepare(&out))?;
-            let written = qsd::figures::write_all(&report, &out).map_err(|e| {
+            let written = write_figures(&report, &out).map_err(|e| {
                 Failure::Io(format!(
                     "out: cannot write figures to {}: {e}",
-                    out.display()
+                    qsd::fmt::excerpt(&out.display().to_string())
                 ))
             })?;
             emit(Report::Written(&written), Format::Table)?;
