@@ -18,7 +18,7 @@ function once() {
   let json;
   if (mode === 'lab') {
     const lab = new Lab(config);
-    let budget = 200_000; // web/js/worker.js: SLICE_MS and the budget's steering
+    let budget = 200_000; // web/js/engine/worker.js: SLICE_MS and the budget's steering
     for (;;) {
       const t0 = performance.now();
       const done = lab.advance(budget);

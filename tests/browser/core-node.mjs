@@ -2,7 +2,7 @@
 // state.js, and its resolution rule for parseHash.
 
 import { readFile } from 'node:fs/promises';
-import { installSchema } from '../../web/js/state.js';
+import { installSchema } from '../../web/js/app/state.js';
 
 /** @returns {Promise<{ qsd: object, resolve: (pairs: string[][]) => Promise<object> }>} */
 export async function loadCore() {

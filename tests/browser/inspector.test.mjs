@@ -12,7 +12,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { launch, openLab, waitForStatus } from './harness.mjs';
 import { loadCore } from './core-node.mjs';
-import { updateText } from '../../web/js/update-text.js';
+import { updateText } from '../../web/js/views/update-text.js';
 
 const SHOTS = '/tmp/inspector-shots';
 const SETTINGS = { preset: 'paper-3x3', scale: '0.1', runs: '20', seed: '7' };

@@ -3,7 +3,7 @@
 
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
-import { applyPreset, parseHash, serialiseHash, toConfig } from '../../web/js/state.js';
+import { applyPreset, parseHash, serialiseHash, toConfig } from '../../web/js/app/state.js';
 import { loadCore } from './core-node.mjs';
 
 let qsd;

@@ -1,7 +1,7 @@
 // Measures (prints, never asserts) the first Train after a page load against the next ones:
 // from the Train button's pointerdown to the first curves and to "Finished", and the engine's
 // own throughput (the meter's figure), each time on a fresh page (a fresh worker, whose wasm
-// starts in V8's baseline tier; web/js/warm-up.js warms it while idle). A speed figure, so a
+// starts in V8's baseline tier; web/js/engine/warm-up.js warms it while idle). A speed figure, so a
 // script beside the benchmarks, not a test.
 //
 //   node tests/browser/measure-first-train.mjs [--preset paper-4x4] [--idle 1000] [--trains 3]

@@ -12,9 +12,9 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { launch, openLab } from './harness.mjs';
 import { loadCore } from './core-node.mjs';
-import { greedyCells } from '../../web/js/q-values.js';
-import { badgeRadius } from '../../web/js/tour-path.js';
-import { cellName, q3 } from '../../web/js/update-text.js';
+import { greedyCells } from '../../web/js/views/q-values.js';
+import { badgeRadius } from '../../web/js/views/tour-path.js';
+import { cellName, q3 } from '../../web/js/views/update-text.js';
 
 const SHOTS = '/tmp/picker-shots';
 const AWARE = { preset: 'paper-3x3', scale: '0.1', runs: '20', seed: '7', algorithm: 'aware' };

@@ -4,7 +4,7 @@
 
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
-import { FIELDS, PRESETS, applyPreset, defaultsFor, parseHash, serialiseHash, toConfig } from '../../web/js/state.js';
+import { FIELDS, PRESETS, applyPreset, defaultsFor, parseHash, serialiseHash, toConfig } from '../../web/js/app/state.js';
 import { loadCore } from './core-node.mjs';
 
 let qsd;

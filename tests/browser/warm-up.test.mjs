@@ -1,4 +1,4 @@
-// The worker's idle warm-up of the training loops (web/js/warm-up.js): it ends without an error
+// The worker's idle warm-up of the training loops (web/js/engine/warm-up.js): it ends without an error
 // on a page left alone, and whether it has finished or is cut short by a Train, the numbers are
 // exactly the CLI's (the warm-up's labs share nothing with the user's). How much faster the first
 // Train is with it is a measurement (README, Speed), not a test.

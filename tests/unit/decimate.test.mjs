@@ -1,10 +1,10 @@
-// The charts' decimation (web/js/decimate.js), in Node: exact for short
+// The charts' decimation (web/js/views/decimate.js), in Node: exact for short
 // series, every column's extremes kept, at most four points a column, NaN as
 // breaks, and the buffer reused.
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { Decimated, decimate } from '../../web/js/decimate.js';
+import { Decimated, decimate } from '../../web/js/views/decimate.js';
 
 /** The decimated points as [x, y] pairs (breaks as [NaN, NaN]). */
 const points = (d) => Array.from({ length: d.length }, (_, i) => [d.xy[2 * i], d.xy[2 * i + 1]]);

@@ -1,10 +1,10 @@
-// The sentences that say what a finished result's greedy policies do (web/js/labels.js): run 1's
+// The sentences that say what a finished result's greedy policies do (web/js/app/labels.js): run 1's
 // tour against the shortest, named as run 1's, and the share of all runs whose greedy policy
 // cleans the table, so a reader never takes one run's figure for the average.
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { allRunsText, gapText } from '../../web/js/labels.js';
+import { allRunsText, gapText } from '../../web/js/app/labels.js';
 
 const greedy = (over) => ({
   sequence: [0, 1, 2, 5, 8, 7, 6, 3],

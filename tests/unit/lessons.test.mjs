@@ -4,8 +4,8 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readdir, readFile } from 'node:fs/promises';
-import { checkLesson, NAME, settingsKey } from '../../web/js/lesson.js';
-import { fieldOfUrl } from '../../web/js/state.js';
+import { checkLesson, NAME, settingsKey } from '../../web/js/panels/lesson.js';
+import { fieldOfUrl } from '../../web/js/app/state.js';
 import { loadCore } from '../browser/core-node.mjs';
 
 const LESSONS = new URL('../../web/lessons/', import.meta.url);

@@ -1,6 +1,6 @@
 // The main thread never trains: the page's modules, followed from web/js/main.js through
 // every static and dynamic import, never reach the wasm core (web/pkg/qsd.js); only the
-// worker (web/js/worker.js, started by URL) loads it. Deterministic, so it does not depend
+// worker (web/js/engine/worker.js, started by URL) loads it. Deterministic, so it does not depend
 // on how loaded the machine is (the long-task measurement is tests/browser/measure-responsive.mjs).
 
 import { test } from 'node:test';
@@ -33,9 +33,11 @@ test('no module of the page thread imports the wasm core; the worker does', () =
   for (const [file, deps] of modules) {
     assert.ok(!deps.includes(core), `${file} imports the wasm core on the main thread`);
     assert.ok(!file.endsWith('/worker.js'), `${file}: the worker's module is imported by the page`);
+    // web/js/engine/ runs in workers only: the page starts it by URL, never imports it.
+    assert.ok(!file.includes('/js/engine/'), `${file}: a worker's module is imported by the page`);
   }
-  const worker = readFileSync(join(WEB, 'js/worker.js'), 'utf8');
-  assert.match(worker, /from '\.\.\/pkg\/qsd\.js'/, 'the worker imports the core');
-  const engine = readFileSync(join(WEB, 'js/engine.js'), 'utf8');
+  const worker = readFileSync(join(WEB, 'js/engine/worker.js'), 'utf8');
+  assert.match(worker, /from '\.\.\/\.\.\/pkg\/qsd\.js'/, 'the worker imports the core');
+  const engine = readFileSync(join(WEB, 'js/app/engine.js'), 'utf8');
   assert.match(engine, /new Worker\(/, 'the page starts the worker');
 });

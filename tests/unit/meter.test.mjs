@@ -1,9 +1,9 @@
-// The throughput meter's words (web/js/meter.js), in Node: three significant figures in
+// The throughput meter's words (web/js/views/meter.js), in Node: three significant figures in
 // thousands or millions, and no write to the page while it is hidden or the figure is the same.
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { createMeter, rateText } from '../../web/js/meter.js';
+import { createMeter, rateText } from '../../web/js/views/meter.js';
 
 test('rates are worded with three significant figures', () => {
   assert.equal(rateText(46_234_567), '46.2 million steps a second');

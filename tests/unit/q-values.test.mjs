@@ -3,8 +3,8 @@
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { divergingRgb, greedyCells, scaleOf } from '../../web/js/q-values.js';
-import { summaryText } from '../../web/js/greedy-summary.js';
+import { divergingRgb, greedyCells, scaleOf } from '../../web/js/views/q-values.js';
+import { summaryText } from '../../web/js/panels/greedy-summary.js';
 
 test('the scale is symmetric round 0: white at 0, blue below, orange above', () => {
   assert.equal(scaleOf([0, -0.5, 0.25]), 0.5);

@@ -4,10 +4,10 @@
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { badgeRadius, slotsOf, tourLayout } from '../../web/js/tour-path.js';
-import { valueBox } from '../../web/js/q-values.js';
-import { flipClean } from '../../web/js/state-picker.js';
-import { listed, tourText } from '../../web/js/inspector-view.js';
+import { badgeRadius, slotsOf, tourLayout } from '../../web/js/views/tour-path.js';
+import { valueBox } from '../../web/js/views/q-values.js';
+import { flipClean } from '../../web/js/panels/state-picker.js';
+import { listed, tourText } from '../../web/js/views/inspector-view.js';
 
 /** A grid of `cols` columns with cells of `size` at (10, 40), as TableView lays it out. */
 function grid(rows, cols, size, { values = true, objects = [] } = {}) {

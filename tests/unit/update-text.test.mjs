@@ -4,7 +4,7 @@
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { q3, short, updateText, choiceText } from '../../web/js/update-text.js';
+import { q3, short, updateText, choiceText } from '../../web/js/views/update-text.js';
 
 const config = { algorithm: 'qsd', alpha: 0.3, gamma: 0.9, scale: 0.1, epsilon: 0.14 };
 // Move 2: from G5 to G7, 1.414 cells, reward 1, Q(S,a) 0 → 0.3 × 1 − 0.1 × 1.414 = 0.159.

@@ -1,11 +1,11 @@
-// The worker's idle warm-up (web/js/warm-up.js), against a fake core that counts what is asked
+// The worker's idle warm-up (web/js/engine/warm-up.js), against a fake core that counts what is asked
 // of it: it trains one lab per fast rule to the end and frees each, reads what the worker reads
 // after a slice, stops (and frees its lab) as soon as real work starts, and reports a failure
 // instead of throwing it.
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { warmUp } from '../../web/js/warm-up.js';
+import { warmUp } from '../../web/js/engine/warm-up.js';
 
 /** A core whose labs finish after `slices` advance() calls; `log` records every call. */
 function fakeCore({ slices = 3, failOn = null } = {}) {

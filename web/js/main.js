@@ -6,44 +6,44 @@
 // the store that redraws every derived view from it (store.js), the views, the
 // engine, and each controller's small API.
 
-import { EpisodeAnimator } from './animator.js';
-import { ArmView } from './arm-view.js';
-import { ChartPanel } from './charts.js';
-import { attachReadouts } from './chart-readout.js';
-import { Controls } from './controls.js';
-import { Engine } from './engine.js';
-import { GridEditor } from './grid-editor.js';
-import { SweepView } from './sweep-view.js';
-import { TableView } from './table-view.js';
-import { createSession } from './session.js';
-import { createStore } from './store.js';
-import { registerDerivedViews } from './derived-views.js';
-import { PAGE_DEFAULTS } from './state.js';
-import { createButtons } from './buttons.js';
-import { createCoreFields } from './core-fields.js';
-import { engineEvents } from './engine-events.js';
-import { createExports } from './exports.js';
-import { createHashSync } from './hash-sync.js';
-import { createKeptCurves } from './kept-curves.js';
-import { createLessonPanel } from './lesson-panel.js';
-import { createReload } from './reload.js';
-import { installLabHook } from './lab-hook.js';
-import { startOffline } from './offline.js';
-import { applyPageSettings } from './page-settings.js';
-import { createSettings } from './settings.js';
-import { createSweepController } from './sweep-controller.js';
-import { createTours } from './tours.js';
-import { createTraining } from './training.js';
-import { createValidation } from './validation.js';
-import { createInspector } from './inspector.js';
-import { createGreedySummary } from './greedy-summary.js';
-import { createQFile } from './q-file.js';
-import { createStatePicker } from './state-picker.js';
-import { createWarnings } from './warnings.js';
-import { createCompare } from './compare.js';
+import { EpisodeAnimator } from './views/animator.js';
+import { ArmView } from './views/arm-view.js';
+import { ChartPanel } from './views/charts.js';
+import { attachReadouts } from './views/chart-readout.js';
+import { Controls } from './views/controls.js';
+import { Engine } from './app/engine.js';
+import { GridEditor } from './views/grid-editor.js';
+import { SweepView } from './views/sweep-view.js';
+import { TableView } from './views/table-view.js';
+import { createSession } from './app/session.js';
+import { createStore } from './app/store.js';
+import { registerDerivedViews } from './app/derived-views.js';
+import { PAGE_DEFAULTS } from './app/state.js';
+import { createButtons } from './app/buttons.js';
+import { createCoreFields } from './app/core-fields.js';
+import { engineEvents } from './app/engine-events.js';
+import { createExports } from './panels/exports.js';
+import { createHashSync } from './app/hash-sync.js';
+import { createKeptCurves } from './app/kept-curves.js';
+import { createLessonPanel } from './panels/lesson-panel.js';
+import { createReload } from './app/reload.js';
+import { installLabHook } from './app/lab-hook.js';
+import { startOffline } from './app/offline.js';
+import { applyPageSettings } from './app/page-settings.js';
+import { createSettings } from './app/settings.js';
+import { createSweepController } from './panels/sweep-controller.js';
+import { createTours } from './panels/tours.js';
+import { createTraining } from './app/training.js';
+import { createValidation } from './app/validation.js';
+import { createInspector } from './panels/inspector.js';
+import { createGreedySummary } from './panels/greedy-summary.js';
+import { createQFile } from './panels/q-file.js';
+import { createStatePicker } from './panels/state-picker.js';
+import { createWarnings } from './app/warnings.js';
+import { createCompare } from './app/compare.js';
 
 const $ = (id) => document.getElementById(id);
-const WORKER_URL = new URL('./worker.js', import.meta.url);
+const WORKER_URL = new URL('./engine/worker.js', import.meta.url);
 
 // The settings are read from the link once the core's schema has arrived
 // (engine-events.js); until then only the page's own settings exist.

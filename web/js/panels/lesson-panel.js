@@ -4,8 +4,8 @@
 // the step's settings and runs what the step asks (keep, train, sweep, show a
 // policy). A malformed or missing lesson gets a message naming the problem.
 
-import { say } from './notices.js';
-import { fieldOfUrl, serialiseHash } from './state.js';
+import { say } from '../app/notices.js';
+import { fieldOfUrl, serialiseHash } from '../app/state.js';
 import { checkLesson, NAME, settingsKey } from './lesson.js';
 
 const $ = (id) => document.getElementById(id);
@@ -38,7 +38,7 @@ export function createLessonPanel(app) {
     if (!NAME.test(name)) return { error: `the name must be lowercase words joined by hyphens, got "${name}"` };
     let data;
     try {
-      const response = await fetch(new URL(`../lessons/${name}.json`, import.meta.url));
+      const response = await fetch(new URL(`../../lessons/${name}.json`, import.meta.url));
       if (!response.ok) return { error: `web/lessons/${name}.json was not found (${response.status})` };
       data = JSON.parse(await response.text());
     } catch (e) {

@@ -42,3 +42,10 @@ export function gridSize(grid) {
   const [rows, cols] = String(grid).split('x').map(Number);
   return { rows, cols };
 }
+
+/** The start state's text of `config`: every free cell `0`, every object cell `-`, G1 first. */
+export function startState(config) {
+  const [rows, cols] = String(config.grid).split('x').map(Number);
+  const objects = new Set(config.objects ?? []);
+  return Array.from({ length: rows * cols }, (_, g) => (objects.has(g) ? '-' : '0')).join('');
+}

@@ -7,7 +7,7 @@ import { toConfig } from './state.js';
 import { say, showRunError } from './notices.js';
 import { allRunsText, gapText, progressText, runNames } from './labels.js';
 import { focusFor } from './core-fields.js';
-import { createMeter } from './meter.js';
+import { createMeter } from '../views/meter.js';
 
 const $ = (id) => document.getElementById(id);
 

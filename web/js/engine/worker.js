@@ -59,7 +59,7 @@
 // A typed error is `{ field, allowed, got, message }`: the page finds the control from `field`.
 //   { type: 'crashed', message }             the core panicked; the worker closes itself
 
-import init, * as qsd from '../pkg/qsd.js';
+import init, * as qsd from '../../pkg/qsd.js';
 import { createInspectHandler } from './worker-inspect.js';
 import { warmUp } from './warm-up.js';
 
@@ -429,7 +429,7 @@ function handle(msg) {
 }
 
 // Load the wasm once; messages that arrive meanwhile wait for it, in order.
-const ready = init({ module_or_path: new URL('../pkg/qsd_bg.wasm', import.meta.url) }).then(
+const ready = init({ module_or_path: new URL('../../pkg/qsd_bg.wasm', import.meta.url) }).then(
   (exports) => {
     wasmMemory = exports.memory ?? null;
     self.postMessage({ type: 'ready', schema: plain(qsd.schema()) });

@@ -5,10 +5,10 @@
 // refused with the core's message), shows its values and plays its greedy tour.
 
 import { download } from './export.js';
-import { say } from './notices.js';
-import { toConfig } from './state.js';
-import { cellName } from './update-text.js';
-import { startState } from './worker-inspect.js';
+import { say } from '../app/notices.js';
+import { toConfig } from '../app/state.js';
+import { cellName } from '../views/update-text.js';
+import { startState } from '../views/layout.js';
 
 const $ = (id) => document.getElementById(id);
 

@@ -1,7 +1,7 @@
 // Keep: curves kept in the charts for comparison (Keep, Clear kept, and the
 // legend's remove buttons).
 
-import { keptColor } from './charts.js';
+import { keptColor } from '../views/charts.js';
 import { say } from './notices.js';
 import { runNames } from './labels.js';
 

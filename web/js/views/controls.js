@@ -5,7 +5,7 @@
 // own fields (`checkCore`, through the worker), so a box accepts exactly what
 // the command line accepts; page-only settings are read here.
 
-import { CHOICES, FIELDS, PAGE_LIMITS, PRESETS, describeRange, formatField, pageLimitProblem, parsePageField } from './state.js';
+import { CHOICES, FIELDS, PAGE_LIMITS, PRESETS, describeRange, formatField, pageLimitProblem, parsePageField } from '../app/state.js';
 
 export class Controls {
   /**

@@ -1,7 +1,7 @@
 // The table and arm pictures follow the state's grid: the arm's poses for a
 // grid come from the core once (session.geometry) and are redrawn from there.
 
-import { gridSize } from './layout.js';
+import { gridSize } from '../views/layout.js';
 
 /**
  * Show the state's grid (asking the worker for its arm poses the first time). Idempotent: the

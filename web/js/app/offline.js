@@ -26,5 +26,5 @@ export function startOffline() {
     }
   });
   // A server without the built core (web/pkg) cannot be copied: the page then simply stays online-only.
-  navigator.serviceWorker.register(new URL('../sw.js', import.meta.url)).catch(() => {});
+  navigator.serviceWorker.register(new URL('../../sw.js', import.meta.url)).catch(() => {});
 }

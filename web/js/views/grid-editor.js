@@ -3,7 +3,7 @@
 // clicking the table picture). It writes `state.grid` and `state.objects`
 // and tells the page through `onChange`; the core validates the layout.
 
-import { GRID_MAX, GRID_MIN } from './state.js';
+import { GRID_MAX, GRID_MIN } from '../app/state.js';
 import { gridSize } from './layout.js';
 
 export class GridEditor {

@@ -1,8 +1,8 @@
 // The scene's two replays: the greedy policy of the last finished run and the
 // core's shortest tour of the shown layout, played by the animator.
 
-import { say } from './notices.js';
-import { runLabel } from './labels.js';
+import { say } from '../app/notices.js';
+import { runLabel } from '../app/labels.js';
 
 const $ = (id) => document.getElementById(id);
 

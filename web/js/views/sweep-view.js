@@ -6,7 +6,7 @@
 
 import { COLORS, SERIES_COLORS, fitCanvas } from './canvas-util.js';
 import { CanvasPainter, SvgPainter, drawChartFrame, drawChartLines, drawLineChart, layoutChart, placePointLabels, scales } from './plot.js';
-import { DISTANCE_MODELS, SUCCESS_DEFINITIONS } from './state.js';
+import { DISTANCE_MODELS, SUCCESS_DEFINITIONS } from '../app/state.js';
 
 const NORMALISED = [
   { key: 'total_distance', label: 'Total distance (normalised)', color: SERIES_COLORS[0] },

@@ -2,7 +2,7 @@
 // `greedy.tours`): how many clean the table, their mean tour, the inspected
 // run's own tour, and a histogram of the tours' gaps to the shortest tour.
 
-import { COLORS, fitCanvas, font } from './canvas-util.js';
+import { COLORS, fitCanvas, font } from '../views/canvas-util.js';
 
 const $ = (id) => document.getElementById(id);
 

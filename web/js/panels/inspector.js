@@ -6,10 +6,10 @@
 // inspector-view.js. The picture shows the inspected run or, once one is
 // loaded (q-file.js), a loaded Q-table (`session.inspect.source`).
 
-import { toConfig } from './state.js';
-import { say } from './notices.js';
-import { drawShown, shownState, stateWords, titleOf, tourText, writeUpdate } from './inspector-view.js';
-import { startState } from './worker-inspect.js';
+import { toConfig } from '../app/state.js';
+import { say } from '../app/notices.js';
+import { drawShown, shownState, stateWords, titleOf, tourText, writeUpdate } from '../views/inspector-view.js';
+import { startState } from '../views/layout.js';
 
 const $ = (id) => document.getElementById(id);
 

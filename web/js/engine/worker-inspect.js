@@ -6,12 +6,7 @@
 // latest move's record with its state's row after the update, and the row of
 // the state the next move starts from.
 
-/** The start state's text of `config`: every free cell `0`, every object cell `-`, G1 first. */
-export function startState(config) {
-  const [rows, cols] = String(config.grid).split('x').map(Number);
-  const objects = new Set(config.objects ?? []);
-  return Array.from({ length: rows * cols }, (_, g) => (objects.has(g) ? '-' : '0')).join('');
-}
+import { startState } from '../views/layout.js';
 
 /**
  * The handler for the worker's `inspect-*` messages.

@@ -2,10 +2,10 @@
 // has the engine assemble the sweep JSON, shows the paper's tables; Cancel
 // stops the pool; Use optimum puts the sweep's best s in the settings.
 
-import { toConfig } from './state.js';
-import { focusFor } from './core-fields.js';
-import { say, showRunError } from './notices.js';
-import { SweepPool, sweepWorkerCount } from './sweep-pool.js';
+import { toConfig } from '../app/state.js';
+import { focusFor } from '../app/core-fields.js';
+import { say, showRunError } from '../app/notices.js';
+import { SweepPool, sweepWorkerCount } from '../app/sweep-pool.js';
 
 const $ = (id) => document.getElementById(id);
 

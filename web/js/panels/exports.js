@@ -4,8 +4,8 @@
 // run's (named by its s), or partial curves (runs done N of M).
 
 import { curvesToCsv, download } from './export.js';
-import { say } from './notices.js';
-import { runLabel } from './labels.js';
+import { say } from '../app/notices.js';
+import { runLabel } from '../app/labels.js';
 
 const $ = (id) => document.getElementById(id);
 

@@ -6,8 +6,8 @@
 // there. "Live state" goes back to the state being stepped. The picked state
 // lives in `session.inspect.pick` ({state, arm}, the core's state text).
 
-import { say } from './notices.js';
-import { cellName } from './update-text.js';
+import { say } from '../app/notices.js';
+import { cellName } from '../views/update-text.js';
 
 const $ = (id) => document.getElementById(id);
 

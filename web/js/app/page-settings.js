@@ -2,7 +2,7 @@
 // and the distance chart's view with its caption in the distance model's unit.
 
 import { DISTANCE_MODELS, PRESETS, SUCCESS_DEFINITIONS } from './state.js';
-import { TEXT } from './canvas-util.js';
+import { TEXT } from '../views/canvas-util.js';
 
 /** Canvas text in presenter mode: 11 px labels become 18 px (css/lab.css does the same for HTML). */
 const PRESENTER_TEXT = 1.65;
