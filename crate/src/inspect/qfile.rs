@@ -159,6 +159,12 @@ pub fn too_large() -> ConfigError {
 /// [`parse`] of a file's bytes, which must be UTF-8 text: a UTF-16 file (with or without its
 /// byte-order mark) or any other bytes are refused as such, before any parsing.
 pub fn parse_bytes(bytes: &[u8]) -> Result<LoadedAgent, ConfigError> {
+    parse(text_of(bytes)?)
+}
+
+/// A file's bytes as the text [`parse`] reads: at most [`MAX_TEXT_BYTES`], UTF-8 (a UTF-16
+/// file, with or without its byte-order mark, or any other bytes are refused as such).
+pub fn text_of(bytes: &[u8]) -> Result<&str, ConfigError> {
     if bytes.len() > MAX_TEXT_BYTES {
         return Err(too_large());
     }
@@ -174,7 +180,7 @@ pub fn parse_bytes(bytes: &[u8]) -> Result<LoadedAgent, ConfigError> {
             e.valid_up_to()
         ))
     })?;
-    parse(text)
+    Ok(text)
 }
 
 /// serde_json's error as a refusal's reason: with the place it stopped at (`config.alpha:
@@ -199,10 +205,7 @@ fn placed(text: &str, e: &serde_json::Error) -> String {
 /// rows do not fit its own configuration's layout, saying what differs. The CLI's `play --q`
 /// and the page's loader both read files through here.
 pub fn parse(text: &str) -> Result<LoadedAgent, ConfigError> {
-    if text.len() > MAX_TEXT_BYTES {
-        return Err(too_large());
-    }
-    strict::check(text).map_err(|p| refuse(p.to_string()))?;
+    precheck(text)?;
     // The header first (any JSON object has one); the rest only once it says the file is ours.
     let header = match serde_json::from_str::<Header>(text) {
         Err(e) if e.is_syntax() || e.is_eof() => return Err(not_json(placed(text, &e))),
@@ -211,6 +214,17 @@ pub fn parse(text: &str) -> Result<LoadedAgent, ConfigError> {
     load(header, || {
         serde_json::from_str::<QFile>(text).map_err(|e| placed(text, &e))
     })
+}
+
+/// What [`parse`] checks of the text before any JSON parser reads it: its size, and the
+/// [`strict`] rules (no byte-order mark, no key twice, whole fields written whole, no huge
+/// integers, a bounded nesting). The page's reading (JavaScript's `JSON.parse`, then
+/// [`load`]) starts with it too, so both refuse the same files.
+pub fn precheck(text: &str) -> Result<(), ConfigError> {
+    if text.len() > MAX_TEXT_BYTES {
+        return Err(too_large());
+    }
+    strict::check(text).map_err(|p| refuse(p.to_string()))
 }
 
 /// The judging half of [`parse`], for a document already deserialized: `header` and `file` are

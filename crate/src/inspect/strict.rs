@@ -257,7 +257,7 @@ impl<'a> Walk<'a> {
                     return Ok(false);
                 };
                 let raw = std::str::from_utf8(&self.text[self.at..end]).unwrap_or("\"\"");
-                let Ok(key) = serde_json::from_str::<String>(raw) else {
+                let Some(key) = unescape(raw) else {
                     return Ok(false);
                 };
                 self.at = end;
@@ -338,8 +338,97 @@ pub fn offset_of(text: &str, line: usize, column: usize) -> usize {
     (start + column).min(text.len())
 }
 
+/// A JSON string literal (quotes included) as the text it stands for, or `None` when it is not
+/// one (a bad escape, a lone surrogate, a raw control character). Written here rather than
+/// asking serde_json, whose reader would bring its number parser into the wasm build.
+fn unescape(raw: &str) -> Option<String> {
+    let inner = raw.strip_prefix('"')?.strip_suffix('"')?;
+    let mut out = String::with_capacity(inner.len());
+    let mut chars = inner.chars();
+    let hex4 = |chars: &mut std::str::Chars| -> Option<u32> {
+        let digits: String = chars.by_ref().take(4).collect();
+        if digits.len() == 4 && digits.bytes().all(|b| b.is_ascii_hexdigit()) {
+            u32::from_str_radix(&digits, 16).ok()
+        } else {
+            None
+        }
+    };
+    while let Some(c) = chars.next() {
+        match c {
+            '"' => return None,
+            '\\' => {
+                let e = chars.next()?;
+                out.push(match e {
+                    '"' => '"',
+                    '\\' => '\\',
+                    '/' => '/',
+                    'b' => '\u{8}',
+                    'f' => '\u{c}',
+                    'n' => '\n',
+                    'r' => '\r',
+                    't' => '\t',
+                    'u' => {
+                        let hi = hex4(&mut chars)?;
+                        let code = if (0xD800..0xDC00).contains(&hi) {
+                            // A surrogate pair: the low half must follow as \uDC00..\uDFFF.
+                            if chars.next()? != '\\' || chars.next()? != 'u' {
+                                return None;
+                            }
+                            let lo = hex4(&mut chars)?;
+                            if !(0xDC00..0xE000).contains(&lo) {
+                                return None;
+                            }
+                            0x10000 + ((hi - 0xD800) << 10) + (lo - 0xDC00)
+                        } else {
+                            hi
+                        };
+                        char::from_u32(code)?
+                    }
+                    _ => return None,
+                });
+            }
+            c if (c as u32) < 0x20 => return None,
+            c => out.push(c),
+        }
+    }
+    Some(out)
+}
+
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn keys_are_unescaped_as_json_reads_them() {
+        for raw in [
+            r#""format""#,
+            r#""form\u0061t""#,
+            r#""a\"b\\c\/d\n""#,
+            r#""\ud83d\ude00 é""#,
+            r#""""#,
+        ] {
+            let want: String = serde_json::from_str(raw).unwrap();
+            assert_eq!(
+                super::unescape(raw).as_deref(),
+                Some(want.as_str()),
+                "{raw}"
+            );
+        }
+        for bad in [
+            r#""\x""#,
+            r#""\ud83d""#,
+            r#""\ud83d\u0041""#,
+            r#""\u12""#,
+            r#""\u+041""#,
+            "\"a\u{1}b\"",
+            r#""a"b""#,
+        ] {
+            assert!(
+                serde_json::from_str::<String>(bad).is_err(),
+                "{bad} is no JSON string"
+            );
+            assert_eq!(super::unescape(bad), None, "{bad}");
+        }
+    }
+
     use super::*;
 
     fn problem(text: &str) -> String {

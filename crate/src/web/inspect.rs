@@ -114,16 +114,20 @@ pub struct LoadedQ {
 }
 
 /// Reads a Q-table file's text; one that is not ours or does not fit its layout throws
-/// `{field: "q", message}` saying what differs and where. The core's one parser
-/// ([`inspect::qfile::parse`], the CLI's `play --q`), so the page refuses exactly the files
-/// the CLI refuses: a key given twice, `"version": 1.0`, a byte-order mark, a preset that is
-/// none, nesting deeper than a file of ours. A file is best handed over as bytes
-/// ([`load_q_bytes`]): text decoded by the browser has lost a UTF-8 byte-order mark, and a
-/// UTF-16 file decoded as such looks like a good one.
+/// `{field: "q", message}` saying what differs and where. The core's rules, as the CLI's
+/// `play --q` applies them ([`inspect::qfile::parse`]), so the page refuses exactly the files
+/// the CLI refuses: the text is checked first ([`inspect::qfile::precheck`]: a key given twice,
+/// `"version": 1.0`, a byte-order mark, nesting deeper than a file of ours), then JavaScript's
+/// own `JSON.parse` reads it (correctly rounded, as serde_json's `float_roundtrip` natively),
+/// so the wasm build carries no JSON parser, and the core judges the document
+/// ([`inspect::qfile::load`]), a refusal naming the field it is about. A file is best handed
+/// over as bytes ([`load_q_bytes`]): text decoded by the browser has lost a UTF-8 byte-order
+/// mark, and a UTF-16 file decoded as such looks like a good one.
 #[wasm_bindgen]
 pub fn load_q(text: &str) -> Result<LoadedQ, JsValue> {
-    let inner = inspect::qfile::parse(text).map_err(config_error)?;
-    Ok(LoadedQ { inner })
+    Ok(LoadedQ {
+        inner: read_q(text).map_err(config_error)?,
+    })
 }
 
 /// [`load_q`] of a file's bytes (`new Uint8Array(await file.arrayBuffer())`), checked before
@@ -131,8 +135,30 @@ pub fn load_q(text: &str) -> Result<LoadedQ, JsValue> {
 /// file is never read), and UTF-8 (a UTF-16 file is refused as such).
 #[wasm_bindgen]
 pub fn load_q_bytes(bytes: &[u8]) -> Result<LoadedQ, JsValue> {
-    let inner = inspect::qfile::parse_bytes(bytes).map_err(config_error)?;
-    Ok(LoadedQ { inner })
+    let text = inspect::qfile::text_of(bytes).map_err(config_error)?;
+    load_q(text)
+}
+
+/// The page's reading of a Q-table file: the core's checks of the text, `JSON.parse`, then
+/// the document as a header and as a file, each error with the path of the field it is about
+/// (`config.alpha: invalid type: null, expected f64`).
+fn read_q(text: &str) -> Result<LoadedAgent, ConfigError> {
+    inspect::qfile::precheck(text)?;
+    let doc = js_sys::JSON::parse(text)
+        .map_err(|e| inspect::qfile::not_json(String::from(js_sys::Error::from(e).message())))?;
+    fn read<T: serde::de::DeserializeOwned>(doc: &JsValue) -> Result<T, String> {
+        serde_path_to_error::deserialize(serde_wasm_bindgen::Deserializer::from(doc.clone()))
+            .map_err(|e| {
+                let path = e.path().to_string();
+                let reason = crate::fmt::excerpt(&e.inner().to_string());
+                if path == "." {
+                    reason
+                } else {
+                    format!("{}: {reason}", crate::fmt::excerpt(&path))
+                }
+            })
+    }
+    inspect::qfile::load(read(&doc), || read(&doc))
 }
 
 /// The most bytes a Q-table file may have ([`inspect::qfile::MAX_TEXT_BYTES`]), for the page
