@@ -70,7 +70,7 @@ async function episodes(page, n) {
 
 /** Turn picking on and wait until the picker shows (its buttons built for the shown table). */
 async function startPicking(page) {
-  await page.getByLabel('Pick a state').check();
+  await page.getByRole('checkbox', { name: 'Pick a state' }).check();
   await page.waitForFunction(() => window.qsdLab.pick && !document.getElementById('state-picker').hidden);
 }
 
@@ -139,7 +139,7 @@ test('keyboard alone: pick a state and the arm (aware) and see the core’s row 
   await page.keyboard.press('Enter');
   await page.waitForFunction(() => window.qsdLab.pick === null && document.getElementById('state-picker').hidden);
   await page.waitForFunction((s) => window.qsdLab.tableInspect?.state === s && window.qsdLab.tableInspect.chosen !== null, last.state);
-  assert.equal(await page.getByLabel('Pick a state').isChecked(), false);
+  assert.equal(await page.getByRole('checkbox', { name: 'Pick a state' }).isChecked(), false);
   assert.equal(await page.evaluate(() => document.activeElement.id), 'pick-state', 'the focus stays near (not lost with the hidden picker)');
   ins.free();
   assert.deepEqual(errors, []);
@@ -344,7 +344,7 @@ test('a loaded Q-table: its greedy tour (LoadedQ.play) drawn, and a picked state
   await page.waitForFunction(() => window.qsdLab.tourDrawn === null);
   assert.match(await page.locator('#tour-text').textContent(), /starts at the start state, so it is not drawn over a picked state/);
   // Back to the table's own state: its tour is drawn again, from the start.
-  await page.getByLabel('Pick a state').uncheck();
+  await page.getByRole('checkbox', { name: 'Pick a state' }).uncheck();
   await page.waitForFunction(() => window.qsdLab.tourDrawn);
   drawn = await drawnTour(page);
   assert.deepEqual(drawn.cells, seq, 'the table’s own tour, from the start');
@@ -357,7 +357,7 @@ test('a loaded Q-table: its greedy tour (LoadedQ.play) drawn, and a picked state
   await page.getByLabel('Show greedy tour').check();
   await page.waitForFunction(() => window.qsdLab.inspect?.position && window.qsdLab.tableInspect?.state.length === 12);
   assert.equal(await page.evaluate(() => window.qsdLab.pick.state.length), 12, 'the picked state starts again on the new layout');
-  await page.getByLabel('Pick a state').uncheck();
+  await page.getByRole('checkbox', { name: 'Pick a state' }).uncheck();
   await page.waitForFunction(() => window.qsdLab.tourDrawn && window.qsdLab.tableInspect?.state.length === 12);
   assert.match(await page.locator('#tour-text').textContent(), /Greedy tour of run 1/);
   loaded.free();
