@@ -14,6 +14,8 @@ export function installLabHook(app) {
     /** The engine's steps a second in the last finished training (the meter's figure), or 0. */
     get stepsPerSecond() { return session.stepsPerSecond; },
     get keptCount() { return session.kept.length; },
+    /** This tab's id: the key of its saved record in IndexedDB (persist.js). */
+    tabId: () => app.reload.tabId(),
     /** The engine is loaded and the link has been read into the settings. */
     get engineReady() { return app.engine.ready && session.engine.linkRead; },
     /** How the worker's idle warm-up of the training loops ended ({ms, finished, error}), or null before. */

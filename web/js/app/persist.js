@@ -9,15 +9,38 @@ const DB = 'qsd-lab';
 const STORE = 'tabs';
 const TAB_KEY = 'qsd-lab-tab';
 
-/** This tab's id (made once per tab; it survives reloads, not a new tab). */
-function tabId() {
-  let id = sessionStorage.getItem(TAB_KEY);
-  if (!id) {
-    id = `${Date.now().toString(36)}-${Math.random().toString(36).slice(2)}`;
-    sessionStorage.setItem(TAB_KEY, id);
+const newId = () => `${Date.now().toString(36)}-${Math.random().toString(36).slice(2)}`;
+
+/**
+ * This tab's id (made once per tab; it survives reloads, not a new tab). window.open and
+ * "Duplicate tab" copy sessionStorage, so a copied id may belong to another live tab: each
+ * tab holds a Web Lock named after its id for as long as it lives, and a tab that finds its
+ * id's lock held takes a new id (atomic, no waiting for an answer that may never come).
+ * @type {Promise<string>}
+ */
+const tabIdReady = (async () => {
+  let id = sessionStorage.getItem(TAB_KEY) || newId();
+  try {
+    // Held until the tab goes away (the callback's promise never settles).
+    const claim = (name) => new Promise((resolve) => {
+      navigator.locks.request(`qsd-lab-tab:${name}`, { ifAvailable: true }, (lock) => {
+        resolve(lock !== null);
+        return lock ? new Promise(() => {}) : undefined;
+      }).catch(() => resolve(true));
+    });
+    if (navigator.locks && !(await claim(id))) {
+      id = newId();
+      await claim(id);
+    }
+  } catch {
+    // No Web Locks (an old browser): the copied id is kept, as before.
   }
+  sessionStorage.setItem(TAB_KEY, id);
   return id;
-}
+})();
+
+/** This tab's id, once it is known to be this tab's own. */
+const tabId = () => tabIdReady;
 
 function open() {
   return new Promise((resolve, reject) => {
@@ -64,14 +87,18 @@ export function createPersistence() {
     save(session) {
       const data = snapshot(session);
       writing = writing
-        .then(() => transact('readwrite', (store) => store.put(data, tabId())))
+        .then(() => tabId())
+        .then((id) => transact('readwrite', (store) => store.put(data, id)))
         .catch(() => {});
       return writing;
     },
+    /** This tab's id (the key of its record; the browser tests read it). */
+    id: () => tabId(),
     /** The saved results of this tab, or null. */
     async load() {
       try {
-        return (await transact('readonly', (store) => store.get(tabId()))) ?? null;
+        const id = await tabId();
+        return (await transact('readonly', (store) => store.get(id))) ?? null;
       } catch {
         return null;
       }
