@@ -14,6 +14,7 @@ const $ = (id) => document.getElementById(id);
  */
 function onReady(app, msg) {
   const { session } = app;
+  session.engine.qFileMaxBytes = msg.qFileMaxBytes;
   if (!session.engine.schemaLoaded) {
     // Read the link now that the core's schema is known. (Not after a
     // restart: that would wipe what the user is typing.)

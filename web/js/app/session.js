@@ -86,6 +86,8 @@ export function createSession(state) {
       restarts: 0,
       /** how the worker's idle warm-up ended ({ms, finished, error}), null until it has */
       warmUp: null,
+      /** the most bytes a Q-table file may have (the core's q_file_max_bytes(), from `ready`) */
+      qFileMaxBytes: 0,
     },
     /** The inspector (inspector.js): one run stepped move by move in the engine worker. */
     inspect: {

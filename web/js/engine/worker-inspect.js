@@ -1,6 +1,6 @@
 // The engine worker's inspector: one run of the page's config trained move by
 // move (the core's `Inspector`, bit-identical to that run inside batch
-// training), and a Q-table loaded from a file (`load_q`). It lives in the same
+// training), and a Q-table loaded from a file (`load_q_bytes`). It lives in the same
 // worker as the training Lab and answers the page's `inspect-*` requests
 // (protocol in worker.js). Every answer carries what the page draws: the
 // latest move's record with its state's row after the update, and the row of
@@ -10,7 +10,7 @@ import { startState } from '../views/layout.js';
 
 /**
  * The handler for the worker's `inspect-*` messages.
- * @param {object} qsd the wasm module (`Inspector`, `load_q`)
+ * @param {object} qsd the wasm module (`Inspector`, `load_q`, `load_q_bytes`)
  * @param {(value: any) => any} plain turns serde Maps into plain objects
  * @param {(e: any) => object} typedError the core's typed error as a plain object
  * @param {(e: any) => boolean} isFatal a wasm trap (rethrown: the worker restarts)
@@ -92,7 +92,9 @@ export function createInspectHandler(qsd, plain, typedError, isFatal) {
         return true;
       case 'load-q':
         attempt(post, 'loaded-q', id, () => {
-          const loaded = qsd.load_q(msg.text);
+          // A file's bytes (the page's loader) go to the core undecoded, so it judges a
+          // byte-order mark or UTF-16 as `qsd play --q` does; text is still taken.
+          const loaded = msg.bytes ? qsd.load_q_bytes(msg.bytes) : qsd.load_q(msg.text);
           free('loaded');
           held.loaded = loaded;
           const config = plain(loaded.config());

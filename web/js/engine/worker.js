@@ -41,11 +41,12 @@
 //                                            inspected run, or of the loaded table with `loaded: true`
 //                                            ({ type: 'error', id, message } when there is none)
 //   { type: 'save-q', id }                   → { type: 'saved-q', id, text }  the run's Q-table file (qsd train --save-q)
-//   { type: 'load-q', id, text }             → { type: 'loaded-q', id, config, play, start, row, text, error }
+//   { type: 'load-q', id, bytes }            → { type: 'loaded-q', id, config, play, start, row, text, error }
+//                                            bytes: the file's Uint8Array (load_q_bytes; `text` is load_q)
 //                                            play: what qsd play --format json prints; row: Q at `start`
 //   { type: 'inspect-close' }                frees the inspector and the loaded table
 // Worker → page, unprompted:
-//   { type: 'ready', schema }                after the wasm has loaded: the core's schema()
+//   { type: 'ready', schema, qFileMaxBytes } after the wasm has loaded: the core's schema(), q_file_max_bytes()
 //   { type: 'load-error', message }          the wasm failed to load
 //   { type: 'warm-up', ms, finished, error } the idle warm-up of the training loops ended (warm-up.js):
 //                                            finished, or stopped early by real work or an error
@@ -432,7 +433,7 @@ function handle(msg) {
 const ready = init({ module_or_path: new URL('../../pkg/qsd_bg.wasm', import.meta.url) }).then(
   (exports) => {
     wasmMemory = exports.memory ?? null;
-    self.postMessage({ type: 'ready', schema: plain(qsd.schema()) });
+    self.postMessage({ type: 'ready', schema: plain(qsd.schema()), qFileMaxBytes: qsd.q_file_max_bytes() });
     // While idle, get the training loops optimised before the first Train (warm-up.js).
     warmUp(qsd, () => train.lab !== null || job.lab !== null, (end) => self.postMessage({ type: 'warm-up', ...end }));
     return true;

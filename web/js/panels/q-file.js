@@ -16,6 +16,8 @@ const $ = (id) => document.getElementById(id);
 export function createQFile(app) {
   const { session, views } = app;
 
+  const mib = (bytes) => `${(bytes / 2 ** 20).toFixed(bytes < 2 ** 20 ? 3 : 1)} MiB`;
+
   function fail(message) {
     $('q-file-error').textContent = message;
     $('q-file-error').hidden = false;
@@ -42,8 +44,14 @@ export function createQFile(app) {
     const file = $('load-q').files?.[0];
     if (!file) return;
     $('q-file-error').hidden = true;
-    const text = await file.text();
-    const answer = await app.engine.request({ type: 'load-q', text }).catch((e) => ({ error: { message: e.message } }));
+    // The core's size limit, checked before a byte is read (a huge file is never read).
+    const limit = session.engine.qFileMaxBytes;
+    const answer = limit && file.size > limit
+      ? { error: { message: `the file is ${mib(file.size)}, larger than ${mib(limit)}, more than the Q-table file of the largest table the lab allows can be` } }
+      : await file.arrayBuffer()
+        // As bytes: the core refuses a byte-order mark or UTF-16 itself, as the CLI does.
+        .then((buffer) => app.engine.request({ type: 'load-q', bytes: new Uint8Array(buffer) }))
+        .catch((e) => ({ error: { message: e.message } }));
     if (answer.error) {
       session.inspect.loaded = null;
       $('play-loaded').hidden = true;
@@ -52,6 +60,8 @@ export function createQFile(app) {
       say(`Could not load ${file.name}: ${answer.error.message}`, true);
       return;
     }
+    // The status's news is this file now (not an earlier file's refusal).
+    say(`Loaded ${file.name}.`, true);
     session.inspect.loaded = { ...answer, name: file.name };
     const { config, play } = answer;
     const tour = play.tour;
