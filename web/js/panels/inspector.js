@@ -10,6 +10,7 @@ import { toConfig } from '../app/state.js';
 import { say } from '../app/notices.js';
 import { drawShown, shownState, stateWords, titleOf, tourText, writeUpdate } from '../views/inspector-view.js';
 import { startState } from '../views/layout.js';
+import { armProblem } from './state-picker.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -109,6 +110,11 @@ export function createInspector(app) {
     let { shown, title } = b;
     // A picked state that no longer fits the layout (another table) starts again from the shown one.
     if (ins.pick && !sameLayout(ins.pick.state, b.shown.state)) ins.pick = { state: b.shown.state, arm: b.shown.arm };
+    if (ins.pick && armProblem(ins.pick.state, ins.pick.arm)) {
+      // A picked arm that is no cell (set from outside the picker) is never sent to the core.
+      say(`Inspector: ${armProblem(ins.pick.state, ins.pick.arm)}; the arm is taken back to not moved yet.`, true);
+      ins.pick.arm = null;
+    }
     if (ins.pick) {
       const { state, arm } = ins.pick;
       const answer = await app.engine.request({ type: 'inspect-row', state, arm, loaded: ins.source === 'loaded' });

@@ -22,6 +22,19 @@ export function flipClean(state, g) {
   return `${state.slice(0, g)}${c === '1' ? '0' : '1'}${state.slice(g + 1)}`;
 }
 
+/**
+ * Why `arm` cannot be the picked arm's cell of `state` (a whole cell number of the table, or
+ * null: not moved yet), as one line; null when it can.
+ * @param {string} state
+ * @param {any} arm
+ * @param {any} [given] what was given, as given (the arm list's text)
+ */
+export function armProblem(state, arm, given = arm) {
+  if (arm === null || (Number.isInteger(arm) && arm >= 0 && arm < state.length)) return null;
+  const shown = typeof given === 'string' ? given : JSON.stringify(given) ?? String(given);
+  return `Arm over: ${shown.slice(0, 40)} is not a cell of this table (a whole number from 0 to ${state.length - 1}, or not moved yet)`;
+}
+
 /** @param {object} app the page (main.js) */
 export function createStatePicker(app) {
   const ins = app.session.inspect;
@@ -127,7 +140,15 @@ export function createStatePicker(app) {
   });
   $('pick-arm').addEventListener('change', () => {
     const v = $('pick-arm').value;
-    edit((p) => { p.arm = v === '' ? null : Number(v); });
+    const arm = v === '' ? null : Number(v);
+    const problem = ins.pick && armProblem(ins.pick.state, arm, v);
+    if (problem) {
+      // Refused where it is picked: the arm stays where it was.
+      say(`${problem}; the arm stays ${ins.pick.arm === null ? 'not moved yet' : `over ${cellName(ins.pick.arm)}`}.`, true);
+      $('pick-arm').value = ins.pick.arm === null ? '' : String(ins.pick.arm);
+      return;
+    }
+    edit((p) => { p.arm = arm; });
   });
 
   return { active, sync, cellClicked };
