@@ -72,7 +72,7 @@ const PAGE_FIELDS = {
   bands: { type: 'bool', url: 'bands', label: 'Show 95% bands' },
   // A lesson from web/lessons/ and its step (lesson-panel.js).
   lesson: { type: 'name', url: 'lesson', label: 'Lesson' },
-  step: { type: 'number', url: 'step', label: 'Lesson step', min: 1, max: 50 },
+  step: { type: 'number', url: 'step', label: 'Lesson step', min: 1, max: 50, integer: true },
 };
 
 export const PAGE_DEFAULTS = { pace: 'max', speed: 4, classroom: false, presenter: false, distance_view: 'step', auto: true, bands: true, lesson: '', step: 1 };
@@ -167,6 +167,7 @@ export function parsePageField(name, raw) {
       const value = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/.test(text) ? Number(text) : NaN;
       if (!Number.isFinite(value)) return { error: 'is not a number' };
       if (value < spec.min || value > spec.max) return { error: `is out of range (must be in [${spec.min}, ${spec.max}])` };
+      if (spec.integer && !Number.isInteger(value)) return { error: 'is not a whole number' };
       return { value };
     }
     default:

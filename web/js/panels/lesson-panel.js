@@ -34,6 +34,9 @@ export function createLessonPanel(app) {
     shown = null;
   }
 
+  /** The step shown (1-based): the link's, a whole number within the lesson (the link reader refuses a fraction). */
+  const stepOf = (lesson) => Math.min(lesson.steps.length, Math.max(1, Math.round(session.state.step) || 1));
+
   async function load(name) {
     if (!NAME.test(name)) return { error: `the name must be lowercase words joined by hyphens, got "${name}"` };
     let data;
@@ -49,7 +52,7 @@ export function createLessonPanel(app) {
 
   /** Show the lesson and step the settings name (after the link is read, and on every change of it). */
   async function show() {
-    const { lesson: name, step } = session.state;
+    const { lesson: name } = session.state;
     if (!name) return close(null);
     if (shown?.name !== name) {
       const r = await load(name);
@@ -57,7 +60,7 @@ export function createLessonPanel(app) {
       shown = { name, lesson: r.lesson };
     }
     const { lesson } = shown;
-    const i = Math.min(lesson.steps.length, Math.max(1, step));
+    const i = stepOf(lesson);
     const s = lesson.steps[i - 1];
     panel.hidden = false;
     $('lesson-title').textContent = `${lesson.title} — step ${i} of ${lesson.steps.length}`;
@@ -82,7 +85,7 @@ export function createLessonPanel(app) {
 
   async function doIt() {
     if (!shown) return;
-    const s = shown.lesson.steps[Math.min(shown.lesson.steps.length, Math.max(1, session.state.step)) - 1];
+    const s = shown.lesson.steps[stepOf(shown.lesson) - 1];
     const button = $('lesson-do');
     button.setAttribute('aria-disabled', 'true');
     try {
@@ -101,10 +104,18 @@ export function createLessonPanel(app) {
         if (action === 'train') {
           const before = session.run.id;
           $('train').click();
+          // Train decides at once once the controls have settled (a refusal, a declined long-run
+          // confirm, or a start): after that and one task, a run that has not started never will.
+          await app.views.controls.settled();
+          await new Promise((resolve) => setTimeout(resolve, 0));
+          if (session.run.id === before && session.run.status !== 'running') return;
           await until(() => session.run.id !== before && session.run.status !== 'running');
         } else if (action === 'sweep') {
           const before = session.sweep.last;
-          $('run-sweep').click();
+          // Its plan is the core's (a worker request): wait for that decision, not a clock.
+          await app.sweeps.run();
+          app.store.changed();
+          if (!session.sweep.active) return;
           await until(() => !session.sweep.active && session.sweep.last !== before, 600_000);
         } else if (action === 'show-greedy') $('show-greedy').click();
         else if (action === 'show-optimum') $('show-optimum').click();
@@ -122,7 +133,7 @@ export function createLessonPanel(app) {
 
   /** Go to another step: the link says which (it stays shareable), the settings stay as they are. */
   function go(by) {
-    session.state.step = Math.max(1, Math.min(shown.lesson.steps.length, session.state.step + by));
+    session.state.step = Math.max(1, Math.min(shown.lesson.steps.length, stepOf(shown.lesson) + by));
     app.hash.writeHash();
     show();
     $('lesson-title').focus();

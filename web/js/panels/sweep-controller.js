@@ -17,6 +17,7 @@ export function createSweepController(app) {
   const { session, views } = app;
   const { sweep } = session;
 
+  /** Run a sweep of the settings; resolves once it has started or was refused (the lesson's Do it waits on that). */
   async function runSweep() {
     const { controls } = views;
     await controls.settled();
@@ -131,5 +132,5 @@ export function createSweepController(app) {
   $('use-optimum').addEventListener('click', () => usePick('optimum_scale', 'Fig. 8 pick'));
   $('use-balanced').addEventListener('click', () => usePick('balanced_scale', 'balanced pick'));
 
-  return { cancelSweep, assembleAgain };
+  return { cancelSweep, assembleAgain, run: runSweep };
 }
