@@ -46,8 +46,8 @@ export function createQFile(app) {
     $('q-file-error').hidden = true;
     // The core's size limit, checked before a byte is read (a huge file is never read).
     const limit = session.engine.qFileMaxBytes;
-    const answer = limit && file.size > limit
-      ? { error: { message: `the file is ${mib(file.size)}, larger than ${mib(limit)}, more than the Q-table file of the largest table the lab allows can be` } }
+    const answer = !limit ? { error: { message: 'the training engine has not loaded yet; choose the file again in a moment' } }
+      : file.size > limit ? { error: { message: `the file is ${mib(file.size)}, larger than ${mib(limit)}, more than the Q-table file of the largest table the lab allows can be` } }
       : await file.arrayBuffer()
         // As bytes: the core refuses a byte-order mark or UTF-16 itself, as the CLI does.
         .then((buffer) => app.engine.request({ type: 'load-q', bytes: new Uint8Array(buffer) }))
