@@ -139,3 +139,92 @@ test('the trade-off chart’s point labels never overlap, for a sweep of close s
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+/** The effect of B against A over the last half of the episodes, computed here from the two exported JSONs. */
+function effectOf(a, b) {
+  const n = a.config.episodes;
+  const first = Math.floor(n / 2) + 1;
+  const mean = (xs) => xs.slice(first - 1, n).reduce((s, x) => s + x, 0) / (n - first + 1);
+  const side = (r, curve, rescale) => ({ m: mean(r.curves[curve]), se: mean(r.curves_stderr[curve]) * rescale });
+  const succ = (r) => side(r, 'success_rate', Math.sqrt(r.config.runs / (r.config.runs - 1)));
+  const [da, db] = [side(a, 'mean_step_distance', 1), side(b, 'mean_step_distance', 1)];
+  const rel = (100 * (db.m - da.m)) / da.m;
+  const relSe = (100 * Math.sqrt(db.se ** 2 + (db.m / da.m) ** 2 * da.se ** 2)) / Math.abs(da.m);
+  const [sa, sb] = [succ(a), succ(b)];
+  const pts = 100 * (sb.m - sa.m);
+  const ptsSe = 100 * Math.sqrt(sa.se ** 2 + sb.se ** 2);
+  return { first, last: n, rel, relLow: rel - 1.96 * relSe, relHigh: rel + 1.96 * relSe, pts, ptsLow: pts - 1.96 * ptsSe, ptsHigh: pts + 1.96 * ptsSe };
+}
+
+test('the comparison sentence states B against the pinned A with the numbers computed here from the two exported JSONs', async () => {
+  const { page, errors } = await openLab(env, 'runs=200&episodes=60');
+  await page.getByRole('button', { name: 'Train', exact: true }).click();
+  await waitForStatus(page, 'Finished');
+  const a = JSON.parse(await page.evaluate(() => window.qsdLab.lastResultJson));
+  await trainAB(page, '0.25');
+  const b = JSON.parse(await page.evaluate(() => window.qsdLab.lastResultJson));
+  assert.equal(b.config.scale, 0.25);
+  const sentence = await page.locator('#compare-text').textContent();
+  const e = effectOf(a, b);
+  const f = (v) => v.toFixed(1).replace('-', '−');
+  const sign = (v) => (v > 0 ? `+${f(v)}` : f(v));
+  assert.equal(sentence, `s = 0.25 vs s = 0.00, episodes ${e.first}–${e.last}: distance per step ${sign(e.rel)}% (95% CI ${f(e.relLow)} to ${f(e.relHigh)}%), success ${sign(e.pts)} points (95% CI ${f(e.ptsLow)} to ${f(e.ptsHigh)})`);
+  assert.ok(e.relHigh < 0, `a larger s moves less per step, beyond the noise (${e.rel.toFixed(1)}%)`);
+  // Both results are drawn with their bands: A as the kept curve, B as the current one.
+  assert.deepEqual(await page.evaluate(() => window.qsdLab.views.keptKeys.length), 1);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('Paper 4×4, Train, then Paper 3×3: no error, it retrains, and the arm, the status, the curves and the link all describe 3×3', async () => {
+  const { page, errors } = await openLab(env, 'preset=paper-4x4');
+  await page.getByRole('button', { name: 'Train', exact: true }).click();
+  await waitForStatus(page, 'Finished');
+  assert.match(await page.getByRole('status').textContent(), /shortest tour \(11\.00\)/);
+  await page.getByLabel('Preset', { exact: true }).selectOption('paper-3x3');
+  await page.evaluate(() => window.qsdLab.settled());
+  const v = await page.evaluate(() => window.qsdLab.views);
+  assert.equal(v.tableGrid, '3x3');
+  assert.equal(v.armCells, 9, 'the arm’s top view is 3×3');
+  assert.equal(v.runKey, JSON.stringify(await page.evaluate(() => window.qsdLab.config)), 'it retrained for 3×3');
+  assert.match(await page.getByRole('status').textContent(), /^Finished: .*shortest tour \(7\.00\)/);
+  assert.match(await page.locator('#current-label').textContent(), /^current run: /);
+  assert.match(page.url(), /#preset=paper-3x3&grid=3x3&/, 'Copy link hands out the 3×3 lab');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('Rows 3→4 then Columns 3→4 (G5 the only object, the 3×3 step limit): the core’s warning on the stage and beside Max steps', async () => {
+  const { page, errors } = await openLab(env, 'runs=20&episodes=20');
+  await page.getByLabel('Rows', { exact: true }).selectOption('4');
+  await page.getByLabel('Columns', { exact: true }).selectOption('4');
+  await page.evaluate(() => window.qsdLab.settled());
+  const warning = 'max-steps 10 is below the 15 free cells: no episode can clean the table (raise it to at least 15)';
+  assert.deepEqual(await page.locator('#stage-warnings li').allTextContents(), [warning]);
+  assert.equal(await page.locator('#stage-warnings').isVisible(), true);
+  assert.equal(await page.locator('#f-max-steps').locator('xpath=..').locator('.field-warning').textContent(), `Warning: ${warning}`);
+  // It still trains (a warning, not a refusal), and the JSON carries the same warning.
+  assert.equal(await page.evaluate(() => window.qsdLab.run.status), 'finished');
+  assert.deepEqual(JSON.parse(await page.evaluate(() => window.qsdLab.lastResultJson)).warnings, [{ field: 'max-steps', message: warning }]);
+  await page.getByLabel('Max steps').fill('15');
+  await page.evaluate(() => window.qsdLab.settled());
+  assert.equal(await page.locator('#stage-warnings').isVisible(), false, 'gone once the limit allows a clean table');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('Inside the learner: another run to inspect after many moves shows that run, with no update or distance of the run before', async () => {
+  const { page, errors } = await openLab(env, 'runs=20&episodes=30');
+  await page.getByRole('checkbox', { name: 'Show Q-values' }).check();
+  for (let m = 1; m <= 25; m++) await page.getByRole('button', { name: 'Step move', exact: true }).click();
+  await page.waitForFunction(() => window.qsdLab.inspect?.position.moves === 25);
+  assert.equal(await page.locator('#update-panel').isVisible(), true);
+  await page.getByLabel('Run to inspect').fill('3');
+  await page.getByLabel('Run to inspect').press('Enter');
+  await page.evaluate(() => window.qsdLab.settled());
+  assert.equal(await page.evaluate(() => window.qsdLab.inspectRun), 2);
+  assert.match(await page.locator('#anim-caption').textContent(), /^Inspector, run 3, before episode 1/);
+  assert.equal(await page.locator('#update-panel').isVisible(), false, 'run 1’s update is not shown under run 3');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
