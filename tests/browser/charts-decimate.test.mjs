@@ -126,7 +126,7 @@ test('the spike of one kept curve is still drawn, and the decimated chart looks 
 
   // The same chart drawn decimated (≤ 4 points a column) and in full (every sample): pixels agree.
   const diff = await page.evaluate(async () => {
-    const { CanvasPainter, drawLineChart } = await import('./js/plot.js');
+    const { CanvasPainter, drawLineChart } = await import('./js/views/plot.js');
     const { charts } = window.qsdLab;
     const chart = { curve: 'mean_reward', yLabel: 'Reward' };
     const draw = (pixelRatio) => {
