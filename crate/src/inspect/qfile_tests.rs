@@ -115,8 +115,9 @@ fn files_that_are_not_ours_or_do_not_fit_are_refused_saying_what_differs() {
             "rows[0].q: 2 values; the 3x3 grid has 9 cells",
         ),
         (
+            // Past f32's range: serde_json's exact reading (float_roundtrip) refuses it where it is.
             Box::new(|v| v["rows"][0]["q"][0] = json!(1e39)),
-            "rows[0].q: inf is not a finite f32",
+            "rows[0].q[0]: number out of range",
         ),
         (
             Box::new(|v| v["rows"][1] = v["rows"][0].clone()),
