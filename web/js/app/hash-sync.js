@@ -29,9 +29,9 @@ export function createHashSync(app) {
    * Load a hash into the state (once the core's schema is known, and on a
    * pasted or edited link): its config keys through the core's rule.
    */
-  async function loadHash(hash, { warn = true } = {}) {
+  async function loadHash(hash, { warn = true, what = 'URL' } = {}) {
     const seq = ++loads;
-    const { state: parsed, warnings } = await parseHash(hash, app.core.resolve);
+    const { state: parsed, warnings } = await parseHash(hash, app.core.resolve, what);
     // A newer link (a quick second edit) is being read: the last one wins, in order.
     if (seq !== loads) return false;
     const { state } = session;

@@ -4,14 +4,15 @@
 
 import { CHOICES, PRESETS, defaultsFor } from './state.js';
 
-/** The layout in a label: nothing for the paper's 3×3, else "4x4" or "3x3, objects 2,7". */
+/** The layout in a label: nothing for the paper's 3×3, else "4x4" or "3x3 objects G3, G8" (the paper's cell names). */
 export function layoutLabel(config) {
   const objects = (config.objects ?? []).join(',') || 'none';
   const paper = Object.values(PRESETS).map((p) => p.config).find((p) => p.grid === config.grid);
   const first = defaultsFor();
   if (config.grid === first.grid && objects === first.objects.join(',')) return '';
   if (paper && objects === paper.objects.join(',')) return `, ${config.grid}`;
-  return `, ${config.grid} objects ${objects}`;
+  const named = (config.objects ?? []).map((g) => `G${g + 1}`).join(', ') || 'none';
+  return `, ${config.grid} objects ${named}`;
 }
 
 /** A run's label, e.g. "qsd, s = 0.10, joint" (what Keep puts in the legend). */

@@ -218,9 +218,10 @@ export function configPairs(state, overrides = {}) {
  * keeps the preset's), so a slightly broken link still opens something useful.
  * @param {string} hash location.hash, with or without the leading '#'
  * @param {(pairs: string[][]) => Promise<{ config: object, problems: { field: string, message: string }[] }>} resolve
+ * @param {string} [what] whose values the warnings name ('URL'; a lesson's own settings: 'Lesson setting')
  * @returns {Promise<{ state: Record<string, any>, warnings: string[] }>}
  */
-export async function parseHash(hash, resolve) {
+export async function parseHash(hash, resolve, what = 'URL') {
   const warnings = [];
   const pairs = [];
   const page = {};
@@ -228,14 +229,14 @@ export async function parseHash(hash, resolve) {
   for (const [key, raw] of new URLSearchParams(String(hash).replace(/^#/, ''))) {
     const name = fieldOfUrl(key);
     if (name === undefined) {
-      warnings.push(`URL key ${key} is not recognised; ignored`);
+      warnings.push(`${what} key ${key} is not recognised; ignored`);
       continue;
     }
     if (FIELDS[name].config) {
       pairs.push([key, raw]);
       continue;
     }
-    if (seen.has(key)) warnings.push(`URL key ${key} is given more than once; the last value, ${raw}, is used`);
+    if (seen.has(key)) warnings.push(`${what} key ${key} is given more than once; the last value, ${raw}, is used`);
     seen.add(key);
     if (name === 'scales') page.scales = raw;
     else page[name] = raw;
@@ -248,19 +249,19 @@ export async function parseHash(hash, resolve) {
   for (const p of problems) {
     const name = fieldOfUrl(p.field);
     const why = p.message.replace(/^[\w-]+: /, '');
-    if (p.message.includes('given more than once')) warnings.push(`URL key ${p.field} is given more than once; the last value, ${given.get(p.field)}, is used`);
-    else if (name) warnings.push(`URL value ${p.field}=${given.get(p.field)}: ${why}; using ${formatField(name, state[name])}`);
-    else warnings.push(`URL: ${p.message}`);
+    if (p.message.includes('given more than once')) warnings.push(`${what} key ${p.field} is given more than once; the last value, ${given.get(p.field)}, is used`);
+    else if (name) warnings.push(`${what} value ${p.field}=${given.get(p.field)}: ${why}; using ${formatField(name, state[name])}`);
+    else warnings.push(`${what}: ${p.message}`);
   }
   const [rows, cols] = state.grid.split('x').map(Number);
   if ([rows, cols].some((n) => n < GRID_MIN || n > GRID_MAX)) {
-    warnings.push(`URL value grid=${state.grid} has rows or columns the page does not show (${GRID_MIN} to ${GRID_MAX} each; the qsd command line allows ${FIELDS.grid.allowed.replace(/^ROWSxCOLS, each /, '').replace(/ \(.*$/, '')}); using ${defaults.grid}`);
+    warnings.push(`${what} value grid=${state.grid} has rows or columns the page does not show (${GRID_MIN} to ${GRID_MAX} each; the qsd command line allows ${FIELDS.grid.allowed.replace(/^ROWSxCOLS, each /, '').replace(/ \(.*$/, '')}); using ${defaults.grid}`);
     Object.assign(state, { grid: defaults.grid, objects: defaults.objects });
   }
   for (const [name, value] of Object.entries(PAGE_LIMITS)) {
     const problem = pageLimitProblem(name, state[name]);
     if (!problem) continue;
-    warnings.push(`URL value ${FIELDS[name].url}=${state[name]} ${problem}; using ${Math.min(defaults[name], value)}`);
+    warnings.push(`${what} value ${FIELDS[name].url}=${state[name]} ${problem}; using ${Math.min(defaults[name], value)}`);
     state[name] = Math.min(defaults[name], value);
   }
   for (const [name, raw] of Object.entries(page)) {
@@ -269,7 +270,7 @@ export async function parseHash(hash, resolve) {
       continue;
     }
     const r = parsePageField(name, raw);
-    if ('error' in r) warnings.push(`URL value ${FIELDS[name].url}=${raw} ${r.error}; using ${formatField(name, state[name])}`);
+    if ('error' in r) warnings.push(`${what} value ${FIELDS[name].url}=${raw} ${r.error}; using ${formatField(name, state[name])}`);
     else state[name] = r.value;
   }
   return { state, warnings };

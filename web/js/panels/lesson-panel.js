@@ -79,7 +79,8 @@ export function createLessonPanel(app) {
     for (const [k, v] of Object.entries(settings)) params.set(k, String(v));
     clearTimeout(session.retrainTimer);
     session.retrainTimer = 0;
-    await app.hash.loadHash(params.toString().replace(/%2C/gi, ','));
+    // The rest of the link is the page's own (valid): a warning is about the lesson's settings.
+    await app.hash.loadHash(params.toString().replace(/%2C/gi, ','), { what: 'Lesson setting' });
     app.hash.writeHash();
   }
 

@@ -6,7 +6,7 @@
 
 import { download } from './export.js';
 import { say } from '../app/notices.js';
-import { toConfig } from '../app/state.js';
+import { GRID_MAX, GRID_MIN, toConfig } from '../app/state.js';
 import { cellName } from '../views/update-text.js';
 import { startState } from '../views/layout.js';
 
@@ -79,7 +79,13 @@ export function createQFile(app) {
     } else {
       session.inspect.source = 'run';
       const objects = config.objects.length ? `, objects on ${config.objects.map(cellName).join(', ')}` : ', no objects';
-      say(`Loaded ${file.name}; it is for the ${config.grid} table${objects}, so choose that layout to see its values on the picture.`, true);
+      // The page's editor offers GRID_MIN..GRID_MAX rows and columns; a file of another size can
+      // only be played (its tour below), not shown on the picture.
+      const [rows, cols] = config.grid.split('x').map(Number);
+      const shown = [rows, cols].every((n) => n >= GRID_MIN && n <= GRID_MAX);
+      say(shown
+        ? `Loaded ${file.name}; it is for the ${config.grid} table${objects}, so choose that layout to see its values on the picture.`
+        : `Loaded ${file.name}; it is for the ${config.grid} table${objects}, which the page does not draw (${GRID_MIN} to ${GRID_MAX} rows and columns): its tour is in the words below, and qsd play --q shows it in full.`, true);
     }
   });
 

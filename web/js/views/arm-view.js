@@ -6,7 +6,7 @@
 // so links keep their length mid-move instead of shrinking as a straight
 // blend of the end points would.
 
-import { COLORS, ease, fitCanvas, font } from './canvas-util.js';
+import { COLORS, TEXT, ease, fitCanvas, font } from './canvas-util.js';
 
 const CHAIN = ['base', 'shoulder', 'elbow', 'wrist', 'tool'];
 const DEG = 180 / Math.PI;
@@ -240,8 +240,12 @@ export class ArmView {
     ctx.textAlign = 'center';
     ctx.textBaseline = 'bottom';
     const deg = (v) => `${(v * DEG).toFixed(0)}°`;
-    ctx.fillText(`base ${deg(j.base_yaw)} · shoulder ${deg(j.shoulder)}`, box.x + box.w / 2, box.h - 18);
-    ctx.fillText(`elbow ${deg(j.elbow)} · wrist 1 ${deg(j.wrist1)}`, box.x + box.w / 2, box.h - 3);
+    const parts = [`base ${deg(j.base_yaw)}`, `shoulder ${deg(j.shoulder)}`, `elbow ${deg(j.elbow)}`, `wrist 1 ${deg(j.wrist1)}`];
+    // Two angles a line where they fit the view, else one (a narrow stage, presenter type).
+    const pairs = [`${parts[0]} · ${parts[1]}`, `${parts[2]} · ${parts[3]}`];
+    const lines = pairs.every((t) => ctx.measureText(t).width <= box.w - 4) ? pairs : parts;
+    const step = 15 * TEXT.scale;
+    lines.forEach((t, i) => ctx.fillText(t, box.x + box.w / 2, box.h - 3 - step * (lines.length - 1 - i)));
   }
 
   /** Draw the chain: thick rounded links, joints, and the sponge at the tool. */
