@@ -64,6 +64,19 @@ test('a bad value in the link shows a warning naming it and uses the default', a
   await page.close();
 });
 
+test('a link edited while the page redraws its views is read, never written over by the old settings', async () => {
+  const { page, errors } = await openLab(env, 'scale=0.02');
+  // The hashchange comes a task later; a redraw before it (any event or engine message) must not
+  // put the old settings' link back.
+  await page.evaluate(() => { location.hash = 'scale=0.3&episodes=30'; window.qsdLab.flushViews(); });
+  await page.waitForFunction(() => document.getElementById('f-scale-exact').value === '0.3');
+  await page.evaluate(() => window.qsdLab.settled());
+  assert.match(page.url(), /scale=0\.3/);
+  assert.equal(await page.evaluate(() => window.qsdLab.linkOfSettings), new URL(page.url()).hash.slice(1));
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('pasting a new link into the same tab loads it', async () => {
   const { page } = await openLab(env, 'scale=0.02');
   await page.evaluate(() => { location.hash = 'scale=0.2&episodes=30&classroom=1'; });

@@ -16,11 +16,17 @@ export function createHashSync(app) {
   let loads = 0;
   let pending = 0;
 
-  /** Put the settings in the hash (without a history entry). */
-  function writeHash() {
+  /**
+   * Put the settings in the hash (without a history entry). A link edited by the user and not
+   * read yet (its hashchange still to come) is never written over: it wins, and is read next.
+   * `force` (once an edited link has been read) writes its plain form even when it reads as the
+   * settings already shown.
+   */
+  function writeHash({ force = false } = {}) {
     const hash = serialiseHash(session.state);
-    // An edited link that reads as the same settings is written back in its plain form too.
-    if (hash === session.writtenHash && location.hash.replace(/^#/, '') === hash) return;
+    const shown = location.hash.replace(/^#/, '');
+    if (!force && session.writtenHash !== null && shown !== session.writtenHash) return;
+    if (hash === session.writtenHash && shown === hash) return;
     session.writtenHash = hash;
     history.replaceState(null, '', `#${hash}`);
   }
@@ -58,7 +64,7 @@ export function createHashSync(app) {
       session.hashPending = pending > 0;
     }
     if (!latest) return;
-    writeHash();
+    writeHash({ force: true });
     app.training.settingsChanged();
     app.store.changed();
   });

@@ -69,6 +69,8 @@ export function installLabHook(app) {
       }
       app.store.flush();
     },
+    /** Draw every derived view now (the store otherwise batches to the end of the task). */
+    flushViews: () => app.store.flush(),
     /** End the current edit, as a pause of the user's does (settings.js EDIT_PAUSE_MS): the next one is new. */
     endEdit: () => { session.lastEdit = { field: '', at: -Infinity }; session.dragging = false; },
     /** The store's render passes so far (a test waits for one after an action settles). */
