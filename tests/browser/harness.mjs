@@ -72,3 +72,16 @@ export async function waitForStatus(page, text, timeout = 30_000) {
 export async function statusText(page) {
   return page.getByRole('status').textContent();
 }
+
+/**
+ * A small seeded generator (a linear congruential one) of numbers in [0, 1), so a failing
+ * random case can be found again from its seed.
+ * @param {number} seed
+ */
+export function generator(seed) {
+  let s = seed >>> 0;
+  return () => {
+    s = (s * 1664525 + 1013904223) >>> 0;
+    return s / 2 ** 32;
+  };
+}

@@ -5,7 +5,7 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openLab, statusText, waitForStatus } from './harness.mjs';
+import { generator, launch, openLab, statusText, waitForStatus } from './harness.mjs';
 
 const SMALL = 'runs=5&episodes=20&max-steps=20&scale=0.05&scales=0,0.1';
 
@@ -84,15 +84,6 @@ test('a corrupted saved record (bad result.json, bad sweep.json, a result withou
   }
   await page.close();
 });
-
-/** A small seeded generator, so a failing record can be found again. */
-function generator(seed) {
-  let s = seed >>> 0;
-  return () => {
-    s = (s * 1664525 + 1013904223) >>> 0;
-    return s / 2 ** 32;
-  };
-}
 
 /** A random JSON value (depth-limited), sometimes the JSON text of one. */
 function randomJson(random, depth = 0) {

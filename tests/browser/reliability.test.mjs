@@ -4,7 +4,7 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openLab, statusText, waitForStatus } from './harness.mjs';
+import { generator, launch, openLab, statusText, waitForStatus } from './harness.mjs';
 
 let env;
 before(async () => { env = await launch(); });
@@ -76,15 +76,6 @@ test('work estimated over 30 s says how long and asks first; No starts nothing',
   assert.equal(await page.evaluate(() => window.qsdLab.run.status), 'idle');
   await page.close();
 });
-
-/** A small seeded generator, so a failing link can be found again. */
-function generator(seed) {
-  let s = seed >>> 0;
-  return () => {
-    s = (s * 1664525 + 1013904223) >>> 0;
-    return s / 2 ** 32;
-  };
-}
 
 const KEYS = ['preset', 'grid', 'objects', 'algorithm', 'distance', 'start', 'alpha', 'gamma', 'epsilon', 'epsilon-decay',
   'epsilon-min', 'max-steps', 'scale', 'seed', 'reward-clean', 'reward-object', 'reward-repeat', 'scales', 'pace', 'speed',
