@@ -21,15 +21,16 @@ ensure_wasm_target() {
   fi
 }
 
-# Installs wasm-bindgen-cli at the locked version into $TOOLS_DIR (about 6 minutes, once).
+# Installs wasm-bindgen-cli at the locked version into $TOOLS_DIR (once). Without its default
+# features: they are only the TLS stack (rustls, aws-lc-sys: a C build) for downloading test
+# browsers' drivers, which we never use; leaving them out makes the install minutes shorter.
 ensure_wasm_bindgen() {
   local version dir
   version="$(wasm_bindgen_version)"
   dir="$TOOLS_DIR/wasm-bindgen-$version"
   if [ ! -x "$dir/bin/wasm-bindgen" ] || [ "$("$dir/bin/wasm-bindgen" --version | awk '{print $2}')" != "$version" ]; then
     say "installing wasm-bindgen-cli $version into $dir (takes a few minutes, once)"
-    cargo install wasm-bindgen-cli --version "=$version" --root "$dir" --locked >&2 ||
-      cargo install wasm-bindgen-cli --version "=$version" --root "$dir" >&2
+    cargo install wasm-bindgen-cli --version "=$version" --root "$dir" --no-default-features >&2
   fi
   WASM_BINDGEN_BIN="$dir/bin"
   export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER="$WASM_BINDGEN_BIN/wasm-bindgen-test-runner"
