@@ -16,7 +16,7 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 mod inspect;
-pub use inspect::{load_q, load_q_bytes, q_file_max_bytes, Inspector, LoadedQ};
+pub use inspect::{load_q, load_q_bytes, play_moves, q_file_max_bytes, Inspector, LoadedQ};
 
 /// Installs the panic hook, so a panic reaches the console with its message.
 #[wasm_bindgen(start)]

@@ -5,8 +5,8 @@
 
 use js_sys::Reflect;
 use qsd::web::{
-    arm_poses, compare_effect, config_warnings, load_q, load_q_bytes, plan_sweep, resolve_config,
-    validate_config, Inspector, Lab,
+    arm_poses, compare_effect, config_warnings, load_q, load_q_bytes, plan_sweep, play_moves,
+    resolve_config, validate_config, Inspector, Lab,
 };
 use wasm_bindgen::prelude::*;
 use wasm_bindgen_test::*;
@@ -204,6 +204,18 @@ fn optimum_of_the_paper_layouts() {
         let got = Reflect::get(&o, &"optimal_tour_length".into()).unwrap();
         assert_eq!(got.as_f64(), Some(length), "{preset}");
     }
+}
+
+#[wasm_bindgen_test]
+fn be_the_arm_scores_the_ring_as_the_shortest_tour_and_refuses_a_cell_off_the_table() {
+    let played = play_moves(config("paper-3x3"), vec![0, 1, 2, 5, 8, 7, 6, 3]).unwrap();
+    assert_eq!(prop(&played, "distance").as_f64(), Some(7.0));
+    assert_eq!(prop(&played, "shortest").as_bool(), Some(true));
+    assert_eq!(prop(&played, "reward").as_f64(), Some(8.0));
+    let e = play_moves(config("paper-3x3"), vec![0, 9]).unwrap_err();
+    assert_eq!(prop(&e, "field").as_string().as_deref(), Some("moves"));
+    let message = prop(&e, "message").as_string().unwrap();
+    assert!(message.contains("G10 is not a cell"), "{message}");
 }
 
 #[wasm_bindgen_test]

@@ -4,7 +4,9 @@
 //
 // `app` is what the controllers share: the session (the only mutable state),
 // the store that redraws every derived view from it (store.js), the views, the
-// engine, and each controller's small API.
+// engine and the actions (actions.js), the only way the session changes. The
+// controllers' own operations are on `app` for the actions to compose; no
+// controller calls another (tests/unit/architecture.test.mjs).
 
 import { EpisodeAnimator } from './views/animator.js';
 import { ArmView } from './views/arm-view.js';
@@ -41,6 +43,8 @@ import { createQFile } from './panels/q-file.js';
 import { createStatePicker } from './panels/state-picker.js';
 import { createWarnings } from './app/warnings.js';
 import { createCompare } from './app/compare.js';
+import { createActions } from './app/actions.js';
+import { createBeTheArm } from './panels/be-the-arm.js';
 
 const $ = (id) => document.getElementById(id);
 const WORKER_URL = new URL('./engine/worker.js', import.meta.url);
@@ -61,7 +65,7 @@ app.views = {
   charts: new ChartPanel(
     { reward: $('chart-reward'), success: $('chart-success'), distance: $('chart-distance') },
     $('legend'),
-    (index) => app.kept.remove(index),
+    (index) => app.actions.removeKept(index),
   ),
   sweep: new SweepView({
     successBody: $('sweep-success'), distanceBody: $('sweep-distance'), successHead: $('sweep-success-head'),
@@ -70,13 +74,13 @@ app.views = {
   }),
   animator: new EpisodeAnimator((frame) => {
     // An episode being played takes the picture back from the inspector.
-    if (frame.playing) app.inspector.release();
+    if (frame.playing && session.inspect.active) app.actions.releaseInspector();
     table.setFrame(frame);
     arm.setFrame(frame);
     $('anim-caption').textContent = frame.label || 'No episode yet.';
   }),
-  controls: new Controls(session.state, (name) => app.settings.onFieldChange(name), () => app.buttons.update(), (name, text) => app.core.check(name, text)),
-  gridEditor: new GridEditor({ rows: $('f-rows'), cols: $('f-cols'), cells: $('cell-editor') }, session.state, (name) => app.settings.onFieldChange(name)),
+  controls: new Controls(session.state, (name) => app.actions.setField(name), () => store.changed(), (name, text) => app.core.check(name, text)),
+  gridEditor: new GridEditor({ rows: $('f-rows'), cols: $('f-cols'), cells: $('cell-editor') }, session.state, (name) => app.actions.setField(name)),
 };
 app.views.animator.setSpeed(session.state.speed);
 attachReadouts(app.views.charts, () => Boolean(session.state.classroom));
@@ -94,6 +98,8 @@ $('table-canvas').addEventListener('click', (e) => {
 
 // ---------------------------------------------------------- controllers --
 
+// First: the controllers' listeners ask for actions (which look the controllers up when asked).
+app.actions = createActions(app);
 Object.assign(app, {
   core: createCoreFields(app),
   reload: createReload(app),
@@ -113,6 +119,7 @@ Object.assign(app, {
   qFile: createQFile(app),
   warnings: createWarnings(app),
   compare: createCompare(app),
+  play: createBeTheArm(app),
 });
 app.engine = new Engine(WORKER_URL, engineEvents(app));
 
@@ -131,6 +138,6 @@ app.engine.request = (msg) => request.call(app.engine, msg).finally(() => store.
 // ------------------------------------------------------------ start up --
 
 applyPageSettings(app);
-app.buttons.update();
+store.changed();
 installLabHook(app);
 startOffline();

@@ -8,6 +8,7 @@
 //! batch hot loop stays as it is. Moves are undone exactly from a log of the last [`HISTORY`].
 
 mod loose;
+pub mod play;
 pub mod qfile;
 #[cfg(test)]
 mod qfile_tests;
@@ -24,6 +25,7 @@ use serde::Serialize;
 use std::collections::VecDeque;
 
 pub use loose::Loose;
+pub use play::{play, Played, PlayedMove};
 pub use qfile::{LoadedAgent, QFile};
 pub use state::{parse_state, state_text};
 

@@ -191,3 +191,12 @@ impl LoadedQ {
         self.inner.file().to_text()
     }
 }
+
+/// "Be the arm" ([`inspect::play`]): `cells` (0-based) played in order on `config`'s table,
+/// scored as the learner's episodes are; a bad config or cell throws `{field, …, message}`.
+#[wasm_bindgen]
+pub fn play_moves(config: JsValue, cells: Vec<u32>) -> Result<JsValue, JsValue> {
+    let experiment = crate::Experiment::new(config_from(config)?);
+    let cells: Vec<usize> = cells.into_iter().map(|g| g as usize).collect();
+    to_js(&inspect::play(&experiment, &cells).map_err(config_error)?)
+}

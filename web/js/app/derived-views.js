@@ -1,8 +1,9 @@
 // The views that describe the settings or the run, each a function of the
 // session alone, drawn again by the store (store.js) after every change: the
-// link, the pictures' grid, the buttons, the curves' caption, the greedy gap,
-// a status that outlived its settings, the core's warnings and the A/B
-// comparison. None of them remembers what it drew last time except to skip
+// link, the pictures' grid, the buttons, the current curve and its caption,
+// the greedy gap and summary, the state picker, a status that outlived its
+// settings, the core's warnings, the A/B comparison, and the record a reload
+// reads. None of them remembers what it drew last time except to skip
 // redundant work, so none can be left describing an older configuration.
 
 import { showGrid } from './grid-sync.js';
@@ -52,6 +53,19 @@ export function registerDerivedViews(app) {
 
   store.view('buttons', () => app.buttons.update());
 
+  // The current run's curves, drawn again when new ones arrive (or none: after Reset).
+  let drawnCurves = [];
+  store.view('curves', () => {
+    const { run } = session;
+    const finished = run.status === 'finished';
+    const from = [run.curves, run.stderr, run.config, finished];
+    if (from.every((v, i) => v === drawnCurves[i])) return;
+    drawnCurves = from;
+    if (!run.curves || !run.config) return app.views.charts.setCurrent(null, '', '', null);
+    const { label, plain } = runNames(run.config, finished);
+    app.views.charts.setCurrent(run.curves, `${label} (current)`, `${plain} (current)`, run.stderr);
+  });
+
   store.view('run-caption', () => {
     const { text, title } = runCaption(session);
     const el = $('current-label');
@@ -78,6 +92,11 @@ export function registerDerivedViews(app) {
     say(`Settings changed: the curves and figures still show the last run (${runLabel(config, true)}). Press Train for the settings shown now.`, true);
   });
 
+  store.view('greedy-summary', () => app.greedySummary.update());
+  store.view('picker', () => app.picker.sync());
+  store.view('play', () => app.play.render());
   store.view('warnings', () => app.warnings?.render());
   store.view('compare', () => app.compare?.render());
+  // Last: what a reload keeps, written when it changed.
+  store.view('persist', () => app.reload.save());
 }

@@ -21,19 +21,11 @@ function onReady(app, msg) {
     session.engine.schemaLoaded = true;
     installSchema(msg.schema);
     app.views.controls.describe();
-    app.hash.loadHash(location.hash)
-      .then(() => app.reload.restore())
-      .then(() => {
-        session.engine.linkRead = true;
-        app.hash.writeHash();
-        app.buttons.update();
-      });
+    app.actions.engineLoaded();
   } else {
-    app.validation.requestValidation();
-    app.sweeps.assembleAgain();
+    app.actions.engineBack();
   }
   say(session.engine.restarts > 0 ? 'Training engine restarted. Press Train to train again.' : 'Ready. Press Train to start.', true);
-  app.buttons.update();
 }
 
 /**
@@ -54,13 +46,13 @@ export function engineEvents(app) {
         onGeometry(app, msg);
         break;
       case 'progress':
-        app.training.onProgress(msg);
+        app.actions.progress(msg);
         break;
       case 'finished':
-        app.training.onFinished(msg);
+        app.actions.finished(msg);
         break;
       case 'config-error':
-        app.training.onConfigError(msg);
+        app.actions.configError(msg);
         break;
       case 'reset-done':
         break;
@@ -78,7 +70,7 @@ export function engineEvents(app) {
   function onCrash({ message, loaded, willRestart }) {
     // Whatever was training is gone with the worker; everything the page
     // holds (settings, kept curves, the last result, the shown curves) stays.
-    app.training.onEngineLost();
+    app.actions.engineLost();
     // The inspected run went with the worker: the next inspector action starts it afresh.
     app.session.inspect.key = '';
     if (loaded) app.session.engine.restarts += 1;
@@ -91,7 +83,7 @@ export function engineEvents(app) {
       showEngineError(`The training engine could not be loaded (${message}). The page must be served over http from the web/ folder, with web/pkg built by scripts/build-wasm.sh.`, true);
     }
     say(willRestart ? 'Restarting the training engine…' : 'The training engine is not available.', true);
-    app.buttons.update();
+    app.store.changed();
   }
 
   function onRestart() {
@@ -99,7 +91,7 @@ export function engineEvents(app) {
     app.session.geometryAsked.clear();
     app.session.drawnLayout = '';
     showGrid(app);
-    app.buttons.update();
+    app.store.changed();
   }
 
   return { onMessage, onCrash, onRestart };

@@ -4,8 +4,6 @@
 
 import { say, showUrlWarnings } from './notices.js';
 import { parseHash, serialiseHash } from './state.js';
-import { applyPageSettings } from './page-settings.js';
-import { showGrid } from './grid-sync.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -33,7 +31,9 @@ export function createHashSync(app) {
 
   /**
    * Load a hash into the state (once the core's schema is known, and on a
-   * pasted or edited link): its config keys through the core's rule.
+   * pasted or edited link): its config keys through the core's rule. Resolves to false when a
+   * newer link was read meanwhile. What the new settings do to the page is the action's
+   * (actions.js loadLink).
    */
   async function loadHash(hash, { warn = true, what = 'URL' } = {}) {
     const seq = ++loads;
@@ -44,11 +44,6 @@ export function createHashSync(app) {
     for (const key of Object.keys(state)) delete state[key];
     Object.assign(state, parsed);
     if (warn) showUrlWarnings(warnings);
-    app.settings.showControls();
-    applyPageSettings(app);
-    showGrid(app);
-    app.validation.requestValidation();
-    app.lessons.show();
     return true;
   }
 
@@ -56,17 +51,12 @@ export function createHashSync(app) {
     if (!session.engine.schemaLoaded || location.hash.replace(/^#/, '') === session.writtenHash) return;
     pending += 1;
     session.hashPending = true;
-    let latest = false;
     try {
-      latest = await loadHash(location.hash);
+      await app.actions.linkEdited(location.hash);
     } finally {
       pending -= 1;
       session.hashPending = pending > 0;
     }
-    if (!latest) return;
-    writeHash({ force: true });
-    app.training.settingsChanged();
-    app.store.changed();
   });
 
   $('copy-link').addEventListener('click', async () => {

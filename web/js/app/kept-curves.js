@@ -11,7 +11,8 @@ const $ = (id) => document.getElementById(id);
 export function createKeptCurves(app) {
   const { session, views } = app;
 
-  $('keep').addEventListener('click', () => {
+  /** Keep the current curve (with its JSON once finished: the comparison reads it). */
+  function keep() {
     const { run } = session;
     if (!run.curves) return say('Nothing to keep yet: train first.', true);
     const finished = run.status === 'finished';
@@ -26,25 +27,23 @@ export function createKeptCurves(app) {
     if (views.charts.ghost?.key === key) views.charts.setGhost(null);
     views.charts.setKept(session.kept);
     say(`Kept the curve ${label}.`, true);
-    app.reload.save();
-    app.buttons.update();
-  });
+  }
 
-  $('clear-kept').addEventListener('click', () => {
+  function clear() {
     session.kept.length = 0;
     views.charts.setKept(session.kept);
     say('Cleared the kept curves.', true);
-    app.reload.save();
-    app.buttons.update();
-  });
+  }
 
   /** The legend's remove button for kept curve `index`. */
   function remove(index) {
     session.kept.splice(index, 1);
     views.charts.setKept(session.kept);
     say(`Removed a kept curve; ${session.kept.length} left.`, true);
-    app.reload.save();
   }
 
-  return { remove };
+  $('keep').addEventListener('click', () => app.actions.keep());
+  $('clear-kept').addEventListener('click', () => app.actions.clearKept());
+
+  return { keep, clear, remove };
 }

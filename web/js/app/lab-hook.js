@@ -37,6 +37,8 @@ export function installLabHook(app) {
     get inspect() { return session.inspect.answer; },
     get inspectRun() { return session.inspect.run; },
     get savedQ() { return session.inspect.savedText; },
+    /** Be the arm's episode ({config, cells, played}), or null. */
+    get play() { return session.play; },
     get loadedQ() { return session.inspect.loaded; },
     get tableInspect() { return views.table.inspect; },
     /** The picked state ({state, arm}) or null, and where each step of the drawn greedy tour is numbered. */
@@ -53,7 +55,8 @@ export function installLabHook(app) {
     /**
      * Resolves once nothing is in flight: the controls read, no retrain pending or training
      * running, no sweep, no link being read, the core's check of these settings answered, the
-     * inspector's requests done, the grid's poses arrived; then the store has drawn every view.
+     * inspector's requests done, the grid's poses arrived; then the store has drawn every view
+     * and the record a reload reads is written.
      */
     async settled() {
       const key = () => JSON.stringify(toConfig(session.state));
@@ -68,6 +71,8 @@ export function installLabHook(app) {
         if (!busy()) break;
       }
       app.store.flush();
+      // What a reload keeps is written before the page counts as settled (a test may reload next).
+      await session.saving;
     },
     /** Draw every derived view now (the store otherwise batches to the end of the task). */
     flushViews: () => app.store.flush(),

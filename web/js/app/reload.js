@@ -101,15 +101,12 @@ export function createReload(app) {
     const stderr = parsed.curves_stderr ? typed(parsed.curves_stderr) : null;
     Object.assign(run, { key: JSON.stringify(config), config, status: 'finished', curves: typed(parsed.curves), stderr, progress: null });
     session.result = { json, config, parsed, runId: run.id };
-    app.training.showCurrent(run.curves, true, run.stderr);
-    app.greedySummary.update();
   }
 
   /** Take back a result that failed while it was shown: the page as before it. */
   function unshowResult() {
     session.result = null;
     Object.assign(session.run, { key: '', config: null, status: 'idle', curves: null, stderr: null, progress: null });
-    views.charts.setCurrent(null, '', '', null);
   }
 
   /** Show what this tab saved before a reload (each part judged first); the status says what. */
@@ -178,12 +175,26 @@ export function createReload(app) {
       const note = `A saved result could not be restored (${dropped.join('; ')}) and was cleared.`;
       say(restored ? `${restored} ${note}` : note, true);
     } else if (restored) say(restored, true);
-    app.buttons.update();
   }
 
+  /** What a reload keeps, as the last save wrote it: a save is due when it differs. */
+  let saved = null;
+  const keptOf = () => session.kept.map((k) => k.color).join(',');
+
   return {
-    /** Save what a reload should keep (call after it changed). */
-    save: () => persistence.save(session),
+    /**
+     * Save what a reload should keep when it changed since the last save: the last result, the
+     * kept curves and the last sweep (a view of the store: derived-views.js). Not before the
+     * record has been read back, which an empty page would otherwise overwrite.
+     */
+    save() {
+      if (!session.engine.linkRead) return;
+      const now = { result: session.result, kept: keptOf(), sweep: session.sweep.last };
+      if (saved && now.result === saved.result && now.kept === saved.kept && now.sweep === saved.sweep) return;
+      saved = now;
+      // Saves go one after another (persist.js), so the last one written is the newest; settled() waits on it.
+      session.saving = persistence.save(session);
+    },
 
     /** This tab's id (its record's key in IndexedDB). */
     tabId: () => persistence.id(),

@@ -104,6 +104,10 @@ export function createSession(state) {
       source: 'run',
       /** @type {{state: string, arm: number|null}|null} the state picked (state-picker.js; null: the live one) */
       pick: null,
+      /** a state is to be picked (Pick a state ticked; `pick` follows once the inspector answers) */
+      picking: false,
+      /** @type {{state: string, cols: number, algorithm: string}|null} the layout the inspector last drew (the picker's buttons follow it) */
+      shownLayout: null,
       /** @type {Promise<void>} the requests in flight, one after another */
       queue: Promise.resolve(),
       /** @type {object|null} the loaded Q-table's `loaded-q` answer */
@@ -111,10 +115,14 @@ export function createSession(state) {
       /** @type {string|null} the text last saved (for the tests) */
       savedText: null,
     },
+    /** @type {Promise<void>} the record's saves for a reload, in order (reload.js) */
+    saving: Promise.resolve(),
     /** @type {string|null} the hash the page last wrote (its own hashchange is ignored) */
     writtenHash: null,
     /** an edited link is being read: the link view must not write the old settings over it */
     hashPending: false,
+    /** @type {{config: object, cells: number[], played: object|null}|null} Be the arm's episode (be-the-arm.js), or null */
+    play: null,
     /** @type {Result|null} the result the current edit started from: the "before" ghost (settings.js) */
     ghostBase: null,
     /** @type {{ field: string, at: number }} the last edit of a config field (a drag is one edit) */

@@ -1,11 +1,10 @@
-// What a changed setting does: the controls show the state, and a new value
-// goes to the hash, the pictures, the page settings, the core's check and a
-// training in progress.
+// What a changed setting does to the page itself: the controls show the state,
+// a preset fills in its fields, the page settings apply, an edit is noted for the
+// "before" ghost. (The run, the core's check and the link follow through the
+// action and the derived views: actions.js, derived-views.js.)
 
 import { applyPreset, FIELDS } from './state.js';
-import { showRunError } from './notices.js';
 import { applyPageSettings } from './page-settings.js';
-import { showGrid } from './grid-sync.js';
 
 /** An edit of the same field within this long of the last one continues it (ms). */
 const EDIT_PAUSE_MS = 1500;
@@ -40,26 +39,22 @@ export function createSettings(app) {
   });
   for (const type of ['pointerup', 'pointercancel']) window.addEventListener(type, () => { session.dragging = false; });
 
-  /** A control (or the layout editor, or Use optimum) put a new valid value in the state. */
-  function onFieldChange(name) {
+  /**
+   * A control (or the layout editor, or a sweep's pick) put a new valid value in the state:
+   * what that field does to the page itself. What it does to the run is the action's
+   * (actions.js setField → configChanged); the link, the pictures' grid and the buttons are
+   * derived views.
+   */
+  function fieldChanged(name) {
     const { state } = session;
     if (FIELDS[name]?.config) noteEdit(name);
     if (name === 'preset') {
       applyPreset(state, state.preset);
       showControls();
-      showGrid(app);
     }
-    if (name === 'grid' || name === 'objects') showGrid(app);
-    app.hash.writeHash();
     if (name === 'pace') app.engine.post({ type: 'pace', pace: state.pace });
     if (['speed', 'classroom', 'presenter', 'bands', 'distance_view', 'distance', 'success', 'preset'].includes(name)) applyPageSettings(app);
-    if (FIELDS[name]?.config) {
-      showRunError(null);
-      app.validation.requestValidation();
-      app.training.settingsChanged();
-    }
-    app.buttons.update();
   }
 
-  return { showControls, onFieldChange };
+  return { showControls, fieldChanged };
 }

@@ -49,7 +49,6 @@ export function createTraining(app) {
     session.trainConfig = config;
     app.engine.post({ type: 'train', config, pace: session.state.pace, run: run.id });
     say('Training…', true);
-    app.buttons.update();
   }
 
   /**
@@ -75,7 +74,6 @@ export function createTraining(app) {
   function settingsChanged() {
     clearTimeout(session.retrainTimer);
     session.retrainTimer = 0;
-    app.inspector.settingsChanged();
     const config = toConfig(session.state);
     if (JSON.stringify(config) === run.key) return;
     const auto = session.state.auto || run.status === 'running';
@@ -87,23 +85,21 @@ export function createTraining(app) {
     session.retrainTimer = setTimeout(() => {
       session.retrainTimer = 0;
       if (JSON.stringify(toConfig(session.state)) === run.key) return;
-      if (!app.engine.ready || session.sweep.active || app.validation.configProblem()) return markStale();
+      if (!app.engine.ready || session.sweep.active || app.validation.configProblem()) {
+        markStale();
+        return app.store.changed();
+      }
       if (!app.validation.confirmLongRun(toConfig(session.state), 1, 1, { ask: false })) {
         if (run.status === 'running') {
           app.engine.post({ type: 'pause' });
           run.status = 'paused';
         }
         markStale();
-        return app.buttons.update();
+        return app.store.changed();
       }
       startTraining();
+      app.store.changed();
     }, RETRAIN_DELAY_MS);
-  }
-
-  /** The current run's curves on the charts (their caption is derived: derived-views.js). */
-  function showCurrent(curves, finished, stderr) {
-    const { label, plain } = runNames(run.config, finished);
-    views.charts.setCurrent(curves, `${label} (current)`, `${plain} (current)`, stderr);
   }
 
   /** The settings changed and no run follows by itself: the status says the numbers are the last run's. */
@@ -111,23 +107,24 @@ export function createTraining(app) {
     session.retrainBlocked = true;
   }
 
-  $('train').addEventListener('click', async () => {
+  /** Train: start the settings' run, or resume it after Pause (once the controls are read). */
+  async function train() {
     await views.controls.settled();
     if (run.status === 'running') return say('Already training.', true);
     if (!app.validation.canStart()) return;
     const config = toConfig(session.state);
     const resumes = run.key === JSON.stringify(config) && run.status === 'paused';
     if (resumes || app.validation.confirmLongRun(config)) startTraining();
-  });
+  }
 
-  $('pause').addEventListener('click', () => {
+  function pause() {
     if (run.status !== 'running') return say('Nothing is training.', true);
     app.engine.post({ type: 'pause' });
     run.status = 'paused';
-    app.buttons.update();
-  });
+  }
 
-  $('step').addEventListener('click', async () => {
+  /** Step episode: one episode more of the settings' run (a new run when the settings changed). */
+  async function stepEpisode() {
     await views.controls.settled();
     if (!app.validation.canStart()) return;
     const config = toConfig(session.state);
@@ -137,24 +134,24 @@ export function createTraining(app) {
     run.stepping = true;
     session.trainConfig = config;
     app.engine.post({ type: 'step-episode', config, run: run.id });
-    app.buttons.update();
-  });
+  }
 
-  $('reset').addEventListener('click', () => {
+  /** Reset: no run and no result (the sweep is the action's to cancel). */
+  function reset() {
     app.engine.post({ type: 'reset' });
-    if (session.sweep.active) app.sweeps.cancelSweep();
     newRun(null);
     session.result = null;
     session.ghostBase = null;
     session.statusAbout = null;
-    app.greedySummary.update();
-    app.reload.save();
-    views.charts.setCurrent(null, '');
     views.animator.clear();
     views.charts.setGhost(null);
     say('Reset. Press Train to start.', true);
-    app.buttons.update();
-  });
+  }
+
+  $('train').addEventListener('click', () => app.actions.train());
+  $('pause').addEventListener('click', () => app.actions.pause());
+  $('step').addEventListener('click', () => app.actions.stepEpisode());
+  $('reset').addEventListener('click', () => app.actions.reset());
 
   /** The worker's `progress`: new curves, a live episode, and Paused when the worker stopped. */
   function onProgress(msg) {
@@ -166,10 +163,10 @@ export function createTraining(app) {
     if (msg.steps_per_second > 0 && msg.finished) session.stepsPerSecond = msg.steps_per_second;
     meter.show(msg.steps_per_second);
     if (!msg.running && run.status === 'running' && !msg.finished) run.status = 'paused';
-    showCurrent(msg.curves, msg.finished, msg.stderr);
     const p = msg.progress;
     if (!msg.finished) say(progressText(p, run.status === 'running' ? 'Training' : 'Paused'), run.status !== 'running');
-    if (msg.live && msg.live.length) {
+    // Be the arm's episode keeps the pictures while the student plays.
+    if (msg.live && msg.live.length && !session.play) {
       // Named as a training episode, not "live": the animation may still be playing it after
       // the training has finished.
       const meta = { kind: run.stepping ? 'step' : 'live', label: `Training episode ${p.episode} of run ${p.block_start + 1} (ε-greedy)` };
@@ -177,7 +174,6 @@ export function createTraining(app) {
       else views.animator.offer(msg.live, meta);
     }
     run.stepping = false;
-    app.buttons.update();
   }
 
   /** The worker's `finished`: keep the result and say what the greedy policy does. */
@@ -191,9 +187,6 @@ export function createTraining(app) {
     const all = allRunsText(g, run.config.runs);
     say(`Finished: ${run.config.runs} runs × ${run.config.episodes} episodes.${greedy ? ` ${greedy}` : ''}${all ? ` ${all}` : ''}`, true);
     session.statusAbout = run.key;
-    app.greedySummary.update();
-    app.reload.save();
-    app.buttons.update();
   }
 
   /** The worker's `config-error`: the core refused the config of Train or Step episode. */
@@ -202,8 +195,7 @@ export function createTraining(app) {
     showRunError(`The core refused these settings: ${msg.message}`);
     say(`Could not start: ${msg.message}`, true);
     const { field } = focusFor(msg.error?.field);
-    if (field) app.views.controls.focus(field);
-    app.buttons.update();
+    if (field) views.controls.focus(field);
   }
 
   /** The worker crashed: whatever was training is gone with it (the shown curves stay). */
@@ -212,5 +204,5 @@ export function createTraining(app) {
     meter.hide();
   }
 
-  return { settingsChanged, onProgress, onFinished, onConfigError, onEngineLost, showCurrent };
+  return { train, pause, stepEpisode, reset, settingsChanged, onProgress, onFinished, onConfigError, onEngineLost };
 }

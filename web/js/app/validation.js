@@ -45,7 +45,6 @@ export function createValidation(app) {
         $('core-error').hidden = !coreError || layout;
         if (coreError) showOptimum(null);
         else requestOptimum();
-        app.buttons.update();
       },
       () => {},
     );
@@ -72,7 +71,6 @@ export function createValidation(app) {
     const perStep = opt && opt.optimal_steps > 0 ? opt.optimal_tour_length / opt.optimal_steps : null;
     views.charts.setReference(perStep, opt ? opt.optimal_tour_length : null);
     $('reference-label').textContent = perStep === null ? 'shortest tour: not known' : `shortest tour (${perStep.toFixed(3)} per step, ${opt.optimal_tour_length.toFixed(2)} in all)`;
-    app.buttons.update();
   }
 
   /** Why Train cannot start now, as { message, field | focusId }, or null. */

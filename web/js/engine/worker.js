@@ -16,6 +16,7 @@
 //   { type: 'compare', id, a, b }            → { type: 'compared', id, effect, error }  compare_effect of two
 //                                            result_json texts (B against the pinned A)
 //   { type: 'plan-sweep', id, config, scales } → { type: 'planned', id, scales, error }  (scales text; error typed or null)
+//   { type: 'play', id, config, cells }      → { type: 'played', id, played, error }  Be the arm: cells scored (error typed)
 //   { type: 'train', config, pace, run }     start (or resume, if the same config is paused);
 //                                            `run` is the page's id, echoed in progress/finished
 //   { type: 'pause' } / { type: 'resume' }
@@ -137,6 +138,23 @@ console.error = (...args) => {
 /** A trap in wasm (a panic compiled with panic=abort, or `unreachable`) leaves the instance unusable. */
 function isFatal(e) {
   return e instanceof WebAssembly.RuntimeError;
+}
+
+/**
+ * Answer request `msg` as `{type, id, [key]: fn(), error: null}`, or with `[key]: null` and the
+ * core's refusal as `error` (`describe`: its message, or `typedError`). A wasm trap is no
+ * refusal: it is thrown on, and ends the worker.
+ */
+function answer(msg, type, key, fn, describe = errorMessage) {
+  let value = null;
+  let error = null;
+  try {
+    value = fn();
+  } catch (e) {
+    if (isFatal(e)) throw e;
+    error = describe(e);
+  }
+  self.postMessage({ type, id: msg.id, [key]: value, error });
 }
 
 /**
@@ -320,31 +338,17 @@ function handle(msg) {
       self.postMessage({ type: 'validated', id: msg.id, error, warnings });
       break;
     }
-    case 'compare': {
+    case 'compare':
       // The effect of B against the pinned A, from the two results' curves and stderrs (the core's).
-      let effect = null;
-      let error = null;
-      try {
-        effect = plain(qsd.compare_effect(JSON.parse(msg.a), JSON.parse(msg.b)));
-      } catch (e) {
-        if (isFatal(e)) throw e;
-        error = errorMessage(e);
-      }
-      self.postMessage({ type: 'compared', id: msg.id, effect, error });
+      answer(msg, 'compared', 'effect', () => plain(qsd.compare_effect(JSON.parse(msg.a), JSON.parse(msg.b))));
       break;
-    }
-    case 'plan-sweep': {
-      let scales = null;
-      let error = null;
-      try {
-        scales = Array.from(qsd.plan_sweep(msg.config, msg.scales));
-      } catch (e) {
-        if (isFatal(e)) throw e;
-        error = typedError(e);
-      }
-      self.postMessage({ type: 'planned', id: msg.id, scales, error });
+    case 'plan-sweep':
+      answer(msg, 'planned', 'scales', () => Array.from(qsd.plan_sweep(msg.config, msg.scales)), typedError);
       break;
-    }
+    case 'play':
+      // Be the arm: the student's cells so far, scored as the learner's episodes are.
+      answer(msg, 'played', 'played', () => plain(qsd.play_moves(msg.config, Uint32Array.from(msg.cells))), typedError);
+      break;
     case 'train':
       if (msg.pace) train.pace = msg.pace;
       if (!ensureLab(msg.config, 'train')) break;
@@ -385,18 +389,9 @@ function handle(msg) {
       freeLab();
       self.postMessage({ type: 'reset-done' });
       break;
-    case 'optimum': {
-      let optimum = null;
-      let error = null;
-      try {
-        optimum = plain(qsd.optimum(msg.config));
-      } catch (e) {
-        if (isFatal(e)) throw e;
-        error = errorMessage(e);
-      }
-      self.postMessage({ type: 'optimum', id: msg.id, optimum, error });
+    case 'optimum':
+      answer(msg, 'optimum', 'optimum', () => plain(qsd.optimum(msg.config)));
       break;
-    }
     case 'assemble':
       self.postMessage({ type: 'assembled', id: msg.id, json: qsd.assemble_sweep(msg.config, msg.reports.map((r) => JSON.parse(r))) });
       break;

@@ -95,8 +95,15 @@ export function createGreedySummary(app) {
     return { run: ins.run, tour: a.greedy };
   }
 
+  /** What the summary was last drawn from: it is drawn again only when one of them changed. */
+  let drawn = [];
+
+  /** A view of the store (derived-views.js): the summary of the last result and the inspected run. */
   function update() {
-    const { result } = session;
+    const { result, inspect: ins } = session;
+    const from = [result, ins.answer, ins.config, ins.run];
+    if (from.every((v, i) => v === drawn[i])) return;
+    drawn = from;
     const g = result?.parsed.greedy;
     const has = Boolean(g?.tours);
     $('greedy-summary').hidden = !has;

@@ -8,6 +8,7 @@
 
 import { toConfig } from '../app/state.js';
 import { say } from '../app/notices.js';
+import { download } from './export.js';
 import { drawShown, shownState, stateWords, titleOf, tourText, writeUpdate } from '../views/inspector-view.js';
 import { startState } from '../views/layout.js';
 import { armProblem } from './state-picker.js';
@@ -142,9 +143,8 @@ export function createInspector(app) {
     $('tour-text').textContent = showTour ? tourText(b.tour, { whose: b.whose, start, objects }) : tourAsked ? notOverPick : '';
     if (ins.source === 'run') writeUpdate(ins.answer, ins.config);
     else $('update-panel').hidden = true;
-    app.picker.sync(b.shown.state, cols, b.config.algorithm);
-    app.greedySummary.update();
-    app.buttons.update();
+    // The state picker's buttons follow this layout (a view of the store: state-picker.js).
+    ins.shownLayout = { state: b.shown.state, cols, algorithm: b.config.algorithm };
   }
 
   /** Queue a redraw of what is shown (a picked state edited, a checkbox flipped). */
@@ -186,39 +186,64 @@ export function createInspector(app) {
    * @param {boolean} on
    */
   function setPicking(on) {
+    ins.picking = on;
     if (!on) {
       ins.pick = null;
-      app.picker.sync(null);
       return ins.active ? redraw() : Promise.resolve();
     }
     if (!app.validation.canStart()) {
-      app.picker.sync(null);
+      ins.picking = false;
       return Promise.resolve();
     }
     return queue(async () => {
-      if (!(await ensureSource())) return app.picker.sync(null);
+      if (!(await ensureSource())) {
+        ins.picking = false;
+        return;
+      }
       const { shown } = base();
       ins.pick ??= { state: shown.state, arm: shown.arm };
       await render();
     });
   }
 
-  $('step-move').addEventListener('click', () => step('move'));
-  $('step-back').addEventListener('click', () => step('back'));
-  $('step-to-end').addEventListener('click', () => step('episode'));
-  $('finish-run').addEventListener('click', () => step('finish'));
+  /** Change the picked state (`change` edits `{state, arm}`) and show it; nothing picked: nothing to do. */
+  function editPick(change) {
+    if (!ins.pick) return Promise.resolve();
+    change(ins.pick);
+    return redraw();
+  }
+
+  /** Save the inspected run's Q-table as a file, trained to its end first (the CLI saves a trained run). */
+  function saveQ() {
+    if (!app.validation.canStart()) return Promise.resolve();
+    return queue(async () => {
+      if (!(await ensure())) return;
+      if (!ins.answer.position.finished) await stepNow('finish');
+      const { text } = await app.engine.request({ type: 'save-q' });
+      const name = `qsd-q-table-run${ins.run + 1}.json`;
+      ins.savedText = text;
+      download(name, text, 'application/json');
+      say(`Saved run ${ins.run + 1}’s Q-table as ${name} (qsd train --save-q ${name} --run ${ins.run}).`, true);
+    });
+  }
+
+  const { actions } = app;
+  $('step-move').addEventListener('click', () => actions.inspectStep('move'));
+  $('step-back').addEventListener('click', () => actions.inspectStep('back'));
+  $('step-to-end').addEventListener('click', () => actions.inspectStep('episode'));
+  $('finish-run').addEventListener('click', () => actions.inspectStep('finish'));
   for (const id of ['show-q', 'show-tour']) {
     $(id).addEventListener('change', () => {
-      if ($(id).checked) showNow();
-      else if (ins.active) redraw();
+      if ($(id).checked) actions.inspectShow();
+      else if (ins.active) actions.inspectRedraw();
     });
   }
   $('f-inspect-run').addEventListener('change', () => {
     $('f-inspect-run').value = String(pickedRun() + 1);
     if (ins.active) {
       ins.source = 'run';
-      showNow();
-    } else app.greedySummary.update();
+      actions.inspectShow();
+    }
   });
 
   document.addEventListener('keydown', (e) => {
@@ -230,7 +255,7 @@ export function createInspector(app) {
     const key = e.key.toLowerCase();
     if (KEYS[key]) {
       e.preventDefault();
-      step(KEYS[key]);
+      actions.inspectStep(KEYS[key]);
     } else if (TOGGLES[key]) {
       e.preventDefault();
       $(TOGGLES[key]).click();
@@ -268,5 +293,5 @@ export function createInspector(app) {
     }
   }
 
-  return { step, stepNow, settingsChanged, showNow, setPicking, release, ensure, pickedRun, queue, render, redraw };
+  return { step, settingsChanged, showNow, setPicking, editPick, saveQ, release, redraw };
 }

@@ -80,8 +80,7 @@ export function createLessonPanel(app) {
     clearTimeout(session.retrainTimer);
     session.retrainTimer = 0;
     // The rest of the link is the page's own (valid): a warning is about the lesson's settings.
-    await app.hash.loadHash(params.toString().replace(/%2C/gi, ','), { what: 'Lesson setting' });
-    app.hash.writeHash();
+    await app.actions.loadLink(params.toString().replace(/%2C/gi, ','), { what: 'Lesson setting' });
   }
 
   async function doIt() {
@@ -114,8 +113,7 @@ export function createLessonPanel(app) {
         } else if (action === 'sweep') {
           const before = session.sweep.last;
           // Its plan is the core's (a worker request): wait for that decision, not a clock.
-          await app.sweeps.run();
-          app.store.changed();
+          await app.actions.sweep();
           if (!session.sweep.active) return;
           await until(() => !session.sweep.active && session.sweep.last !== before, 600_000);
         } else if (action === 'show-greedy') $('show-greedy').click();
@@ -135,7 +133,6 @@ export function createLessonPanel(app) {
   /** Go to another step: the link says which (it stays shareable), the settings stay as they are. */
   function go(by) {
     session.state.step = Math.max(1, Math.min(shown.lesson.steps.length, stepOf(shown.lesson) + by));
-    app.hash.writeHash();
     show();
     $('lesson-title').focus();
   }
@@ -145,7 +142,6 @@ export function createLessonPanel(app) {
   $('lesson-next').addEventListener('click', () => go(1));
   $('lesson-close').addEventListener('click', () => {
     Object.assign(session.state, { lesson: '', step: 1 });
-    app.hash.writeHash();
     close(null);
   });
 

@@ -4,7 +4,6 @@
 // (the core judges it: a file not ours, or not fitting its own layout, is
 // refused with the core's message), shows its values and plays its greedy tour.
 
-import { download } from './export.js';
 import { say } from '../app/notices.js';
 import { GRID_MAX, GRID_MIN, toConfig } from '../app/state.js';
 import { cellName } from '../views/update-text.js';
@@ -23,22 +22,7 @@ export function createQFile(app) {
     $('q-file-error').hidden = false;
   }
 
-  $('save-q').addEventListener('click', () => {
-    if (!app.validation.canStart()) return;
-    app.inspector.queue(async () => {
-      if (!(await app.inspector.ensure())) return;
-      const ins = session.inspect;
-      if (!ins.answer.position.finished) {
-        // The CLI saves a trained run: train the rest of this one first.
-        await app.inspector.stepNow('finish');
-      }
-      const { text } = await app.engine.request({ type: 'save-q' });
-      const name = `qsd-q-table-run${ins.run + 1}.json`;
-      session.inspect.savedText = text;
-      download(name, text, 'application/json');
-      say(`Saved run ${ins.run + 1}’s Q-table as ${name} (qsd train --save-q ${name} --run ${ins.run}).`, true);
-    });
-  });
+  $('save-q').addEventListener('click', () => app.actions.saveQ());
 
   $('load-q').addEventListener('change', async () => {
     const file = $('load-q').files?.[0];
@@ -75,7 +59,7 @@ export function createQFile(app) {
       // Its values at the start state (or at the picked one), on the picture.
       session.inspect.source = 'loaded';
       $('show-q').checked = true;
-      app.inspector.redraw();
+      app.actions.inspectRedraw();
     } else {
       session.inspect.source = 'run';
       const objects = config.objects.length ? `, objects on ${config.objects.map(cellName).join(', ')}` : ', no objects';

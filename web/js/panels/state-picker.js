@@ -42,16 +42,14 @@ export function createStatePicker(app) {
   const plainLabel = canvas.getAttribute('aria-label');
   /** The layout the buttons were built for (the state text with its bits zeroed), and its columns. */
   let built = '';
+  /** Whether the sync last ticked Pick a state. */
+  let shownTicked = false;
 
   /** Picking is on (the checkbox). */
   const active = () => $('pick-state').checked;
 
   /** Edit the picked state and redraw (ignored when nothing is picked). */
-  function edit(change) {
-    if (!ins.pick) return;
-    change(ins.pick);
-    app.inspector.redraw();
-  }
+  const edit = (change) => app.actions.editPick(change);
 
   function toggleClean(g) {
     if (ins.pick?.state[g] === '-') {
@@ -95,18 +93,24 @@ export function createStatePicker(app) {
   }
 
   /**
-   * Show the picker for the picked state (or hide it, with `layout` null).
-   * @param {string|null} layout the shown source's state text (its objects fix the buttons)
-   * @param {number} [cols]
-   * @param {string} [algorithm] the shown table's rule (only `aware` tells arm cells apart)
+   * A view of the store (derived-views.js): the picker for the picked state, over the layout
+   * the inspector shows (`inspect.shownLayout`: its state text, columns and rule), or hidden.
    */
-  function sync(layout, cols, algorithm) {
-    const pick = ins.pick;
-    const on = Boolean(pick && layout);
+  function sync() {
+    const { pick, shownLayout } = ins;
+    const on = Boolean(pick && shownLayout);
     $('state-picker').hidden = !on;
-    $('pick-state').checked = on;
-    canvas.setAttribute('aria-label', on ? CANVAS_LABEL.picking : plainLabel);
-    if (!on) return;
+    // Ticked while a pick is asked for and not answered yet, too. Written only when that
+    // changes: a redraw between the user's click and its change event must not undo the click.
+    const ticked = on || Boolean(ins.picking);
+    if (ticked !== shownTicked) $('pick-state').checked = ticked;
+    shownTicked = ticked;
+    if (!on) {
+      canvas.setAttribute('aria-label', plainLabel);
+      return;
+    }
+    const { cols, algorithm } = shownLayout;
+    canvas.setAttribute('aria-label', CANVAS_LABEL.picking);
     const key = `${pick.state.replace(/1/g, '0')}/${cols}`;
     if (key !== built) {
       build(pick.state, cols);
@@ -132,10 +136,9 @@ export function createStatePicker(app) {
     else toggleClean(g);
   }
 
-  $('pick-state').addEventListener('change', () => app.inspector.setPicking($('pick-state').checked));
+  $('pick-state').addEventListener('change', () => app.actions.pickState($('pick-state').checked));
   $('pick-live').addEventListener('click', () => {
-    $('pick-state').checked = false;
-    app.inspector.setPicking(false);
+    app.actions.pickState(false);
     $('pick-state').focus();
   });
   $('pick-arm').addEventListener('change', () => {

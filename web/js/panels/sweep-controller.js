@@ -54,25 +54,26 @@ export function createSweepController(app) {
       },
       onError(message) {
         if (sweep.active === active) sweepFailed(message);
+        app.store.changed();
       },
     });
     sweep.pool = active.pool;
     $('sweep-progress').value = 0;
     say(`Sweep: starting ${scales.length} scale factors on ${workers} worker${workers === 1 ? '' : 's'}…`, true);
-    app.buttons.update();
   }
 
   /** One worker (the page's engine) builds the sweep JSON from the per-scale results. */
   function assemble(active) {
     active.assemblies = (active.assemblies ?? 0) + 1;
     app.engine.request({ type: 'assemble', config: active.config, reports: active.reports }).then(
-      (answer) => { if (sweep.active === active) onSweepDone(answer.json); },
+      (answer) => { if (sweep.active === active) onSweepDone(answer.json); app.store.changed(); },
       (e) => {
         if (sweep.active !== active) return;
         // A restart rejects the request; the engine's next `ready` calls assembleAgain.
         if (e.restarted && active.assemblies < MAX_ASSEMBLIES) {
           say(`The engine restarted while assembling the sweep; its ${active.reports.length} finished scale factors are kept and it is assembled again.`, true);
         } else sweepFailed(e.message);
+        app.store.changed();
       },
     );
   }
@@ -83,7 +84,7 @@ export function createSweepController(app) {
     if (active?.reports) assemble(active);
   }
 
-  /** Stop every sweep worker and forget the sweep. */
+  /** Stop every sweep worker and forget the sweep (none running: nothing to do). */
   function cancelSweep() {
     sweep.active?.pool?.stop();
     sweep.active = null;
@@ -94,7 +95,6 @@ export function createSweepController(app) {
     cancelSweep();
     showRunError(`The sweep failed: ${message}`);
     say(`The sweep failed: ${message}`, true);
-    app.buttons.update();
   }
 
   function onSweepDone(json) {
@@ -102,35 +102,38 @@ export function createSweepController(app) {
     sweep.last = { json, parsed: JSON.parse(json) };
     $('sweep-progress').value = 1;
     views.sweep.show(sweep.last.parsed);
-    app.reload.save();
     const { optimum_scale: fig8, balanced_scale: balanced } = sweep.last.parsed;
     const pick = (name, s) => (Number.isFinite(s) ? `${name} s = ${s.toFixed(2)}` : null);
     const picks = [pick('Fig. 8 rule', fig8), pick('balanced rule', balanced)].filter(Boolean);
     say(picks.length ? `Sweep finished: ${picks.join('; ')}.` : 'Sweep finished.', true);
-    app.buttons.update();
   }
 
-  $('run-sweep').addEventListener('click', runSweep);
-
-  $('cancel-sweep').addEventListener('click', () => {
+  /** Cancel: the user stops the sweep in progress. */
+  function cancel() {
     if (!sweep.active) return say('No sweep is running.', true);
     cancelSweep();
     say('Sweep cancelled.', true);
-    app.buttons.update();
-  });
-
-  /** Put a pick of the last sweep in the s control (a retrain follows, as for any change). */
-  function usePick(key, name) {
-    const s = sweep.last?.parsed[key];
-    if (!Number.isFinite(s)) return say('Run a sweep first.', true);
-    session.state.scale = s;
-    app.settings.showControls();
-    app.settings.onFieldChange('scale');
-    say(`Scale factor s set to the ${name}, ${s}.`, true);
   }
 
-  $('use-optimum').addEventListener('click', () => usePick('optimum_scale', 'Fig. 8 pick'));
-  $('use-balanced').addEventListener('click', () => usePick('balanced_scale', 'balanced pick'));
+  /**
+   * Put a pick of the last sweep in the settings' s; false when there is none (the action then
+   * shows it and retrains, as for any change).
+   */
+  function pickScale(key, name) {
+    const s = sweep.last?.parsed[key];
+    if (!Number.isFinite(s)) {
+      say('Run a sweep first.', true);
+      return false;
+    }
+    session.state.scale = s;
+    say(`Scale factor s set to the ${name}, ${s}.`, true);
+    return true;
+  }
 
-  return { cancelSweep, assembleAgain, run: runSweep };
+  $('run-sweep').addEventListener('click', () => app.actions.sweep());
+  $('cancel-sweep').addEventListener('click', () => app.actions.cancelSweep());
+  $('use-optimum').addEventListener('click', () => app.actions.usePick('optimum_scale', 'Fig. 8 pick'));
+  $('use-balanced').addEventListener('click', () => app.actions.usePick('balanced_scale', 'balanced pick'));
+
+  return { run: runSweep, cancel, cancelSweep, assembleAgain, pickScale };
 }

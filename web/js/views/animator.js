@@ -52,6 +52,25 @@ export class EpisodeAnimator {
     this.begin(sequence, meta);
   }
 
+  /**
+   * Show an episode that is being made move by move (Be the arm): every cell but the last is
+   * reached at once, and the arm moves to the last one from the one before (from `start`, or
+   * no move when it is null, for the first).
+   * @param {ArrayLike<number>} sequence
+   * @param {{ kind: string, label: string }} meta
+   * @param {number|null} start the cell the arm starts the episode over (null: the first move is free)
+   */
+  extend(sequence, meta, start) {
+    const cells = Array.from(sequence);
+    if (cells.length === 0) return;
+    this.pending = null;
+    const offset = start === null ? 1 : 0;
+    const shown = Math.max(0, cells.length - 1 - offset);
+    this.current = { sequence: cells, ...meta, startedAt: performance.now() - (shown * 1000) / this.speed, start };
+    if (!this.raf) this.raf = requestAnimationFrame((t) => this.tick(t));
+    this.emit(performance.now());
+  }
+
   /** Offer a live episode: shown after the current one, or now if idle. */
   offer(sequence, meta) {
     if (!sequence || sequence.length === 0) return;
