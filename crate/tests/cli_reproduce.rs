@@ -1,4 +1,4 @@
-//! `qsd reproduce`: the README's reproduction section is its markdown, the replica presets stay
+//! `qsd reproduce`: docs/reproduction.md's tables are its markdown, the replica presets stay
 //! within their bars on other seeds, and bad requests are refused before any training.
 
 mod common;
@@ -9,17 +9,20 @@ const BEGIN: &str = "<!-- qsd reproduce --format markdown: begin -->\n";
 const END: &str = "<!-- qsd reproduce --format markdown: end -->";
 
 #[test]
-fn the_readme_reproduction_section_is_the_commands_markdown() {
-    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../README.md"))
-        .expect("README.md");
-    let start = readme.find(BEGIN).expect("README: the begin marker") + BEGIN.len();
-    let end = readme[start..].find(END).expect("README: the end marker") + start;
+fn the_documented_reproduction_is_the_commands_markdown() {
+    let readme = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../docs/reproduction.md"
+    ))
+    .expect("docs/reproduction.md");
+    let start = readme.find(BEGIN).expect("docs/reproduction.md: the begin marker") + BEGIN.len();
+    let end = readme[start..].find(END).expect("docs/reproduction.md: the end marker") + start;
     let section = readme[start..end].trim();
     let printed = ok(&["reproduce", "--format", "markdown"]);
     assert_eq!(
         section,
         printed.trim(),
-        "README's reproduction section differs from `qsd reproduce --format markdown`; paste its output between the markers"
+        "docs/reproduction.md's tables differ from `qsd reproduce --format markdown`; paste its output between the markers"
     );
 }
 
