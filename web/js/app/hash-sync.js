@@ -6,6 +6,7 @@ import { say, showUrlWarnings } from './notices.js';
 import { parseHash, serialiseHash } from './state.js';
 import { applyPageSettings } from './page-settings.js';
 import { showGrid } from './grid-sync.js';
+import { shareLink } from './share-link.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -71,11 +72,15 @@ export function createHashSync(app) {
 
   $('copy-link').addEventListener('click', async () => {
     writeHash();
+    // The students' link unless the teacher asks for the teacher/presenter view (share-link.js).
+    const keep = $('link-teacher').checked;
+    const link = shareLink(location.href, keep);
+    const what = keep || link === location.href ? 'it opens the lab with these settings' : 'it opens the lab with these settings, without the teacher notes or large type';
     try {
-      await navigator.clipboard.writeText(location.href);
-      say('Link copied: it opens the lab with these settings.', true);
+      await navigator.clipboard.writeText(link);
+      say(`Link copied: ${what}.`, true);
     } catch {
-      say(`Copy this link: ${location.href}`, true);
+      say(`Copy this link (${what}): ${link}`, true);
     }
   });
 

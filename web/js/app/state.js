@@ -73,9 +73,11 @@ const PAGE_FIELDS = {
   // A lesson from web/lessons/ and its step (lesson-panel.js).
   lesson: { type: 'name', url: 'lesson', label: 'Lesson' },
   step: { type: 'number', url: 'step', label: 'Lesson step', min: 1, max: 50, integer: true },
+  // The lesson's teacher notes shown (a teacher's own link; Copy link leaves it out, share-link.js).
+  teacher: { type: 'bool', url: 'teacher', label: 'Teacher notes' },
 };
 
-export const PAGE_DEFAULTS = { pace: 'max', speed: 4, classroom: false, presenter: false, distance_view: 'step', auto: true, bands: true, lesson: '', step: 1 };
+export const PAGE_DEFAULTS = { pace: 'max', speed: 4, classroom: false, presenter: false, distance_view: 'step', auto: true, bands: true, lesson: '', step: 1, teacher: false };
 
 /**
  * Every field by state key. A null-prototype object, so a link key such as
