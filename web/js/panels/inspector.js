@@ -115,10 +115,13 @@ export function createInspector(app) {
       say(`Inspector: ${armProblem(ins.pick.state, ins.pick.arm)}; the arm is taken back to not moved yet.`, true);
       ins.pick.arm = null;
     }
+    if (!ins.pick) ins.pickedRow = null;
     if (ins.pick) {
       const { state, arm } = ins.pick;
       const answer = await app.engine.request({ type: 'inspect-row', state, arm, loaded: ins.source === 'loaded' });
       if (answer.error) return say(`Inspector: ${answer.error.message}`, true);
+      // Kept for the lesson's facts (lesson-panel.js): the picked state's row, as drawn.
+      ins.pickedRow = { state, arm, row: answer.row };
       shown = { state, arm, chosen: null, values: answer.row, after: null };
       // A row still all zeros is worth saying: every cell ties, nothing has been learned there.
       const untouched = answer.row.every((v) => v === 0) ? ' (every value still 0: nothing learned for this state yet)' : '';

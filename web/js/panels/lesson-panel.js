@@ -1,22 +1,46 @@
 // The lesson panel: `lesson=NAME` (and `step=N`) in the link opens a guided
-// sequence from web/lessons/NAME.json — the step's text, a question for the
-// class, Back / Next (each step is a link of its own) and "Do it", which sets
-// the step's settings and runs what the step asks (keep, train, sweep, show a
-// policy). A malformed or missing lesson gets a message naming the problem.
+// sequence from web/lessons/NAME.json — the step's text, a prediction asked
+// first (lesson-predict.js), Back / Next (each step is a link of its own) and
+// "Do it", which sets the step's settings and runs what the step asks
+// (lesson-do.js), then reveals the result beside the prediction (lesson-facts.js)
+// and brings what the question is about into view. `teacher=1` shows the step's
+// teacher notes. A malformed or missing lesson, or a step it does not have, gets
+// a one-line message naming the problem.
 
-import { say } from '../app/notices.js';
-import { fieldOfUrl, serialiseHash } from '../app/state.js';
+import { fieldOfUrl } from '../app/state.js';
+import { pinned } from '../app/compare.js';
 import { checkLesson, NAME, settingsKey } from './lesson.js';
+import { revealText } from './lesson-facts.js';
+import { predictionProblem, readPrediction, showPrediction } from './lesson-predict.js';
+import { runStep } from './lesson-do.js';
 
 const $ = (id) => document.getElementById(id);
 
-/** Resolves once `done()` is true (checked every 50 ms), or after `ms`. */
-function until(done, ms = 120_000) {
-  return new Promise((resolve) => {
-    const start = performance.now();
-    const tick = () => (done() || performance.now() - start > ms ? resolve() : setTimeout(tick, 50));
-    tick();
-  });
+/** A JSON text parsed once (the same text gives the same object). */
+const parsed = new Map();
+function parseOnce(text) {
+  if (typeof text !== 'string') return null;
+  if (!parsed.has(text)) {
+    if (parsed.size > 8) parsed.clear();
+    parsed.set(text, JSON.parse(text));
+  }
+  return parsed.get(text);
+}
+
+/** Bring `el` into view unless it is already wholly in the window (or as much of it as fits). */
+function bringIntoView(el) {
+  const r = el.getBoundingClientRect();
+  const h = window.innerHeight || document.documentElement.clientHeight;
+  const inView = r.top >= 0 && (r.bottom <= h || r.top < h * 0.25);
+  if (!inView) el.scrollIntoView({ block: r.height > h ? 'start' : 'nearest' });
+}
+
+/** The element a step's question is about: its `show`, else the sweep's tables, the table picture or the curves. */
+function aboutOf(step) {
+  if (step.show && $(step.show)) return $(step.show);
+  if (step.do.includes('sweep')) return $('panel-sweep');
+  if (step.do.some((a) => a.startsWith('show-') || a.includes('state') || a.startsWith('step-') || a === 'finish-run')) return $('table-canvas');
+  return $('charts-heading').parentElement;
 }
 
 /** @param {object} app the page (main.js) */
@@ -24,17 +48,21 @@ export function createLessonPanel(app) {
   const { session } = app;
   const panel = $('lesson');
   let shown = null; // { name, lesson }
+  /** The lesson and step the panel shows now ("name#step"): its prediction form is kept while it is. */
+  let shownStep = '';
 
   function close(message) {
     panel.hidden = !message;
     $('lesson-title').textContent = message ? 'Lesson' : '';
-    $('lesson-text').textContent = message ?? '';
-    $('lesson-question').hidden = true;
-    $('lesson-nav').hidden = true;
+    $('lesson-text').textContent = '';
+    $('lesson-message').textContent = message ?? '';
+    $('lesson-message').hidden = !message;
+    for (const id of ['lesson-question', 'lesson-nav', 'lesson-predict', 'lesson-reveal', 'lesson-teacher']) $(id).hidden = true;
     shown = null;
+    shownStep = '';
   }
 
-  /** The step shown (1-based): the link's, a whole number within the lesson (the link reader refuses a fraction). */
+  /** The step shown (1-based), within the lesson. */
   const stepOf = (lesson) => Math.min(lesson.steps.length, Math.max(1, Math.round(session.state.step) || 1));
 
   async function load(name) {
@@ -50,6 +78,18 @@ export function createLessonPanel(app) {
     return checkLesson(data, (key) => settingsKey(key, fieldOfUrl));
   }
 
+  /** What a step's facts are read from: the core's JSON the page holds now. */
+  function sources() {
+    return {
+      result: parseOnce(session.result?.json),
+      pinned: parseOnce(pinned(session.kept)?.json),
+      sweep: parseOnce(session.sweep.last?.json),
+      optimum: session.optimum,
+      inspect: session.inspect.answer,
+      picked: session.inspect.pickedRow ?? null,
+    };
+  }
+
   /** Show the lesson and step the settings name (after the link is read, and on every change of it). */
   async function show() {
     const { lesson: name } = session.state;
@@ -60,73 +100,62 @@ export function createLessonPanel(app) {
       shown = { name, lesson: r.lesson };
     }
     const { lesson } = shown;
+    const asked = Math.round(session.state.step) || 1;
     const i = stepOf(lesson);
     const s = lesson.steps[i - 1];
     panel.hidden = false;
     $('lesson-title').textContent = `${lesson.title} — step ${i} of ${lesson.steps.length}`;
+    $('lesson-message').hidden = asked === i;
+    $('lesson-message').textContent = asked === i ? '' : `This lesson has ${lesson.steps.length} steps, so there is no step ${asked}: showing step ${i}.`;
     $('lesson-text').textContent = s.text;
     $('lesson-question').hidden = !s.question;
     $('lesson-question-text').textContent = s.question;
+    $('lesson-teacher').hidden = !(session.state.teacher && s.teacher);
+    $('lesson-teacher-text').textContent = session.state.teacher ? s.teacher : '';
     $('lesson-nav').hidden = false;
     $('lesson-back').hidden = i <= 1;
     $('lesson-next').hidden = i >= lesson.steps.length;
-    $('lesson-do').hidden = s.do.length === 0 && Object.keys(s.settings).length === 0;
+    // A step with nothing to run still has a Do it when it reveals or shows something.
+    $('lesson-do').hidden = s.do.length === 0 && Object.keys(s.settings).length === 0 && !s.reveal && !s.show;
+    // A new step starts with an empty prediction and nothing revealed; the same step (its
+    // settings read again while Do it runs) keeps what the class typed.
+    const key = `${name}#${i}`;
+    if (key !== shownStep) {
+      shownStep = key;
+      showPrediction(s.predict);
+      $('lesson-reveal').hidden = true;
+      $('lesson-reveal').textContent = '';
+    }
   }
 
-  /** Set the step's settings (through the core's rule, as a link would) without retraining by itself. */
-  async function apply(settings) {
-    const params = new URLSearchParams(serialiseHash(session.state));
-    for (const [k, v] of Object.entries(settings)) params.set(k, String(v));
-    clearTimeout(session.retrainTimer);
-    session.retrainTimer = 0;
-    // The rest of the link is the page's own (valid): a warning is about the lesson's settings.
-    await app.hash.loadHash(params.toString().replace(/%2C/gi, ','), { what: 'Lesson setting' });
-    app.hash.writeHash();
+  /** After Do it: what the class predicted beside what the page shows. */
+  function reveal(s, prediction) {
+    if (!s.reveal) return;
+    const r = revealText(sources(), s.reveal);
+    const said = 'error' in r ? `The page cannot show the result yet: ${r.error}; do the lesson's earlier steps first.` : `The page shows ${r.text}`;
+    const before = !s.predict ? '' : prediction.text ? `You predicted ${prediction.text}; ` : 'You made no prediction; ';
+    $('lesson-reveal').textContent = `${before}${before ? said.charAt(0).toLowerCase() + said.slice(1) : said}`;
+    $('lesson-reveal').hidden = false;
   }
 
   async function doIt() {
     if (!shown) return;
     const s = shown.lesson.steps[stepOf(shown.lesson) - 1];
+    const prediction = readPrediction(s.predict);
+    if (prediction.error) return predictionProblem(prediction.error);
+    predictionProblem(null);
     const button = $('lesson-do');
+    if (button.getAttribute('aria-disabled') === 'true') return;
     button.setAttribute('aria-disabled', 'true');
     try {
-      let applied = false;
-      const settle = async () => {
-        if (applied) return;
-        applied = true;
-        await apply(s.settings);
-      };
-      for (const action of s.do) {
-        if (action === 'keep') {
-          if (session.run.curves) $('keep').click();
-          continue;
-        }
-        await settle();
-        if (action === 'train') {
-          const before = session.run.id;
-          $('train').click();
-          // Train decides at once once the controls have settled (a refusal, a declined long-run
-          // confirm, or a start): after that and one task, a run that has not started never will.
-          await app.views.controls.settled();
-          await new Promise((resolve) => setTimeout(resolve, 0));
-          if (session.run.id === before && session.run.status !== 'running') return;
-          await until(() => session.run.id !== before && session.run.status !== 'running');
-        } else if (action === 'sweep') {
-          const before = session.sweep.last;
-          // Its plan is the core's (a worker request): wait for that decision, not a clock.
-          await app.sweeps.run();
-          app.store.changed();
-          if (!session.sweep.active) return;
-          await until(() => !session.sweep.active && session.sweep.last !== before, 600_000);
-        } else if (action === 'show-greedy') $('show-greedy').click();
-        else if (action === 'show-optimum') $('show-optimum').click();
-      }
-      await settle();
-      if (s.question) say(`Ask the class: ${s.question}`, true);
-      // Bring what the question is about into view: the sweep's tables, else the stage's curves
-      // (on a wide screen the stage is always in view; on a phone it is above the lesson).
-      const about = s.do.includes('sweep') ? $('panel-sweep') : s.do.some((a) => a.startsWith('show-')) ? $('table-canvas') : $('charts-heading').parentElement;
-      about.scrollIntoView({ block: 'nearest' });
+      if (!(await runStep(app, s))) return;
+      app.store.flush?.();
+      reveal(s, prediction);
+      bringIntoView(aboutOf(s));
+    } catch (e) {
+      // Never an exception on the page: say what went wrong in the lesson's own line.
+      $('lesson-message').textContent = `Do it stopped: ${e.message}`;
+      $('lesson-message').hidden = false;
     } finally {
       button.setAttribute('aria-disabled', 'false');
     }
@@ -149,5 +178,5 @@ export function createLessonPanel(app) {
     close(null);
   });
 
-  return { show };
+  return { show, sources };
 }
