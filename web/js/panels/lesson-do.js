@@ -2,7 +2,7 @@
 // would) and run what it asks, in order, each action waiting until the page has done it
 // (a training finished, a sweep assembled, the inspector's answer drawn).
 
-import { serialiseHash } from '../app/state.js';
+import { FIELDS, defaultsFor, fieldOfUrl, formatField, serialiseHash } from '../app/state.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -32,6 +32,18 @@ export async function runStep(app, step) {
   /** Set the step's settings without retraining by itself. */
   async function apply() {
     const params = new URLSearchParams(serialiseHash(session.state));
+    // A step that names a preset loads that preset's values where the link has the old
+    // preset's (every link states them, and they would win over the new preset field by
+    // field); a value the teacher changed stays.
+    if (Object.hasOwn(step.settings, 'preset')) {
+      const defaults = defaultsFor(session.state.preset);
+      for (const key of [...params.keys()]) {
+        const name = fieldOfUrl(key);
+        if (!(FIELDS[name]?.config || name === 'scales') || name === 'preset') continue;
+        const own = name === 'scales' ? session.state.scales === defaults.scales : formatField(name, session.state[name]) === formatField(name, defaults[name]);
+        if (own) params.delete(key);
+      }
+    }
     for (const [k, v] of Object.entries(step.settings)) params.set(k, String(v));
     clearTimeout(session.retrainTimer);
     session.retrainTimer = 0;
