@@ -205,7 +205,7 @@ test('a prediction is revealed beside the result; a bad prediction or step gets 
   await box.fill('70');
   await doIt(page);
   assert.equal(await page.locator('#lesson-predict-error').isVisible(), false);
-  assert.match(await page.locator('#lesson-reveal').textContent(), /^You predicted 70 %; the page shows a highest success rate of 85\.8%/);
+  assert.match(await page.locator('#lesson-reveal').textContent(), /^You predicted 70%; the page shows a highest success rate of 85\.8%/);
   await page.getByRole('button', { name: 'Next', exact: true }).click();
   await page.getByRole('region', { name: /step 2 of 4/ }).waitFor();
   assert.equal(await page.locator('#lesson-reveal').isVisible(), false, 'a new step reveals nothing before its Do it');

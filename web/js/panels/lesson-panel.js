@@ -32,7 +32,8 @@ function bringIntoView(el) {
   const r = el.getBoundingClientRect();
   const h = window.innerHeight || document.documentElement.clientHeight;
   const inView = r.top >= 0 && (r.bottom <= h || r.top < h * 0.25);
-  if (!inView) el.scrollIntoView({ block: r.height > h ? 'start' : 'nearest' });
+  // Centred when it fits, so a bar docked at the top of a phone's screen never covers it.
+  if (!inView) el.scrollIntoView({ block: r.height > h * 0.6 ? 'start' : 'center' });
 }
 
 /** The element a step's question is about: its `show`, else the sweep's tables, the table picture or the curves. */
@@ -50,6 +51,8 @@ export function createLessonPanel(app) {
   let shown = null; // { name, lesson }
   /** The lesson and step the panel shows now ("name#step"): its prediction form is kept while it is. */
   let shownStep = '';
+  /** The step whose result has been revealed ("name#step", '' none): its question stays shown. */
+  let revealedStep = '';
 
   function close(message) {
     panel.hidden = !message;
@@ -108,7 +111,8 @@ export function createLessonPanel(app) {
     $('lesson-message').hidden = asked === i;
     $('lesson-message').textContent = asked === i ? '' : `This lesson has ${lesson.steps.length} steps, so there is no step ${asked}: showing step ${i}.`;
     $('lesson-text').textContent = s.text;
-    $('lesson-question').hidden = !s.question;
+    // A step that asks a prediction first keeps its question (which may tell) until Do it.
+    $('lesson-question').hidden = !s.question || (Boolean(s.predict) && revealedStep !== `${name}#${i}`);
     $('lesson-question-text').textContent = s.question;
     $('lesson-teacher').hidden = !(session.state.teacher && s.teacher);
     $('lesson-teacher-text').textContent = session.state.teacher ? s.teacher : '';
@@ -125,6 +129,8 @@ export function createLessonPanel(app) {
       showPrediction(s.predict);
       $('lesson-reveal').hidden = true;
       $('lesson-reveal').textContent = '';
+      revealedStep = '';
+      $('lesson-question').hidden = !s.question || Boolean(s.predict);
     }
   }
 
@@ -136,6 +142,8 @@ export function createLessonPanel(app) {
     const before = !s.predict ? '' : prediction.text ? `You predicted ${prediction.text}; ` : 'You made no prediction; ';
     $('lesson-reveal').textContent = `${before}${before ? said.charAt(0).toLowerCase() + said.slice(1) : said}`;
     $('lesson-reveal').hidden = false;
+    $('lesson-question').hidden = !s.question;
+    revealedStep = shownStep;
   }
 
   async function doIt() {

@@ -10,7 +10,7 @@ export function readPrediction(predict) {
   if (!predict) return { none: true };
   if (predict.choices) {
     const picked = document.querySelector('#lesson-predict input[name="lesson-choice"]:checked');
-    return picked ? { text: predict.choices[Number(picked.value)] } : { none: true };
+    return picked ? { text: `“${predict.choices[Number(picked.value)]}”` } : { none: true };
   }
   const raw = $('lesson-predict-number').value.trim();
   if (raw === '') return { none: true };
@@ -18,7 +18,7 @@ export function readPrediction(predict) {
   const v = /^[+-]?(\d+([.,]\d*)?|[.,]\d+)$/.test(raw) ? Number(raw.replace(',', '.')) : NaN;
   if (!Number.isFinite(v)) return { error: `Your prediction "${raw.slice(0, 20)}" is not a number: type a number from ${min} to ${max}${unit ? ` (${unit})` : ''}, or leave it empty.` };
   if (v < min || v > max) return { error: `Your prediction ${v} is out of range: type a number from ${min} to ${max}${unit ? ` (${unit})` : ''}, or leave it empty.` };
-  return { text: `${v}${unit ? ` ${unit}` : ''}` };
+  return { text: `${v}${unit ? `${unit === '%' ? '' : ' '}${unit}` : ''}` };
 }
 
 /** Show the step's prediction form (empty), or hide it for a step without one. */

@@ -86,6 +86,7 @@ export function checkLesson(data, knownKey) {
       || (step.reveal !== undefined && revealProblem(step.reveal))
       || (step.pick !== undefined && pickProblem(step.pick));
     if (problem) return fail(`${at}: ${problem}`);
+    if (step.predict !== undefined && step.reveal === undefined) return fail(`${at}: a step that asks a prediction needs "reveal", what the page shows after Do it`);
     if (step.check !== undefined && !Array.isArray(step.check)) return fail(`${at}: "check" must be a list of claims`);
     for (const claim of step.check ?? []) {
       const p = claimProblem(claim);
