@@ -10,6 +10,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
+import { readFile } from 'node:fs/promises';
 import { launch, openLab, waitForStatus } from './harness.mjs';
 import { holds } from '../../web/js/panels/lesson-facts.js';
 
@@ -232,4 +233,35 @@ test('a lesson that cannot be opened says why, and the lab works', async () => {
     await waitForStatus(page, 'Finished');
     await page.close();
   }
+});
+
+/** axe-core's WCAG 2.2 AA violations in the page as it is now (as phone.test.mjs runs it). */
+async function violations(page) {
+  await page.addScriptTag({ content: await readFile(new URL('../../node_modules/axe-core/axe.min.js', import.meta.url), 'utf8') });
+  return page.evaluate(async () => {
+    const result = await window.axe.run(document, { runOnly: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa'] });
+    return result.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).slice(0, 4).join(', ')}`);
+  });
+}
+
+test('axe-core finds no WCAG 2.2 AA violation in a lesson: a prediction asked, refused, revealed, with teacher notes, on a desktop and a phone', async () => {
+  const found = [];
+  for (const [width, height] of [[1280, 800], [390, 844]]) {
+    const { page, errors } = await openLab(env, 'lesson=how-close-to-the-shortest-tour&step=2&runs=20&teacher=1');
+    await page.setViewportSize({ width, height });
+    await page.getByRole('region', { name: /step 2 of 4/ }).waitFor();
+    for (const v of await violations(page)) found.push(`${width}: choices: ${v}`);
+    await page.getByRole('radio', { name: 'About 9', exact: true }).check();
+    await doIt(page);
+    for (const v of await violations(page)) found.push(`${width}: revealed: ${v}`);
+    await page.getByRole('button', { name: 'Back', exact: true }).click();
+    await page.getByRole('region', { name: /step 1 of 4/ }).waitFor();
+    await page.getByLabel('Your prediction').fill('many');
+    await page.getByRole('button', { name: 'Do it', exact: true }).click();
+    await page.locator('#lesson-predict-error').waitFor();
+    for (const v of await violations(page)) found.push(`${width}: refused: ${v}`);
+    assert.deepEqual(errors, []);
+    await page.close();
+  }
+  assert.deepEqual(found, []);
 });
