@@ -47,6 +47,16 @@ try {
     await shot('5-choices-after-do-it');
     await lesson.scrollIntoViewIfNeeded();
     await shot('6-choices-revealed');
+    // Inside the learner: the first move's update, revealed beside the predicted value.
+    await page.evaluate(() => { location.hash = 'lesson=values-spreading&step=1&teacher=1'; });
+    await page.getByRole('region', { name: /step 1 of 5/ }).waitFor();
+    await doIt(page);
+    await page.getByRole('button', { name: 'Next', exact: true }).click();
+    await page.getByLabel('Your prediction').fill('0.3');
+    await doIt(page);
+    await shot('7-values-after-do-it');
+    await lesson.scrollIntoViewIfNeeded();
+    await shot('8-values-revealed');
     console.log(`${size.name}: ${errors.length ? errors.join('; ') : 'no errors'}`);
     await page.close();
   }
