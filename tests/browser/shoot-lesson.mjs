@@ -57,6 +57,14 @@ try {
     await shot('7-values-after-do-it');
     await lesson.scrollIntoViewIfNeeded();
     await shot('8-values-revealed');
+    // Be the arm: a picked state's values, the ★ the class predicted.
+    await page.evaluate(() => { location.hash = 'lesson=be-the-arm&step=3&teacher=1'; });
+    await page.getByRole('region', { name: /step 3 of 4/ }).waitFor();
+    await page.getByRole('radio', { name: 'G9, the last dirty cell', exact: true }).check();
+    await doIt(page);
+    await shot('9-picked-state-after-do-it');
+    await lesson.scrollIntoViewIfNeeded();
+    await shot('10-picked-state-revealed');
     console.log(`${size.name}: ${errors.length ? errors.join('; ') : 'no errors'}`);
     await page.close();
   }
