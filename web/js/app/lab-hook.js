@@ -29,7 +29,7 @@ export function installLabHook(app) {
     get optimum() { return session.optimum; },
     get lastTrainConfig() { return session.trainConfig; },
     get sweepWorkers() { return session.sweep.workers; },
-    /** What the open lesson's facts are read from (lesson-panel.js): result, pinned, sweep, optimum, inspect. */
+    /** What the open lesson's facts are read from (lesson-panel.js): result, pinned, sweep, optimum, inspect, picked. */
     get lessonSources() { return app.lessons.sources(); },
     /** The last finished sweep's JSON, or null. */
     get sweepJson() { return session.sweep.last?.json ?? null; },
