@@ -68,6 +68,19 @@ export function createActions(app) {
       return done(latest);
     },
 
+    /**
+     * A lesson step's settings, read as a link would be: the inspector and a played episode
+     * follow them, the run does not (Do it trains when the step says so).
+     */
+    async lessonSettings(hash) {
+      const latest = await actions.loadLink(hash, { what: 'Lesson setting' });
+      if (latest) {
+        app.inspector.settingsChanged();
+        app.play.settingsChanged();
+      }
+      return done(latest);
+    },
+
     /** The user edited the link: read it; the run follows the settings it holds. */
     async linkEdited(hash) {
       const latest = await actions.loadLink(hash);
