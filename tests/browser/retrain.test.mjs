@@ -33,8 +33,10 @@ for (const preset of ['paper-3x3', 'paper-4x4']) {
     await page.getByRole('button', { name: 'Train', exact: true }).click();
     await waitForStatus(page, 'Finished');
     const times = [];
-    // Three quick moves of s are one edit: the ghost is the result it started from (s = 0),
-    // not the previous tick.
+    // Three moves of s in a row are one edit: the ghost is the result it started from (s = 0),
+    // not the previous tick. (In a row however slowly this machine trains them: the pause that
+    // would end the edit is set long, and the edit is ended below by the page's own hook.)
+    await page.evaluate(() => window.qsdLab.setEditPause(1e9));
     for (const s of [0.1, 0.2, 0.05]) times.push(await moveS(page, s));
     assert.match(await page.locator('#legend').textContent(), /before: qsd, s = 0\.00/, 'the result the edit started from is the ghost, with its label');
     assert.match(await page.locator('#current-label').textContent(), /s = 0\.05/);

@@ -76,7 +76,12 @@ export function installLabHook(app) {
     },
     /** Draw every derived view now (the store otherwise batches to the end of the task). */
     flushViews: () => app.store.flush(),
-    /** End the current edit, as a pause of the user's does (settings.js EDIT_PAUSE_MS): the next one is new. */
+    /**
+     * How long a pause between two changes of one field ends an edit (ms; default 1500). A test
+     * sets it long, so that moves in a row are one edit however slowly a loaded machine makes them.
+     */
+    setEditPause: (ms) => { session.editPauseMs = ms; },
+    /** End the current edit, as a pause of the user's does (session.editPauseMs): the next one is new. */
     endEdit: () => { session.lastEdit = { field: '', at: -Infinity }; session.dragging = false; },
     /** The store's render passes so far (a test waits for one after an action settles). */
     get renders() { return app.store.renders; },

@@ -127,6 +127,8 @@ export function createSession(state) {
     ghostBase: null,
     /** @type {{ field: string, at: number }} the last edit of a config field (a drag is one edit) */
     lastEdit: { field: '', at: -Infinity },
+    /** an edit of the same field within this long of the last one continues it (ms; settings.js) */
+    editPauseMs: 1500,
     /** the s slider is held (its drag is one edit) */
     dragging: false,
     /** @type {string|null} the config key the status's "Finished" sentence describes */

@@ -6,8 +6,6 @@
 import { applyPreset, FIELDS } from './state.js';
 import { applyPageSettings } from './page-settings.js';
 
-/** An edit of the same field within this long of the last one continues it (ms). */
-const EDIT_PAUSE_MS = 1500;
 
 /** @param {object} app the page (main.js) */
 export function createSettings(app) {
@@ -21,12 +19,12 @@ export function createSettings(app) {
 
   /**
    * The "before" ghost is the result an edit started from: a change of another field, or one
-   * after a pause of EDIT_PAUSE_MS (a drag, or ArrowRight held or pressed in a row, is one
+   * after a pause of `session.editPauseMs` (a drag, or ArrowRight held or pressed in a row, is one
    * edit), takes the result finished by then as the new base.
    */
   function noteEdit(name) {
     const now = performance.now();
-    const continues = name === session.lastEdit.field && (session.dragging || now - session.lastEdit.at <= EDIT_PAUSE_MS);
+    const continues = name === session.lastEdit.field && (session.dragging || now - session.lastEdit.at <= session.editPauseMs);
     if (!continues) session.ghostBase = session.result;
     session.lastEdit = { field: name, at: now };
   }

@@ -42,8 +42,9 @@ export function createStatePicker(app) {
   const plainLabel = canvas.getAttribute('aria-label');
   /** The layout the buttons were built for (the state text with its bits zeroed), and its columns. */
   let built = '';
-  /** Whether the sync last ticked Pick a state. */
+  /** Whether the sync last ticked Pick a state, and the arm it last put in the Arm over list. */
   let shownTicked = false;
+  let shownArm = null;
 
   /** Picking is on (the checkbox). */
   const active = () => $('pick-state').checked;
@@ -115,6 +116,7 @@ export function createStatePicker(app) {
     if (key !== built) {
       build(pick.state, cols);
       built = key;
+      shownArm = null;
     }
     for (const b of $('pick-cells').children) {
       const g = Number(b.dataset.cell);
@@ -124,7 +126,11 @@ export function createStatePicker(app) {
       b.setAttribute('aria-pressed', String(clean));
       b.lastChild.textContent = clean ? ' ✓' : '';
     }
-    $('pick-arm').value = pick.arm === null ? '' : String(pick.arm);
+    // A form control is written only when the picked arm changed, never between a key press
+    // in the list and the change it makes (a redraw runs after every event).
+    const arm = pick.arm === null ? '' : String(pick.arm);
+    if (arm !== shownArm) $('pick-arm').value = arm;
+    shownArm = arm;
     $('h-pick-arm').textContent = algorithm === 'aware'
       ? 'The aware rule learns a row for each arm cell, so where the arm is changes the values.'
       : `The ${algorithm} rule learns one row per state, whatever the arm’s cell: the arm moves only in the pictures.`;
