@@ -179,8 +179,8 @@ pub struct Trainer {
     steps: u64,
 }
 
-/// Where a [`Trainer`] is.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+/// Where a [`Trainer`] is (read back by the page's partial CSV, [`crate::export::csv::partial`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct Progress {
     /// Episodes completed by the current block.
     pub episode: usize,

@@ -24,6 +24,7 @@ pub mod env;
 pub mod error;
 pub mod evaluation;
 pub mod experiment;
+pub mod export;
 pub mod fmt;
 pub mod inspect;
 pub mod kinematics;

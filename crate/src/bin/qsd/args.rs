@@ -72,7 +72,7 @@ pub enum Command {
         #[command(flatten)]
         scales: Scales,
         #[command(flatten)]
-        output: Output,
+        output: SweepOutput,
     },
     /// Train the same configuration under several update rules and compare them side by side.
     Compare {
@@ -207,6 +207,15 @@ pub struct Output {
     pub format: Format,
 }
 
+/// `sweep --format`: [`Output`]'s formats and `tables-csv`.
+#[derive(Debug, Args)]
+pub struct SweepOutput {
+    /// Output format: table, json, csv (the curves, a row per s and episode) or tables-csv
+    /// (Tables III-VI and Fig. 8's normalised values, a row per s, beside the paper's).
+    #[arg(long, default_value = "table", value_parser = sweep_formats(), allow_hyphen_values = true)]
+    pub format: Format,
+}
+
 /// Output formats.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Format {
@@ -219,12 +228,25 @@ pub enum Format {
     /// Markdown (`reproduce` only).
     #[value(skip)]
     Markdown,
+    /// Tables III-VI as CSV, one row per scale factor (`sweep` only).
+    #[value(skip)]
+    TablesCsv,
 }
 
 /// `optimum`'s formats: table and json (the names of [`Format`]'s first two).
 fn table_or_json() -> impl clap::builder::TypedValueParser<Value = Format> {
     clap::builder::PossibleValuesParser::new(["table", "json"])
         .map(|name| Format::from_str(&name, false).unwrap_or(Format::Table))
+}
+
+/// `sweep`'s formats: [`Format`]'s and tables-csv.
+fn sweep_formats() -> impl clap::builder::TypedValueParser<Value = Format> {
+    clap::builder::PossibleValuesParser::new(["table", "json", "csv", "tables-csv"]).map(|name| {
+        match name.as_str() {
+            "tables-csv" => Format::TablesCsv,
+            other => Format::from_str(other, false).unwrap_or(Format::Table),
+        }
+    })
 }
 
 /// `reproduce`'s formats: table, json and markdown.

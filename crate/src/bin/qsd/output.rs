@@ -1,5 +1,6 @@
 //! The one output switch: every report a command prints goes through [`print`], which renders
-//! it in the chosen format (text tables, CSV, or JSON as `qsd::report::to_json` writes it) and
+//! it in the chosen format (text tables; CSV and JSON as the core writes them, `qsd::export` and
+//! `qsd::report::to_json`, the same code as the page's exports) and
 //! streams it to stdout, so a large CSV or JSON is never held in memory as text.
 //!
 //! A reader that goes away early (`qsd sweep --format csv | head`, a broken pipe) is not an
@@ -9,7 +10,7 @@
 use crate::args::Format;
 use crate::{reproduce_table, sweep_table};
 use qsd::compare::CompareReport;
-use qsd::metrics::{Curves, CURVE_NAMES};
+use qsd::export::csv;
 use qsd::report::{OptimumReport, PlayReport, SweepReport, TrainReport};
 use qsd::reproduce::Reproduction;
 use qsd::tables::TableRow;
@@ -119,9 +120,16 @@ pub fn render(out: &mut impl Write, report: Report, format: Format) -> Result<()
         (Report::Sweep(r), Format::Table) => out.write_all(sweep_table::render(r).as_bytes())?,
         (Report::Compare(r), Format::Table) => out.write_all(compare_table(r).as_bytes())?,
         (Report::Optimum(r), Format::Table) => out.write_all(optimum_table(r).as_bytes())?,
-        (Report::Train(r), Format::Csv) => train_csv(out, r)?,
-        (Report::Sweep(r), Format::Csv) => sweep_csv(out, r)?,
-        (Report::Compare(r), Format::Csv) => compare_csv(out, r)?,
+        // The core's writers ([`qsd::export`]), which the page's exports call too.
+        (Report::Train(r), Format::Csv) => csv::write_train(out, r)?,
+        (Report::Sweep(r), Format::Csv) => csv::write_sweep(out, r)?,
+        (Report::Compare(r), Format::Csv) => csv::write_compare(out, r)?,
+        (Report::Sweep(r), Format::TablesCsv) => qsd::export::tables::write(out, r)?,
+        (_, Format::TablesCsv) => {
+            return Err(Failure::Unsupported(
+                "format: tables-csv is sweep's; allowed here: table, json, csv",
+            ));
+        }
         (Report::Train(r), Format::Json) => json(out, r)?,
         (Report::Sweep(r), Format::Json) => json(out, r)?,
         (Report::Compare(r), Format::Json) => json(out, r)?,
@@ -134,57 +142,6 @@ pub fn render(out: &mut impl Write, report: Report, format: Format) -> Result<()
 fn json(out: &mut impl Write, report: &impl serde::Serialize) -> io::Result<()> {
     serde_json::to_writer_pretty(&mut *out, report)?;
     out.write_all(b"\n")
-}
-
-/// `episode`, every curve's name ([`CURVE_NAMES`]), then each name with `_stderr`.
-fn csv_header() -> String {
-    let errors = CURVE_NAMES.map(|name| format!("{name}_stderr"));
-    format!("episode,{},{}", CURVE_NAMES.join(","), errors.join(","))
-}
-
-/// A standard error for CSV: empty when there is none (fewer than two runs).
-fn stderr_cell(v: f64) -> String {
-    if v.is_nan() {
-        String::new()
-    } else {
-        v.to_string()
-    }
-}
-
-/// One row per episode: the curves, then their standard errors (`curves_stderr`).
-fn csv_rows(out: &mut impl Write, prefix: &str, c: &Curves, se: &Curves) -> io::Result<()> {
-    let (values, errors) = (c.named(), se.named());
-    for e in 0..c.success_rate.len() {
-        let cells = values.iter().map(|(_, v)| v[e].to_string());
-        let cells = cells.chain(errors.iter().map(|(_, v)| stderr_cell(v[e])));
-        writeln!(
-            out,
-            "{prefix}{},{}",
-            e + 1,
-            cells.collect::<Vec<_>>().join(",")
-        )?;
-    }
-    Ok(())
-}
-
-/// `qsd train --format csv`: one row per episode.
-fn train_csv(out: &mut impl Write, r: &TrainReport) -> io::Result<()> {
-    writeln!(out, "{}", csv_header())?;
-    csv_rows(out, "", &r.curves, &r.curves_stderr)
-}
-
-/// `qsd sweep --format csv`: one row per scale factor and episode.
-fn sweep_csv(out: &mut impl Write, r: &SweepReport) -> io::Result<()> {
-    writeln!(out, "scale,{}", csv_header())?;
-    for res in &r.results {
-        csv_rows(
-            out,
-            &format!("{},", res.scale),
-            &res.curves,
-            &res.curves_stderr,
-        )?;
-    }
-    Ok(())
 }
 
 fn row_line(scale: f64, t: &TableRow) -> String {
@@ -316,20 +273,6 @@ fn play_table(r: &PlayReport) -> String {
         t.distance,
         r.optimal_tour_length
     )
-}
-
-/// `qsd compare --format csv`: one row per algorithm and episode.
-fn compare_csv(out: &mut impl Write, r: &CompareReport) -> io::Result<()> {
-    writeln!(out, "algorithm,{}", csv_header())?;
-    for res in &r.results {
-        csv_rows(
-            out,
-            &format!("{},", res.algorithm.name()),
-            &res.curves,
-            &res.curves_stderr,
-        )?;
-    }
-    Ok(())
 }
 
 /// `qsd compare --format table`: each algorithm's table row and greedy evaluation.
