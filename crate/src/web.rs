@@ -1,5 +1,5 @@
-//! The wasm bindings: the only place that touches JavaScript (with its part `web/inspect.rs`,
-//! the inspector's bindings). Everything here converts JS values to core types and back; the
+//! The wasm bindings: the only place that touches JavaScript (with its parts `web/inspect.rs`,
+//! the inspector's bindings, and `web/export.rs`, the exported files'). Everything here converts JS values to core types and back; the
 //! work is done by [`Trainer`], [`crate::sweep::assemble`], [`crate::inspect`],
 //! [`crate::effect`] and [`crate::kinematics`]. Configuration errors cross typed, as `{field, allowed, got, message}`.
 
@@ -15,7 +15,9 @@ use js_sys::{Float64Array, Object, Reflect, Uint8Array};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
+mod export;
 mod inspect;
+pub use export::{partial_csv, sweep_file_name, sweep_tables_csv, train_csv, train_file_name};
 pub use inspect::{load_q, load_q_bytes, q_file_max_bytes, Inspector, LoadedQ};
 
 /// Installs the panic hook, so a panic reaches the console with its message.

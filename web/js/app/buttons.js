@@ -28,6 +28,7 @@ export function createButtons(app) {
     setAvailable('use-optimum', Boolean(sweep.last));
     setAvailable('use-balanced', Boolean(sweep.last));
     setAvailable('export-sweep', Boolean(sweep.last));
+    setAvailable('export-tables', Boolean(sweep.last));
   }
 
   return { update };

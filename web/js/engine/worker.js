@@ -27,6 +27,8 @@
 //   { type: 'scale-job', config, job }       train one whole config in a pool worker (parallel sweep):
 //                                            → { type: 'job-progress', job, fraction } … { type: 'job-done', job, json }
 //   { type: 'export', id }                   → { type: 'export-result', id, json } or { type: 'error', id, message }
+//   { type: 'export-file', id, of, format, … } → { type: 'export-file', id, name, text }  a file the core writes
+//                                            and names (worker-export.js); a refusal is { type: 'error', id, message }
 //   { type: 'crash' }                        calls debug_panic() (for the crash-recovery test)
 // The inspector (worker-inspect.js): one run of a config, move by move, beside the Lab. `run` is
 // the core's 0-based run (the page's "run 1" is run 0). Every `inspected` answer is
@@ -62,6 +64,7 @@
 
 import init, * as qsd from '../../pkg/qsd.js';
 import { createInspectHandler } from './worker-inspect.js';
+import { exportFile } from './worker-export.js';
 import { warmUp } from './warm-up.js';
 
 const SLICE_MS = 16;      // target duration of one advance() at full pace
@@ -417,6 +420,9 @@ function handle(msg) {
     case 'export':
       if (train.lab && train.lab.finished) self.postMessage({ type: 'export-result', id: msg.id, json: train.lab.result_json() });
       else self.postMessage({ type: 'error', id: msg.id, message: 'Nothing to export yet: train to the end first.' });
+      break;
+    case 'export-file':
+      self.postMessage({ type: 'export-file', id: msg.id, ...exportFile(qsd, msg) });
       break;
     case 'crash':
       qsd.debug_panic();

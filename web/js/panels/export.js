@@ -1,7 +1,5 @@
-// Downloads: the core's result JSON verbatim, the curves as CSV, figures.
-
-/** The CSV columns, in order (the curve names of the core). */
-export const CSV_COLUMNS = ['success_rate', 'clean_success_rate', 'mean_reward', 'mean_steps', 'mean_episode_distance', 'mean_step_distance'];
+// Downloads: the page saves what the core wrote (the worker's export-file
+// message, worker-export.js) or a figure's Blob, as a file.
 
 /**
  * Offer a file for download.
@@ -20,23 +18,4 @@ export function download(name, content, type = 'text/plain') {
   a.remove();
   // Revoke later: revoking at once can cancel the download in some browsers.
   setTimeout(() => URL.revokeObjectURL(url), 10_000);
-}
-
-/**
- * The curves as CSV, one row per episode (1-based). Episodes no run has
- * reached yet (NaN) are left empty, which spreadsheets and pandas read as missing.
- * @param {Record<string, ArrayLike<number>>} curves
- * @returns {string}
- */
-export function curvesToCsv(curves) {
-  const n = Math.max(...CSV_COLUMNS.map((c) => curves[c]?.length ?? 0));
-  const lines = [`episode,${CSV_COLUMNS.join(',')}`];
-  for (let e = 0; e < n; e++) {
-    const cells = CSV_COLUMNS.map((c) => {
-      const v = curves[c]?.[e];
-      return Number.isFinite(v) ? String(v) : '';
-    });
-    lines.push(`${e + 1},${cells.join(',')}`);
-  }
-  return `${lines.join('\n')}\n`;
 }

@@ -1,36 +1,52 @@
 // The export buttons: the finished result's JSON, the curves as CSV, the
-// charts as figures, the sweep's JSON (export.js makes the files). A file
-// and its message say what it is: the shown run's finished result, an earlier
-// run's (named by its s), or partial curves (runs done N of M).
+// charts as figures, the sweep's JSON and its Tables III–VI as CSV. The core
+// writes and names every data file (the worker's export-file message), with
+// the same code as `qsd train|sweep --format json|csv|tables-csv`, so a
+// download is byte for byte the CLI's output and its name says what it holds
+// (`qsd-train-3x3-qsd-s0.10-seed1.csv`). A file's message says what it is:
+// the shown run's finished result, an earlier run's, or partial curves.
 
-import { curvesToCsv, download } from './export.js';
+import { download } from './export.js';
 import { say } from '../app/notices.js';
 import { runLabel } from '../app/labels.js';
 
 const $ = (id) => document.getElementById(id);
+
+const MIME = { json: 'application/json', csv: 'text/csv', 'partial-csv': 'text/csv', 'tables-csv': 'text/csv' };
 
 /** "runs done 3 of 20, episode 7 of 100" from the core's progress. */
 function doneText(p, withEpisode = true) {
   return `runs done ${p.runs_done} of ${p.runs}${withEpisode ? `, episode ${p.episode} of ${p.episodes}` : ''}`;
 }
 
-/**
- * The finished result as a file: `qsd-train.<ext>` when it is the shown run's,
- * else named by its s, with a message saying which run it is.
- * @param {object} session
- * @param {'json'|'csv'} ext
- */
-function resultFile(session, ext) {
+/** What the finished result is, for its message: the shown run's, or an earlier one's. */
+function resultAbout(session) {
   const { result, run } = session;
   const label = runLabel(result.config, true);
-  if (result.runId === run.id) return { name: `qsd-train.${ext}`, about: `the finished result of ${label}` };
+  if (result.runId === run.id) return `the finished result of ${label}`;
   const newer = run.status === 'running' || run.status === 'paused' ? 'not the run in progress' : 'an earlier run';
-  return { name: `qsd-train-s${result.config.scale.toFixed(2)}.${ext}`, about: `the finished result of ${label} (${newer})` };
+  return `the finished result of ${label} (${newer})`;
 }
 
 /** @param {object} app the page (main.js) */
 export function createExports(app) {
   const { session, views } = app;
+
+  /**
+   * Has the core write and name the file `request` describes, then downloads it.
+   * @param {object} request the export-file message (worker-export.js), without type and id
+   * @param {(name: string) => string} message what the status says once it is downloaded
+   */
+  async function save(request, message) {
+    let file;
+    try {
+      file = await app.engine.request({ type: 'export-file', ...request });
+    } catch (e) {
+      return say(`Could not export: ${e.message}`, true);
+    }
+    download(file.name, file.text, MIME[request.format]);
+    say(message(file.name), true);
+  }
 
   $('export-json').addEventListener('click', () => {
     const { result, run } = session;
@@ -40,9 +56,8 @@ export function createExports(app) {
       }
       return say('Nothing to export yet: train to the end first.', true);
     }
-    const { name, about } = resultFile(session, 'json');
-    download(name, result.json, 'application/json');
-    say(`Downloaded ${name}: ${about}.`, true);
+    const about = resultAbout(session);
+    return save({ of: 'train', format: 'json', json: result.json }, (name) => `Downloaded ${name}: ${about}.`);
   });
 
   $('export-csv').addEventListener('click', () => {
@@ -50,19 +65,14 @@ export function createExports(app) {
     if (run.curves && run.status !== 'finished') {
       // Curves of a run still training (or paused, or lost in a crash): each
       // episode averages only the runs that have reached it.
-      const name = 'qsd-train-partial.csv';
       const done = doneText(run.progress);
-      download(name, `# partial: ${done}\n${curvesToCsv(run.curves)}`, 'text/csv');
-      return say(`Downloaded ${name}: partial curves of ${runLabel(run.config, true)}: ${done} (the run is not finished).`, true);
-    }
-    if (run.curves) {
-      download('qsd-train.csv', curvesToCsv(run.curves), 'text/csv');
-      return say(`Downloaded qsd-train.csv: the finished curves of ${runLabel(run.config, true)}.`, true);
+      const label = runLabel(run.config, true);
+      const request = { of: 'train', format: 'partial-csv', config: run.config, progress: run.progress, curves: run.curves, stderr: run.stderr };
+      return save(request, (name) => `Downloaded ${name}: partial curves of ${label}: ${done} (the run is not finished).`);
     }
     if (!result) return say('Nothing to export yet: train first.', true);
-    const { name, about } = resultFile(session, 'csv');
-    download(name, curvesToCsv(result.parsed.curves), 'text/csv');
-    say(`Downloaded ${name}: ${about}.`, true);
+    const about = resultAbout(session);
+    return save({ of: 'train', format: 'csv', json: result.json }, (name) => `Downloaded ${name}: the curves of ${about}.`);
   });
 
   $('export-figures').addEventListener('click', async () => {
@@ -73,12 +83,15 @@ export function createExports(app) {
     say(`Downloaded ${files.map((f) => f.name).join(', ')}.`, true);
   });
 
-  $('export-sweep').addEventListener('click', () => {
+  /** The last sweep as `format` (json, tables-csv). */
+  function saveSweep(format, what) {
     const { last } = session.sweep;
     if (!last) return say('Run a sweep first.', true);
-    download('qsd-sweep.json', last.json, 'application/json');
-    say('Downloaded qsd-sweep.json.', true);
-  });
+    return save({ of: 'sweep', format, json: last.json }, (name) => `Downloaded ${name}: ${what}.`);
+  }
+
+  $('export-sweep').addEventListener('click', () => saveSweep('json', 'the sweep’s complete result'));
+  $('export-tables').addEventListener('click', () => saveSweep('tables-csv', 'Tables III–VI of the sweep, a row per s, beside the paper’s'));
 
   return {};
 }

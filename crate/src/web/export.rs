@@ -1,0 +1,67 @@
+//! The exports' bindings ([`crate::export`]): the page's files are written by the same
+//! functions as `qsd train|sweep --format csv|tables-csv`, so a download is byte for byte the
+//! CLI's output, and named by the core ([`crate::export::names`]). Results arrive as
+//! JavaScript's `JSON.parse` of the core's own JSON text (correctly rounded, so every number
+//! keeps its bits), as [`super::compare_effect`] takes them.
+
+use super::{config_error, js_error, parse_config};
+use crate::export::{self, names, Export};
+use crate::metrics::Curves;
+use crate::report::{SweepReport, TrainReport};
+use serde::de::DeserializeOwned;
+use wasm_bindgen::prelude::*;
+
+/// `value` read as a `T`, or a one-line error starting with the argument's name.
+fn read<T: DeserializeOwned>(value: JsValue, arg: &str, what: &str) -> Result<T, JsValue> {
+    serde_wasm_bindgen::from_value(value).map_err(|e| js_error(format!("{arg}: not {what}: {e}")))
+}
+
+/// Exactly what `qsd train --format csv` prints for a finished result: `result` is the parsed
+/// `result_json()` text (what `qsd train --format json` prints). One row per episode of the
+/// curves (Fig. 5–7) and their standard errors.
+#[wasm_bindgen]
+pub fn train_csv(result: JsValue) -> Result<String, JsValue> {
+    let r: TrainReport = read(result, "result", "a train result (qsd train --format json)")?;
+    Ok(export::csv::train(&r))
+}
+
+/// The curves of a run still training, as the page's Export CSV saves them
+/// ([`crate::export::csv::partial`]): `progress` is [`super::Lab::progress`]'s object,
+/// `curves` and `stderr` [`super::Lab::curves`]' and [`super::Lab::curves_stderr`]'s (arrays
+/// by curve name; NaN where no run has reached an episode, an empty cell).
+#[wasm_bindgen]
+pub fn partial_csv(progress: JsValue, curves: JsValue, stderr: JsValue) -> Result<String, JsValue> {
+    let p = read(progress, "progress", "a Lab's progress")?;
+    let c: Curves = read(curves, "curves", "a Lab's curves")?;
+    let se: Curves = read(stderr, "stderr", "a Lab's standard errors")?;
+    Ok(export::csv::partial(&p, &c, &se))
+}
+
+/// Exactly what `qsd sweep --format tables-csv` prints: `sweep` is the parsed sweep JSON
+/// ([`super::assemble_sweep`]'s text). One row per scale factor: Tables III–VI, Fig. 8's
+/// normalised values and the paper's published row.
+#[wasm_bindgen]
+pub fn sweep_tables_csv(sweep: JsValue) -> Result<String, JsValue> {
+    let r: SweepReport = read(sweep, "sweep", "a sweep result (qsd sweep --format json)")?;
+    Ok(export::tables::text(&r))
+}
+
+/// The file name of a train result's export, e.g. `qsd-train-3x3-qsd-s0.10-seed1.csv`:
+/// `config` is the result's `config`, `format` one of `json`, `csv`, `partial-csv` (else a
+/// typed `format` error).
+#[wasm_bindgen]
+pub fn train_file_name(config: JsValue, format: &str) -> Result<String, JsValue> {
+    let export = Export::parse(format, &names::TRAIN).map_err(config_error)?;
+    let config = parse_config(config).map_err(config_error)?;
+    Ok(names::train(&config, export))
+}
+
+/// The file name of a sweep's export, e.g. `qsd-sweep-3x3-qsd-s0.00-0.24-seed1-tables.csv`:
+/// `config` is the sweep's `config`, `scales` its results' `scale`, `format` one of `json`,
+/// `csv`, `tables-csv`.
+#[wasm_bindgen]
+pub fn sweep_file_name(config: JsValue, scales: Vec<f64>, format: &str) -> Result<String, JsValue> {
+    let export = Export::parse(format, &names::SWEEP).map_err(config_error)?;
+    let config = parse_config(config).map_err(config_error)?;
+    Ok(names::sweep(&config, &scales, export))
+}
