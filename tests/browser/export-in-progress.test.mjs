@@ -33,20 +33,32 @@ test('Export JSON during a new run downloads the finished result under its own n
   await waitForStatus(page, 'Training: episode');
 
   const json = await downloaded(page, 'Export JSON');
-  assert.equal(json.name, 'qsd-train-s0.10.json');
+  assert.equal(json.name, 'qsd-train-3x3-qsd-s0.10-seed1.json');
   assert.ok(json.text === finished, 'the download is the finished s = 0.10 result');
-  assert.match(await statusText(page), /^Downloaded qsd-train-s0\.10\.json: the finished result of qsd, s = 0\.10, euclidean \(not the run in progress\)/);
+  assert.match(await statusText(page), /^Downloaded qsd-train-3x3-qsd-s0\.10-seed1\.json: the finished result of qsd, s = 0\.10, euclidean \(not the run in progress\)/);
 
   await page.getByRole('button', { name: 'Pause', exact: true }).click();
   await waitForStatus(page, 'Paused: episode');
   const { episode, runs_done: done } = await page.evaluate(() => window.qsdLab.run.progress);
   const csv = await downloaded(page, 'Export CSV');
-  assert.equal(csv.name, 'qsd-train-partial.csv');
+  assert.equal(csv.name, 'qsd-train-3x3-qsd-s0.20-seed1-partial.csv');
   const lines = csv.text.trimEnd().split('\n');
   assert.equal(lines[0], `# partial: runs done ${done} of 20, episode ${episode} of 100`);
-  assert.equal(lines[1], 'episode,success_rate,clean_success_rate,mean_reward,mean_steps,mean_episode_distance,mean_step_distance');
+  assert.equal(lines[1], 'episode,success_rate,clean_success_rate,mean_reward,mean_steps,mean_episode_distance,mean_step_distance,success_rate_stderr,clean_success_rate_stderr,mean_reward_stderr,mean_steps_stderr,mean_episode_distance_stderr,mean_step_distance_stderr');
   assert.equal(lines.length, 102, 'the comment, the header and one row per episode');
-  assert.match(await statusText(page), new RegExp(`^Downloaded qsd-train-partial\\.csv: partial curves of qsd, s = 0\\.20, euclidean: runs done ${done} of 20, episode ${episode} of 100`));
+  // The curves the page shows, as the core writes them: an episode no run has reached is empty.
+  const shown = await page.evaluate(() => {
+    const { curves, stderr } = window.qsdLab.run;
+    return { distance: Array.from(curves.mean_episode_distance), error: Array.from(stderr.mean_episode_distance) };
+  });
+  const cellOf = (v) => (Number.isNaN(v) ? '' : v);
+  lines.slice(2).forEach((line, e) => {
+    const cells = line.split(',');
+    assert.equal(cells[5] === '' ? '' : Number(cells[5]), cellOf(shown.distance[e]), `episode ${e + 1}'s distance`);
+    assert.equal(cells[11] === '' ? '' : Number(cells[11]), cellOf(shown.error[e]), `episode ${e + 1}'s standard error`);
+  });
+  assert.equal(lines.at(-1).split(',')[5], '', 'episode 100: no run has reached it yet');
+  assert.match(await statusText(page), new RegExp(`^Downloaded qsd-train-3x3-qsd-s0\\.20-seed1-partial\\.csv: partial curves of qsd, s = 0\\.20, euclidean: runs done ${done} of 20, episode ${episode} of 100`));
   assert.deepEqual(errors, []);
   await page.close();
 });

@@ -1,5 +1,6 @@
 // Export JSON downloads exactly what the CLI prints for the same settings
-// (QSD_BIN is the release `qsd` binary); Export CSV has the documented header.
+// (QSD_BIN is the release `qsd` binary), named by the core; Export CSV has the documented
+// header (export-csv.test.mjs checks it byte for byte against the CLI's).
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -52,7 +53,8 @@ async function exportEqualsCli(settings) {
   await page.getByRole('button', { name: 'Train', exact: true }).click();
   await waitForStatus(page, 'Finished');
   const { name, text } = await downloaded(page, 'Export JSON');
-  assert.equal(name, 'qsd-train.json');
+  const c = JSON.parse(cli).config;
+  assert.equal(name, `qsd-train-${c.grid}-${c.algorithm}-s${c.scale.toFixed(2)}-seed${c.seed}.json`, 'named by what it holds');
   assert.equal(JSON.parse(text).config.distance, settings.distance ?? 'euclidean', 'the page took the distance model from the URL');
   const at = firstDifference(trimNewline(text), trimNewline(cli));
   assert.ok(at < 0, `the download differs from the CLI output at character ${at}:\n page: …${text.slice(Math.max(0, at - 80), at + 80)}…\n cli:  …${cli.slice(Math.max(0, at - 80), at + 80)}…`);
@@ -63,11 +65,12 @@ async function exportEqualsCli(settings) {
 test('Export JSON equals `qsd train --format json` for the same settings', async () => {
   const { page, cli } = await exportEqualsCli(SETTINGS);
 
-  // CSV: the documented header, one row per episode, the JSON's numbers.
+  // CSV: the documented header (the curves, then their standard errors), one row per episode,
+  // the JSON's numbers.
   const csv = await downloaded(page, 'Export CSV');
-  assert.equal(csv.name, 'qsd-train.csv');
+  assert.equal(csv.name, 'qsd-train-3x3-qsd-s0.10-seed1.csv');
   const lines = csv.text.trimEnd().split('\n');
-  assert.equal(lines[0], 'episode,success_rate,clean_success_rate,mean_reward,mean_steps,mean_episode_distance,mean_step_distance');
+  assert.equal(lines[0], 'episode,success_rate,clean_success_rate,mean_reward,mean_steps,mean_episode_distance,mean_step_distance,success_rate_stderr,clean_success_rate_stderr,mean_reward_stderr,mean_steps_stderr,mean_episode_distance_stderr,mean_step_distance_stderr');
   assert.equal(lines.length, 101);
   const json = JSON.parse(cli);
   const row = lines[100].split(',').map(Number);
@@ -75,6 +78,7 @@ test('Export JSON equals `qsd train --format json` for the same settings', async
   assert.equal(row[1], json.curves.success_rate[99]);
   assert.equal(row[2], json.curves.clean_success_rate[99]);
   assert.equal(row[6], json.curves.mean_step_distance[99]);
+  assert.equal(row[12], json.curves_stderr.mean_step_distance[99]);
   await page.close();
 });
 

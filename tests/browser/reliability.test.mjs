@@ -33,7 +33,7 @@ test('a reload of the tab keeps the finished result, the kept curves and the swe
     page.waitForEvent('download'),
     page.getByRole('button', { name: 'Export JSON', exact: true }).click(),
   ]);
-  assert.equal(download.suggestedFilename(), 'qsd-train.json');
+  assert.equal(download.suggestedFilename(), 'qsd-train-3x3-qsd-s0.05-seed1.json');
 
   // Another tab starts afresh.
   const other = await openLab(env, 'runs=20');
