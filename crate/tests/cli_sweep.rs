@@ -3,7 +3,8 @@
 //! The sweep's honest trade-off, the paper beside ours and the curves' bands, through the `qsd`
 //! binary: the new JSON fields (`balanced_scale`, `optimum_at_edge`, `balanced_at_edge`,
 //! `pareto_front`, each result's `paper`, `curves_stderr`), the table's columns and the CSV's
-//! standard-error columns. Small runs, so the file takes a few seconds in debug.
+//! standard-error columns, and `--format tables-csv` against the JSON's rows. Small runs, so the
+//! file takes a few seconds in debug.
 
 mod common;
 use common::*;
@@ -292,4 +293,76 @@ fn figures_shade_one_band_per_scale_factor() {
     }
     let normalised = std::fs::read_to_string(out.join("normalised.svg")).unwrap();
     assert!(normalised.contains("balanced s = "), "{normalised}");
+}
+
+/// The columns of `sweep --format tables-csv` and where the sweep JSON holds each: ours in
+/// `table`, Fig. 8's in `normalised`, the paper's in `paper` (Tables III–VI).
+const TABLES_COLUMNS: [(&str, &str, &str); 14] = [
+    ("s", "", "scale"),
+    ("max_success", "table", "max_success_rate"),
+    ("success_episode", "table", "success_episode_count"),
+    ("total_distance", "table", "total_distance"),
+    ("min_distance", "table", "min_distance"),
+    ("distance_episode", "table", "distance_episode_count"),
+    ("normalised_total_distance", "normalised", "total_distance"),
+    ("normalised_min_distance", "normalised", "min_distance"),
+    ("normalised_distance_episode", "normalised", "episode_count"),
+    ("paper_max_success", "paper", "max_success_rate"),
+    ("paper_success_episode", "paper", "success_episode_count"),
+    ("paper_total_distance", "paper", "total_distance"),
+    ("paper_min_distance", "paper", "min_distance"),
+    ("paper_distance_episode", "paper", "distance_episode_count"),
+];
+
+#[test]
+fn tables_csv_is_the_sweep_jsons_rows_beside_the_papers() {
+    // 0.05: an s the paper did not try (its cells are empty); the order given is kept.
+    let args = [
+        "sweep",
+        "--runs",
+        "6",
+        "--episodes",
+        "20",
+        "--scales",
+        "0.1,0.05,0",
+    ];
+    let csv = ok(&[&args[..], &["--format", "tables-csv"]].concat());
+    let v = json(&[&args[..], &["--format", "json"]].concat());
+    let lines: Vec<&str> = csv.lines().collect();
+    let names: Vec<&str> = TABLES_COLUMNS.iter().map(|c| c.0).collect();
+    assert_eq!(lines[0], names.join(","));
+    assert_eq!(lines.len(), 1 + 3, "{csv}");
+    for (i, line) in lines[1..].iter().enumerate() {
+        let r = &v["results"][i];
+        let cells: Vec<&str> = line.split(',').collect();
+        assert_eq!(cells.len(), TABLES_COLUMNS.len(), "{line}");
+        for ((name, group, key), cell) in TABLES_COLUMNS.iter().zip(&cells) {
+            let want = if group.is_empty() {
+                &r[key]
+            } else {
+                &r[group][key]
+            };
+            let got = (!cell.is_empty()).then(|| cell.parse::<f64>().unwrap());
+            assert_eq!(got, want.as_f64(), "{name} of row {}: {line}", i + 1);
+        }
+    }
+    assert!(
+        lines[1].ends_with(",0.84,79,15.08,13.3,22"),
+        "Tables III and V at s = 0.1"
+    );
+    assert!(lines[2].starts_with("0.05,") && lines[2].ends_with(",,,,,"));
+}
+
+#[test]
+fn only_sweep_prints_tables_csv_and_the_refusal_is_one_line_before_any_work() {
+    for command in ["train", "compare"] {
+        let out = qsd(&[command, "--runs", "1000000", "--format", "tables-csv"]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{command}: {err}");
+        assert_eq!(
+            err,
+            "qsd: format: invalid value \"tables-csv\"; allowed: table, json, csv\n"
+        );
+        assert!(out.stdout.is_empty());
+    }
 }
