@@ -30,6 +30,8 @@ qsd="$ROOT/target/release/qsd"
 "$qsd" train --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --algorithm aware --format json >"$ref/train-3x3-aware.json"
 "$qsd" train --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --algorithm expected-sarsa --format json >"$ref/train-3x3-expected-sarsa.json"
 "$qsd" sweep --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --scales 0,0.1,0.2 --format json >"$ref/sweep-3x3.json"
+"$qsd" train --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --format csv >"$ref/train-3x3.csv" # the page's exports
+"$qsd" sweep --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --scales 0,0.1,0.2 --format tables-csv >"$ref/sweep-3x3-tables.csv"
 "$qsd" train --preset paper-3x3 --scale 0 --runs 50 --seed 7 --format json >"$ref/train-3x3-s0.json"
 "$qsd" effect "$ref/train-3x3-s0.json" "$ref/train-3x3.json" --format json >"$ref/effect-3x3.json" # B: s = 0.1
 "$qsd" train --preset replica-3x3 --scale 0.1 --runs 50 --seed 7 --format json >"$ref/train-replica-3x3.json"

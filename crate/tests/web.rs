@@ -593,3 +593,33 @@ fn compare_effect_names_the_bad_argument() {
     let e = compare_effect(parse(&good), parse(&short)).unwrap_err();
     assert!(message(e).starts_with("b: curves.success_rate has 100 values for config.episodes 99"));
 }
+
+#[wasm_bindgen_test]
+fn the_csvs_the_page_exports_are_the_native_clis_byte_for_byte() {
+    // A result trained in wasm, and the native one read back: both give the CLI's CSV.
+    let native = native_reference("train-3x3.csv");
+    let trained = js_sys::JSON::parse(&train(config("paper-3x3"), 1e9)).unwrap();
+    assert_eq!(qsd::web::train_csv(trained.clone()).unwrap(), native);
+    let read = js_sys::JSON::parse(&native_reference("train-3x3.json")).unwrap();
+    assert_eq!(qsd::web::train_csv(read).unwrap(), native);
+    let sweep = js_sys::JSON::parse(&native_reference("sweep-3x3.json")).unwrap();
+    assert_eq!(
+        qsd::web::sweep_tables_csv(sweep.clone()).unwrap(),
+        native_reference("sweep-3x3-tables.csv")
+    );
+    // Named by what they hold; a format the result does not have is a typed `format` error.
+    let result_config = prop(&trained, "config");
+    assert_eq!(
+        qsd::web::train_file_name(result_config.clone(), "csv").unwrap(),
+        "qsd-train-3x3-qsd-s0.10-seed7.csv"
+    );
+    let scales = vec![0.0, 0.1, 0.2];
+    assert_eq!(
+        qsd::web::sweep_file_name(prop(&sweep, "config"), scales, "tables-csv").unwrap(),
+        "qsd-sweep-3x3-qsd-s0.00-0.20-seed7-tables.csv"
+    );
+    let e = qsd::web::train_file_name(result_config, "tables-csv").unwrap_err();
+    assert_eq!(prop(&e, "field").as_string().unwrap(), "format");
+    let bad = js_sys::Object::new().into();
+    assert!(qsd::web::train_csv(bad).is_err());
+}
