@@ -15,8 +15,14 @@ fn the_documented_reproduction_is_the_commands_markdown() {
         "/../docs/reproduction.md"
     ))
     .expect("docs/reproduction.md");
-    let start = readme.find(BEGIN).expect("docs/reproduction.md: the begin marker") + BEGIN.len();
-    let end = readme[start..].find(END).expect("docs/reproduction.md: the end marker") + start;
+    let start = readme
+        .find(BEGIN)
+        .expect("docs/reproduction.md: the begin marker")
+        + BEGIN.len();
+    let end = readme[start..]
+        .find(END)
+        .expect("docs/reproduction.md: the end marker")
+        + start;
     let section = readme[start..end].trim();
     let printed = ok(&["reproduce", "--format", "markdown"]);
     assert_eq!(
