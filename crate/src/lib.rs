@@ -26,12 +26,14 @@ pub mod evaluation;
 pub mod experiment;
 pub mod fmt;
 pub mod inspect;
+pub mod intervals;
 pub mod kinematics;
 pub mod layout;
 pub mod learner;
 mod math;
 pub mod metrics;
 pub mod optimum;
+pub mod palette;
 pub mod paper;
 // Threads: none on wasm32, where the page trains a slice at a time in a Web Worker instead.
 #[cfg(not(target_arch = "wasm32"))]

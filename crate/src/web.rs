@@ -116,11 +116,20 @@ struct SchemaOut {
     /// Each choice field's options, by its JSON name.
     choices: std::collections::BTreeMap<&'static str, Vec<OptionOut>>,
     resolution_rule: &'static str,
+    /// The figures' colours ([`crate::palette::SERIES`], in the order series take them).
+    palette: Vec<ColourOut>,
+}
+
+#[derive(Serialize)]
+struct ColourOut {
+    name: &'static str,
+    hex: String,
 }
 
 /// The core's configuration schema: every field (names, kind, range, unit, help), every preset
 /// with its full configuration and the paper's scale factors, every distance model with its
-/// unit, every success definition with its words and curve, and the resolution rule's text. The page builds its controls from this.
+/// unit, every success definition with its words and curve, the resolution rule's text and the
+/// figures' colour-blind-safe palette ([`crate::palette`]). The page builds its controls from this.
 #[wasm_bindgen]
 pub fn schema() -> Result<JsValue, JsValue> {
     to_js(&SchemaOut {
@@ -167,6 +176,13 @@ pub fn schema() -> Result<JsValue, JsValue> {
             })
             .collect(),
         resolution_rule: crate::resolve::RULE,
+        palette: crate::palette::SERIES
+            .iter()
+            .map(|c| ColourOut {
+                name: c.name,
+                hex: c.hex(),
+            })
+            .collect(),
     })
 }
 

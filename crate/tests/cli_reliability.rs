@@ -215,6 +215,7 @@ fn figures_are_whole_files_and_no_temporary_is_left() {
             "distance.svg",
             "figures.json",
             "normalised.svg",
+            "reproduction.svg",
             "reward.svg",
             "success.svg"
         ]

@@ -2,7 +2,7 @@
 //! within their bars on other seeds, and bad requests are refused before any training.
 
 mod common;
-use common::{json, ok, qsd};
+use common::{json, ok, qsd, Scratch};
 use serde_json::Value;
 
 const BEGIN: &str = "<!-- qsd reproduce --format markdown: begin -->\n";
@@ -129,4 +129,37 @@ fn a_layout_the_paper_did_not_study_or_a_bad_format_is_refused() {
         assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
         assert!(out.stdout.is_empty(), "{args:?}");
     }
+}
+
+#[test]
+fn reproduce_names_the_figure_and_the_command_that_draws_it() {
+    let text = ok(&[
+        "reproduce",
+        "--preset",
+        "replica-3x3",
+        "--runs",
+        "6",
+        "--episodes",
+        "20",
+    ]);
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("Figure: `qsd figures "))
+        .unwrap_or_else(|| panic!("no figure line: {text}"));
+    assert!(line.contains("`figures/reproduction.svg`"), "{line}");
+    // The command it names draws that figure, for the same configuration.
+    let command = line.split('`').nth(1).unwrap();
+    let scratch = Scratch::new("reproduce-figure");
+    let out = scratch.path().to_str().unwrap();
+    let command = command.replace("--out figures", &format!("--out {out}"));
+    let args: Vec<&str> = command.split(' ').skip(2).collect();
+    assert_eq!(args[..2], ["--preset", "replica-3x3"], "{command}");
+    let printed = ok(&[&["figures"][..], &args].concat());
+    assert!(printed.contains("reproduction.svg"), "{printed}");
+    let svg = std::fs::read_to_string(scratch.path().join("reproduction.svg")).unwrap();
+    assert!(svg.contains("Reproduction of Tables III and V"), "title");
+    assert!(
+        svg.contains("6 runs × 20 episodes · seed 1"),
+        "configuration"
+    );
 }

@@ -173,7 +173,25 @@ fn grid_blocks(g: &GridReproduction) -> Vec<Block> {
         g.nearest_quantity,
         pct(nearest)
     )));
+    out.push(Block::Line(figure_line(g)));
     out
+}
+
+/// Names the reproduction figure of these rows and the command that draws it: `qsd figures`
+/// with this grid's preset, runs, episodes and seed (any other flag given here, given again).
+fn figure_line(g: &GridReproduction) -> String {
+    let c = &g.config;
+    let grid = match &c.preset {
+        Some(p) => format!("--preset {p}"),
+        None => format!("--grid {}", c.grid),
+    };
+    format!(
+        "Figure: `qsd figures {grid} --runs {} --episodes {} --seed {} --out figures` draws these rows as `figures/{}`: ours with 95% intervals beside the paper's published points.",
+        c.runs,
+        c.episodes,
+        c.seed,
+        qsd::figures::REPRODUCTION
+    )
 }
 
 fn blocks(r: &Reproduction) -> Vec<Block> {
