@@ -119,7 +119,7 @@ pub enum Command {
         #[arg(long, default_value = "table", value_parser = reproduce_formats(), allow_hyphen_values = true)]
         format: Format,
     },
-    /// Write the sweep's figures as SVG: reward, success, distance (Fig. 5-7) and normalised (Fig. 8).
+    /// Write the sweep's figures as SVG: reward, success, distance (Fig. 5-7), normalised (Fig. 8), reproduction (the paper's layouts).
     Figures {
         #[command(flatten)]
         config: ConfigArgs,

@@ -12,7 +12,7 @@ use std::path::Path;
 use std::sync::atomic::{AtomicPtr, Ordering};
 use std::sync::Once;
 
-/// How many temporary files may be registered at once (`figures` writes a set of five).
+/// How many temporary files may be registered at once (`figures` writes a set of at most six).
 const SLOTS: usize = 16;
 
 static PATHS: [AtomicPtr<c_char>; SLOTS] = [const { AtomicPtr::new(std::ptr::null_mut()) }; SLOTS];
