@@ -43,6 +43,8 @@ export function installLabHook(app) {
     get play() { return session.play; },
     get loadedQ() { return session.inspect.loaded; },
     get tableInspect() { return views.table.inspect; },
+    /** An episode is being animated on the table and the arm (not yet shown to its end). */
+    get animating() { const c = views.animator.current; return Boolean(c && !c.done); },
     /** The picked state ({state, arm}) or null, and where each step of the drawn greedy tour is numbered. */
     get pick() { return session.inspect.pick; },
     get tourDrawn() { return views.table.tourDrawn; },
