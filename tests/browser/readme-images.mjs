@@ -8,7 +8,7 @@
 //   node tests/browser/readme-images.mjs [--out DIR]   (QSD_BIN: the native qsd, default target/release/qsd)
 
 import { execFileSync } from 'node:child_process';
-import { copyFileSync, existsSync, mkdirSync, mkdtempSync, readdirSync, rmSync } from 'node:fs';
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
@@ -50,13 +50,15 @@ export function drawReproduction(out, qsd = process.env.QSD_BIN ?? join(ROOT, 't
     execFileSync(qsd, ['figures', '--preset', 'replica-3x3', '--out', dir], { stdio: ['ignore', 'ignore', 'inherit'] });
     const name = readdirSync(dir).find((f) => /^reproduction.*\.svg$/.test(f));
     if (!name) throw new Error(`qsd figures wrote no reproduction figure (${readdirSync(dir).join(', ')})`);
-    copyFileSync(join(dir, name), join(out, 'reproduction.svg'));
+    // Without the figure set's id (a new one each run): in docs/ the figure stands alone.
+    const svg = readFileSync(join(dir, name), 'utf8').replace(/^<!-- qsd figures set [^>]*-->\n/m, '');
+    writeFileSync(join(out, 'reproduction.svg'), svg);
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }
 }
 
-if (import.meta.url === pathToFileURL(process.argv[1]).href) {
+if (process.argv[1] && import.meta.url === pathToFileURL(process.argv[1]).href) {
   const { values } = parseArgs({ options: { out: { type: 'string', default: DOCS } } });
   if (!existsSync(values.out)) mkdirSync(values.out, { recursive: true });
   const env = await launch();
