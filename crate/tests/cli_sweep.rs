@@ -291,5 +291,9 @@ fn figures_shade_one_band_per_scale_factor() {
         assert_eq!(svg.matches("<polygon").count(), bands, "{file}");
     }
     let normalised = std::fs::read_to_string(out.join("normalised.svg")).unwrap();
-    assert!(normalised.contains("balanced s = "), "{normalised}");
+    // Both picks named in Fig. 8's legend (a pick at the same s as another shares its row).
+    assert!(
+        normalised.contains("Fig. 8 rule") && normalised.contains("balanced (ours)"),
+        "{normalised}"
+    );
 }

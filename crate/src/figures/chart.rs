@@ -173,12 +173,17 @@ fn rgb(c: Colour) -> RGBColor {
     RGBColor(c.r, c.g, c.b)
 }
 
-/// A width estimate of `text` at plotters size `size`: sans-serif's letters average about
-/// 0.5 em, its digits 0.56 em; this takes 0.56 (plotters' own guess, 0.57 em of the size
-/// per byte, counts `×` and `—` as two or three letters).
-fn text_width(text: &str, size: f64) -> i32 {
-    (text.chars().count() as f64 * size / 1.24 * 0.56).ceil() as i32
+/// A width estimate of `text` at plotters size `size`, taking `em` ems a letter: sans-serif's
+/// digits are 0.56 em wide, its letters average about 0.5 (plotters' own guess, 0.57 em of
+/// the size per byte, counts `×` and `—` as two or three letters).
+fn text_width(text: &str, size: f64, em: f64) -> i32 {
+    (text.chars().count() as f64 * size / 1.24 * em).ceil() as i32
 }
+
+/// Digits' width (tick labels).
+const DIGIT_EM: f64 = 0.56;
+/// Words' width (legends).
+const WORD_EM: f64 = 0.5;
 
 /// Round ticks covering `lo..=hi`, about `want` of them, and the decimals their labels need.
 /// `whole`: steps of at least 1 (episodes).
@@ -271,7 +276,7 @@ fn legend_size(panel: &Panel) -> (i32, i32) {
     let rows = rows(panel);
     let text = rows
         .iter()
-        .map(|(l, _)| text_width(l, LEGEND_SIZE))
+        .map(|(l, _)| text_width(l, LEGEND_SIZE, WORD_EM))
         .max()
         .unwrap_or(0);
     (SWATCH + text + 24, rows.len() as i32 * ROW + 10)
@@ -382,8 +387,9 @@ fn axes_ticks(panel: &Panel, x: (f64, f64), y: (f64, f64), width: u32) -> Ticks 
     let mut x_labelled: Vec<f64> = Vec::new();
     for &t in &xt {
         let room = |a: f64| {
-            let need =
-                (text_width(&label(a, xd), TICK_SIZE) + text_width(&label(t, xd), TICK_SIZE)) / 2;
+            let need = (text_width(&label(a, xd), TICK_SIZE, DIGIT_EM)
+                + text_width(&label(t, xd), TICK_SIZE, DIGIT_EM))
+                / 2;
             (t - a) * per_unit >= f64::from(need + 6)
         };
         if x_labelled.last().is_none_or(|&a| room(a)) {
