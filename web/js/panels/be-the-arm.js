@@ -7,10 +7,14 @@
 
 import { toConfig } from '../app/state.js';
 import { say } from '../app/notices.js';
-import { cellName } from '../views/update-text.js';
+import { cellName, qn } from '../views/update-text.js';
+import { settingsKey } from '../app/derived-views.js';
 import { gridSize } from '../views/layout.js';
 
 const $ = (id) => document.getElementById(id);
+
+/** A reward with its sign, a minus as the page prints one (−1.00, +1.00). */
+const signed = (x) => (x > 0 ? `+${qn(x, 2)}` : qn(x, 2));
 
 const WHAT = { cleaned: 'cleaned it', object: 'an object: a failed state, nothing cleaned', repeat: 'already clean' };
 
@@ -100,7 +104,7 @@ export function createBeTheArm(app) {
   /** The settings changed: a game on another table is over (its board would describe the old one). */
   function settingsChanged() {
     const game = session.play;
-    if (!game || JSON.stringify(game.config) === JSON.stringify(toConfig(session.state))) return;
+    if (!game || JSON.stringify(game.config) === settingsKey(session)) return;
     session.play = null;
     $('play-board').hidden = true;
     say('Settings changed: press Be the arm to play on the table shown now.', true);
@@ -116,9 +120,6 @@ export function createBeTheArm(app) {
       views.animator.clear();
     }
   }
-
-  /** A reward with its sign, a minus as the page prints one (−1.00, +1.00). */
-  const signed = (x) => (x > 0 ? `+${x.toFixed(2)}` : x < 0 ? `−${(-x).toFixed(2)}` : '0.00');
 
   /** A view of the store (derived-views.js): the board, the moves and the end, from `session.play`. */
   let drawn = null;
