@@ -110,10 +110,14 @@ test('Export figures downloads one PNG per chart', async () => {
   await page.getByRole('button', { name: 'Train', exact: true }).click();
   await waitForStatus(page, 'Finished');
   const names = [];
-  page.on('download', (d) => names.push(d.suggestedFilename()));
+  // The three downloads, as they arrive (however slowly).
+  const three = new Promise((resolve) => page.on('download', (d) => {
+    names.push(d.suggestedFilename());
+    if (names.length === 3) resolve();
+  }));
   await page.getByRole('button', { name: 'Export figures', exact: true }).click();
   await waitForStatus(page, 'Downloaded qsd-');
-  await page.waitForTimeout(500);
+  await three;
   assert.deepEqual(names.sort(), ['qsd-distance.png', 'qsd-reward.png', 'qsd-success.png']);
   await page.close();
 });

@@ -276,7 +276,9 @@ test('Show greedy tour draws the core’s greedy tour: one number per step, each
   await page.locator('.scene').screenshot({ path: `${SHOTS}/tour-trained-1280.png` });
   await page.locator('.inspector').screenshot({ path: `${SHOTS}/tour-trained-panel-1280.png` });
   await page.setViewportSize({ width: 390, height: 844 });
-  await page.waitForTimeout(300);
+  // The table is drawn again at the phone's size (whenever the resize reaches it): the same tour.
+  await page.waitForFunction((cells) => JSON.stringify(window.qsdLab.tourDrawn.map((p) => window.qsdLab.cellAt(p.x, p.y))) === JSON.stringify(cells), seq)
+    .catch(() => {});
   drawn = await drawnTour(page);
   assert.deepEqual(drawn.cells, seq, 'on a phone too');
   await page.locator('.scene').screenshot({ path: `${SHOTS}/tour-trained-390.png` });

@@ -43,6 +43,19 @@ test('a reload of the tab keeps the finished result, the kept curves and the swe
   await page.close();
 });
 
+test('a reload the moment the status says Finished keeps that result (it is saved before the word)', async () => {
+  const { page, errors } = await openLab(env, 'runs=20&episodes=30&scale=0.15');
+  await page.getByRole('button', { name: 'Train', exact: true }).click();
+  await waitForStatus(page, 'Finished');
+  const before = await page.evaluate(() => window.qsdLab.lastResultJson);
+  await page.reload();
+  await page.waitForFunction(() => window.qsdLab?.engineReady === true);
+  await waitForStatus(page, 'Restored');
+  assert.equal(await page.evaluate(() => window.qsdLab.lastResultJson), before);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('an engine crash while the sweep is assembled keeps the finished scale factors and assembles again', async () => {
   const page = await env.context.newPage();
   // The first `assemble` the page posts is preceded by a deliberate panic of the same worker.

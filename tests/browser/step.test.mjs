@@ -13,24 +13,29 @@ after(async () => { await env?.close(); });
 const armState = (page) => page.locator('#arm-canvas').evaluate((c) => ({ cell: c.dataset.cell, yaw: c.dataset.baseYaw, tool: c.dataset.tool, kind: c.dataset.kind }));
 
 test('Step episode advances one episode and moves the arm', async () => {
-  const { page, errors } = await openLab(env, 'runs=10&speed=20');
+  // At 4 cells a second an episode is shown for a couple of seconds: frames enough on a loaded machine.
+  const { page, errors } = await openLab(env, 'runs=10&speed=4');
   const before = await armState(page);
   assert.equal(before.cell, '', 'the arm is idle before any episode');
 
+  // Record every cell and tool position the arm view draws, as it draws them,
+  // so a slow machine (fewer frames) cannot make the animation look still.
+  await page.evaluate(() => {
+    const c = document.getElementById('arm-canvas');
+    window.armSeen = { cells: new Set(), tools: new Set() };
+    new MutationObserver(() => {
+      if (c.dataset.cell !== '') window.armSeen.cells.add(c.dataset.cell);
+      window.armSeen.tools.add(c.dataset.tool);
+    }).observe(c, { attributes: true, attributeFilter: ['data-cell', 'data-tool'] });
+  });
   await page.getByRole('button', { name: 'Step episode', exact: true }).click();
   await waitForStatus(page, 'Paused: episode 1 of 100');
-  await page.waitForFunction(() => document.getElementById('arm-canvas').dataset.cell !== '');
-  const seen = new Set();
-  const tools = new Set();
-  // Sample the animation for a while: the arm must visit more than one place.
-  for (let i = 0; i < 20; i++) {
-    const s = await armState(page);
-    seen.add(s.cell);
-    tools.add(s.tool);
-    await page.waitForTimeout(60);
-  }
-  assert.ok(seen.size > 1, `the arm moved between cells (saw ${[...seen]})`);
-  assert.ok(tools.size > 1, 'the tool position changed');
+  // The arm must visit more than one cell, and its tool must move.
+  await page.waitForFunction(() => window.armSeen.cells.size > 1 && window.armSeen.tools.size > 1, null, { timeout: 30_000 })
+    .catch(() => {});
+  const seen = await page.evaluate(() => ({ cells: [...window.armSeen.cells], tools: window.armSeen.tools.size }));
+  assert.ok(seen.cells.length > 1, `the arm moved between cells (saw ${seen.cells})`);
+  assert.ok(seen.tools > 1, 'the tool position changed');
 
   await page.getByRole('button', { name: 'Step episode', exact: true }).click();
   await waitForStatus(page, 'Paused: episode 2 of 100');

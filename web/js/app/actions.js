@@ -13,7 +13,7 @@
 // and core's questions.
 
 import { FIELDS } from './state.js';
-import { showRunError } from './notices.js';
+import { say, showRunError } from './notices.js';
 import { applyPageSettings } from './page-settings.js';
 
 /**
@@ -26,6 +26,19 @@ export function createActions(app) {
   function done(value) {
     store.changed();
     return value;
+  }
+
+  /**
+   * Say that work is finished only once what a reload keeps is written (IndexedDB is
+   * asynchronous): a reload the moment the status says "finished" loses nothing. The save
+   * starts now, not at the end of the task; the word is dropped when newer work has begun
+   * meanwhile (`still()` false), whose own status stands.
+   */
+  async function sayWhenSaved(text, still) {
+    app.reload.save();
+    await app.session.saving;
+    if (still()) say(text, true);
+    return done();
   }
 
   /** What follows new settings: the inspected run, a played episode and the run are the settings' again. */
@@ -115,6 +128,13 @@ export function createActions(app) {
     /** Run a sweep of the settings; resolves once it has started or was refused. */
     sweep: () => app.sweeps.run().then(done),
     cancelSweep: () => done(app.sweeps.cancel()),
+    /** The pool's reports are assembled (`json`): the last sweep, said once it is saved. */
+    sweepDone(json) {
+      const text = app.sweeps.onSweepDone(json);
+      const last = app.session.sweep.last;
+      done();
+      return sayWhenSaved(text, () => app.session.sweep.last === last && !app.session.sweep.active);
+    },
     /** Put a pick of the last sweep (`key` of its JSON, called `name`) in the s control. */
     usePick(key, name) {
       if (app.sweeps.pickScale(key, name)) {
@@ -165,7 +185,14 @@ export function createActions(app) {
       return done();
     },
     progress: (msg) => done(app.training.onProgress(msg)),
-    finished: (msg) => done(app.training.onFinished(msg)),
+    /** The worker's `finished`: the result, said once it is saved for a reload. */
+    finished(msg) {
+      const text = app.training.onFinished(msg);
+      done();
+      if (text === null) return Promise.resolve();
+      const { result } = app.session;
+      return sayWhenSaved(text, () => app.session.result === result && app.session.run.status === 'finished');
+    },
     configError: (msg) => done(app.training.onConfigError(msg)),
     engineLost: () => done(app.training.onEngineLost()),
   };

@@ -176,17 +176,20 @@ export function createTraining(app) {
     run.stepping = false;
   }
 
-  /** The worker's `finished`: keep the result and say what the greedy policy does. */
+  /**
+   * The worker's `finished`: keep the result; returns what the status should say (the greedy
+   * policy's tour), which the action says once the result is saved for a reload.
+   */
   function onFinished(msg) {
-    if (msg.run !== run.id) return;
+    if (msg.run !== run.id) return null;
     run.status = 'finished';
     const parsed = JSON.parse(msg.json);
     session.result = { json: msg.json, config: run.config, parsed, runId: run.id };
     const g = parsed.greedy;
     const greedy = gapText(g, { moves: true });
     const all = allRunsText(g, run.config.runs);
-    say(`Finished: ${run.config.runs} runs × ${run.config.episodes} episodes.${greedy ? ` ${greedy}` : ''}${all ? ` ${all}` : ''}`, true);
     session.statusAbout = run.key;
+    return `Finished: ${run.config.runs} runs × ${run.config.episodes} episodes.${greedy ? ` ${greedy}` : ''}${all ? ` ${all}` : ''}`;
   }
 
   /** The worker's `config-error`: the core refused the config of Train or Step episode. */

@@ -66,7 +66,7 @@ export function createSweepController(app) {
   function assemble(active) {
     active.assemblies = (active.assemblies ?? 0) + 1;
     app.engine.request({ type: 'assemble', config: active.config, reports: active.reports }).then(
-      (answer) => { if (sweep.active === active) onSweepDone(answer.json); app.store.changed(); },
+      (answer) => { if (sweep.active === active) app.actions.sweepDone(answer.json); else app.store.changed(); },
       (e) => {
         if (sweep.active !== active) return;
         // A restart rejects the request; the engine's next `ready` calls assembleAgain.
@@ -97,6 +97,7 @@ export function createSweepController(app) {
     say(`The sweep failed: ${message}`, true);
   }
 
+  /** The assembled sweep is the last one; returns what the status should say (its picks). */
   function onSweepDone(json) {
     sweep.active = null;
     sweep.last = { json, parsed: JSON.parse(json) };
@@ -105,7 +106,7 @@ export function createSweepController(app) {
     const { optimum_scale: fig8, balanced_scale: balanced } = sweep.last.parsed;
     const pick = (name, s) => (Number.isFinite(s) ? `${name} s = ${s.toFixed(2)}` : null);
     const picks = [pick('Fig. 8 rule', fig8), pick('balanced rule', balanced)].filter(Boolean);
-    say(picks.length ? `Sweep finished: ${picks.join('; ')}.` : 'Sweep finished.', true);
+    return picks.length ? `Sweep finished: ${picks.join('; ')}.` : 'Sweep finished.';
   }
 
   /** Cancel: the user stops the sweep in progress. */
@@ -135,5 +136,5 @@ export function createSweepController(app) {
   $('use-optimum').addEventListener('click', () => app.actions.usePick('optimum_scale', 'Fig. 8 pick'));
   $('use-balanced').addEventListener('click', () => app.actions.usePick('balanced_scale', 'balanced pick'));
 
-  return { run: runSweep, cancel, cancelSweep, assembleAgain, pickScale };
+  return { run: runSweep, cancel, cancelSweep, assembleAgain, pickScale, onSweepDone };
 }
