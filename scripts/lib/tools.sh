@@ -72,27 +72,8 @@ build_wasm() {
   write_build_manifest
 }
 
-# web/pkg/build.js: the build's version (a hash of every file the page serves) and their list,
-# for the offline copy (web/sw.js). A new build of anything in web/ is a new version.
+# web/pkg/build.js: the build's version and each served file's SHA-256, for the offline copy
+# (web/sw.js checks every file against it). A new build of anything in web/ is a new version.
 write_build_manifest() {
-  (cd "$ROOT/web" && python3 - <<'PY'
-import hashlib, json, os
-files = []
-for top, dirs, names in os.walk('.'):
-    dirs.sort()
-    for n in sorted(names):
-        p = os.path.join(top, n)[2:]
-        if p in ('sw.js', 'pkg/build.js') or n.startswith('.') or p.endswith('.d.ts'):
-            continue
-        files.append(p)
-digest = hashlib.sha256()
-for p in files:
-    digest.update(p.encode() + b'\0' + open(p, 'rb').read())
-listed = ['./'] + files
-with open('pkg/build.js', 'w') as out:
-    out.write('// Written by scripts/lib/tools.sh (write_build_manifest): the offline copy\'s version and files.\n')
-    out.write(f'self.QSD_BUILD = {json.dumps(digest.hexdigest()[:16])};\n')
-    out.write(f'self.QSD_FILES = {json.dumps(listed)};\n')
-PY
-  )
+  python3 "$ROOT/scripts/lib/build_manifest.py" "$ROOT/web"
 }

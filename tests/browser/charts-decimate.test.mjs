@@ -175,8 +175,10 @@ test('a burst of progress updates draws the charts once, and training draws at m
     charts.setCurrent = (...args) => { window.__count.progress += 1; setCurrent(...args); };
   });
   await page.getByRole('button', { name: 'Train', exact: true }).click();
-  await page.waitForFunction(() => window.__count.progress >= 15, null, { timeout: 60_000 });
-  await page.getByRole('button', { name: 'Pause', exact: true }).click();
+  await page.waitForFunction(() => window.__count.progress >= 15, null, { timeout: 120_000 });
+  // Pause stays put while training (its box is the same in every frame), so the click need not
+  // wait for two equal frames, which a loaded machine may take more than 30 s to paint.
+  await page.getByRole('button', { name: 'Pause', exact: true }).click({ force: true });
   const c = await page.evaluate(() => ({ ...window.__count, draws: window.qsdLab.charts.draws - window.__count.draws }));
   assert.ok(c.draws <= c.frames + 1, `${c.draws} redraws in ${c.frames} frames`);
   assert.ok(c.draws <= c.progress + 1, `${c.draws} redraws for ${c.progress} progress messages`);

@@ -4,6 +4,7 @@
 
 import { mkdtemp, rm } from 'node:fs/promises';
 import { existsSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { chromium } from 'playwright-core';
@@ -25,6 +26,9 @@ export async function launch() {
   if (!existsSync(join(WEB_ROOT, 'pkg', 'qsd.js')) || !existsSync(join(WEB_ROOT, 'pkg', 'qsd_bg.wasm'))) {
     throw new Error('web/pkg/qsd.js or qsd_bg.wasm is missing: build it with `bash scripts/build-wasm.sh`');
   }
+  // The offline copy's manifest, current for the files as they are (an edit of web/js since the
+  // last wasm build would otherwise fail the service worker's hash checks).
+  execFileSync('python3', [join(WEB_ROOT, '..', 'scripts', 'lib', 'build_manifest.py'), WEB_ROOT]);
   const server = await startServer();
   const profile = await mkdtemp(join(tmpdir(), 'qsd-chromium-'));
   const context = await chromium.launchPersistentContext(profile, {

@@ -11,6 +11,8 @@ import { join } from 'node:path';
 import { launch, waitForStatus } from './harness.mjs';
 import { startServer, WEB_ROOT } from './server.mjs';
 
+const MANIFEST = join(WEB_ROOT, '..', 'scripts', 'lib', 'build_manifest.py');
+
 let env;
 before(async () => { env = await launch(); });
 after(async () => { await env?.close(); });
@@ -67,18 +69,84 @@ test('a new build is picked up after one reload once back online', async () => {
     // A "new build": another page title and another version in pkg/build.js.
     const index = join(root, 'index.html');
     await writeFile(index, (await readFile(index, 'utf8')).replace('<title>', '<title>New build: '));
-    const build = join(root, 'pkg', 'build.js');
-    await writeFile(build, (await readFile(build, 'utf8')).replace(/QSD_BUILD = "[^"]*"/, 'QSD_BUILD = "new-build"'));
+    const oldBuild = await page.evaluate(async () => (await window.caches.keys()).find((k) => k.startsWith('qsd-lab-')));
+    // The build's manifest, written again as a build writes it: a new version, the new file's hash.
+    execFileSync('python3', [MANIFEST, root]);
+    const version = /QSD_BUILD = "([^"]*)"/.exec(await readFile(join(root, 'pkg', 'build.js'), 'utf8'))[1];
+    assert.notEqual(`qsd-lab-${version}`, oldBuild);
     await page.reload();
     await page.waitForFunction(() => document.title.startsWith('New build: '), null, { timeout: 30_000 });
     assert.notEqual(before, await page.evaluate(() => document.title));
+    await page.waitForFunction((name) => window.caches.keys().then((keys) => keys.filter((k) => k.startsWith('qsd-lab-')).join() === name), `qsd-lab-${version}`)
+      .catch(() => {});
     const caches = await page.evaluate(async () => (await window.caches.keys()).filter((k) => k.startsWith('qsd-lab-')));
-    assert.deepEqual(caches, ['qsd-lab-new-build'], 'the old copy is gone');
+    assert.deepEqual(caches, [`qsd-lab-${version}`], 'the old copy is gone');
   } finally {
     await page.close();
     await server.close();
     await rm(root, { recursive: true, force: true });
   }
+});
+
+/** The copy's name, and a file of it replaced by other bytes (`bad`) or removed (`bad` null). */
+async function damage(page, path, bad) {
+  return page.evaluate(async ([file, bytes]) => {
+    const name = (await caches.keys()).find((k) => k.startsWith('qsd-lab-'));
+    const cache = await caches.open(name);
+    const url = new URL(file, location.href);
+    if (bytes === null) await cache.delete(url);
+    else await cache.put(url, new Response(bytes, { headers: { 'Content-Type': 'application/wasm' } }));
+    return name;
+  }, [path, bad]);
+}
+
+/** SHA-256 (hex) of the copy's `path`, or null when it has none. */
+const storedHash = (page, name, path) => page.evaluate(async ([cacheName, file]) => {
+  const hit = await (await caches.open(cacheName)).match(new URL(file, location.href));
+  if (!hit) return null;
+  const digest = await crypto.subtle.digest('SHA-256', await hit.arrayBuffer());
+  return Array.from(new Uint8Array(digest), (b) => b.toString(16).padStart(2, '0')).join('');
+}, [name, path]);
+
+test('the offline copy repairs itself online: a damaged wasm and a deleted module are fetched again and stored', async () => {
+  const page = await env.context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await openControlled(page, `${env.url}#runs=10`);
+  const want = JSON.parse(/QSD_FILES = (\{[\s\S]*\});/.exec(await readFile(join(WEB_ROOT, 'pkg', 'build.js'), 'utf8'))[1]);
+  const name = await damage(page, 'pkg/qsd_bg.wasm', 'not a wasm module');
+  await damage(page, 'js/app/labels.js', null);
+  await page.reload();
+  await page.waitForFunction(() => window.qsdLab?.engineReady === true, null, { timeout: 30_000 });
+  assert.equal(await storedHash(page, name, 'pkg/qsd_bg.wasm'), want['pkg/qsd_bg.wasm'], 'the wasm is stored again, whole');
+  assert.equal(await storedHash(page, name, 'js/app/labels.js'), want['js/app/labels.js'], 'the deleted module is stored again');
+  await page.getByRole('button', { name: 'Train', exact: true }).click();
+  await waitForStatus(page, 'Finished');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('offline, a damaged copy says what to do: a damaged wasm in the engine banner, a damaged module instead of Loading for ever', async () => {
+  const page = await env.context.newPage();
+  await openControlled(page, `${env.url}#runs=10`);
+  await damage(page, 'pkg/qsd_bg.wasm', 'not a wasm module');
+  await env.context.setOffline(true);
+  try {
+    await page.reload();
+    await page.locator('#engine-error-text').filter({ hasText: /offline.*damaged or incomplete.*repairs itself/ }).waitFor({ timeout: 60_000 });
+    assert.match(await page.locator('#engine-error-text').textContent(), /could not be loaded/);
+    // A module of the page damaged too: its banner, not "Loading the training engine…" for ever.
+    await damage(page, 'js/app/labels.js', 'export const = ;');
+    await page.reload();
+    await page.locator('#engine-error-text').filter({ hasText: /offline.*damaged or incomplete/ }).waitFor({ timeout: 30_000 });
+    assert.equal(await page.locator('#status').textContent(), 'The lab could not start.');
+  } finally {
+    await env.context.setOffline(false);
+  }
+  // Online again: the next reload repairs both.
+  await page.reload();
+  await page.waitForFunction(() => window.qsdLab?.engineReady === true, null, { timeout: 30_000 });
+  await page.close();
 });
 
 test('scripts/serve.sh --bundle writes a copy that runs from any static server', async () => {

@@ -80,7 +80,10 @@ export function engineEvents(app) {
     } else if (willRestart) {
       showEngineError(`The training engine failed to load (${message}); retrying…`);
     } else {
-      showEngineError(`The training engine could not be loaded (${message}). The page must be served over http from the web/ folder, with web/pkg built by scripts/build-wasm.sh.`, true);
+      const hint = navigator.onLine
+        ? 'The page must be served over http from the web/ folder, with web/pkg built by scripts/build-wasm.sh.'
+        : 'You are offline, and this device’s copy of the lab is damaged or incomplete: connect to the network once and reload, and the copy repairs itself.';
+      showEngineError(`The training engine could not be loaded (${message}). ${hint}`, true);
     }
     say(willRestart ? 'Restarting the training engine…' : 'The training engine is not available.', true);
     app.store.changed();
