@@ -85,3 +85,25 @@ test('pasting a new link into the same tab loads it', async () => {
   assert.equal(await page.getByLabel('Learning rate α').isVisible(), false, 'classroom mode from the link');
   await page.close();
 });
+
+test('the last edit of the link wins: a second edit 0–10 ms after the first, and a burst of 200 edits in one task', async () => {
+  const { page, errors } = await openLab(env, 'scale=0.02&runs=10');
+  for (const gap of [0, 1, 3, 5, 10]) {
+    await page.evaluate((ms) => new Promise((resolve) => {
+      location.hash = 'scale=0.3&runs=10';
+      setTimeout(() => { location.hash = 'scale=0.5&runs=10'; resolve(); }, ms);
+    }), gap);
+    await page.evaluate(() => window.qsdLab.settled());
+    assert.equal(await page.evaluate(() => window.qsdLab.state.scale), 0.5, `a second edit ${gap} ms after the first`);
+    assert.equal(param(page, 'scale'), '0.5', `the link keeps the second edit (${gap} ms)`);
+    await page.evaluate(() => { location.hash = 'scale=0.02&runs=10'; });
+    await page.evaluate(() => window.qsdLab.settled());
+  }
+  // Edits are read one at a time, the link as it is then: a burst is a read or two, and ends on its last.
+  await page.evaluate(() => { for (let i = 1; i <= 200; i++) location.hash = `runs=10&scale=${(i / 200).toFixed(3)}`; });
+  await page.evaluate(() => window.qsdLab.settled());
+  assert.equal(await page.evaluate(() => window.qsdLab.state.scale), 1);
+  assert.equal(param(page, 'scale'), '1');
+  assert.deepEqual(errors, []);
+  await page.close();
+});

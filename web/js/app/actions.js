@@ -98,7 +98,7 @@ export function createActions(app) {
     async linkEdited(hash) {
       const latest = await actions.loadLink(hash);
       if (!latest) return done(false);
-      app.hash.writeHash({ force: true });
+      app.hash.writeHash({ read: hash });
       follow();
       return done(true);
     },

@@ -11,20 +11,22 @@ const $ = (id) => document.getElementById(id);
 /** @param {object} app the page (main.js) */
 export function createHashSync(app) {
   const { session } = app;
-  /** Links read so far, and edited links still being read. */
+  /** Links read so far; the read of an edited link in progress (null: none), and whether the link changed again meanwhile. */
   let loads = 0;
-  let pending = 0;
+  let reading = null;
+  let editedAgain = false;
 
   /**
    * Put the settings in the hash (without a history entry). A link edited by the user and not
    * read yet (its hashchange still to come) is never written over: it wins, and is read next.
-   * `force` (once an edited link has been read) writes its plain form even when it reads as the
-   * settings already shown.
+   * `read` (the edited link just read) is written over by its plain form, even when it reads as
+   * the settings already shown, but only while it is still the link shown: a newer edit is not.
    */
-  function writeHash({ force = false } = {}) {
+  function writeHash({ read = null } = {}) {
     const hash = serialiseHash(session.state);
     const shown = location.hash.replace(/^#/, '');
-    if (!force && session.writtenHash !== null && shown !== session.writtenHash) return;
+    const ours = session.writtenHash === null || shown === session.writtenHash || (read !== null && shown === read.replace(/^#/, ''));
+    if (!ours) return;
     if (hash === session.writtenHash && shown === hash) return;
     session.writtenHash = hash;
     history.replaceState(null, '', `#${hash}`);
@@ -48,16 +50,29 @@ export function createHashSync(app) {
     return true;
   }
 
-  window.addEventListener('hashchange', async () => {
+  /**
+   * Edits of the link are coalesced: one is read at a time, and edits that arrive meanwhile only
+   * mark it edited again, so that after the read the link as it is then (the last edit) is read
+   * next. A burst of 200 edits costs a read or two, not 200, and the last edit always wins.
+   */
+  window.addEventListener('hashchange', () => {
     if (!session.engine.schemaLoaded || location.hash.replace(/^#/, '') === session.writtenHash) return;
-    pending += 1;
     session.hashPending = true;
-    try {
-      await app.actions.linkEdited(location.hash);
-    } finally {
-      pending -= 1;
-      session.hashPending = pending > 0;
+    if (reading) {
+      editedAgain = true;
+      return;
     }
+    reading = (async () => {
+      try {
+        do {
+          editedAgain = false;
+          await app.actions.linkEdited(location.hash);
+        } while (editedAgain);
+      } finally {
+        reading = null;
+        session.hashPending = false;
+      }
+    })();
   });
 
   $('copy-link').addEventListener('click', async () => {
