@@ -16,6 +16,7 @@
 
 pub mod agent;
 pub mod budget;
+pub mod captions;
 pub mod compare;
 pub mod config;
 pub mod distance;
@@ -36,6 +37,7 @@ pub mod metrics;
 pub mod optimum;
 pub mod palette;
 pub mod paper;
+pub mod pick;
 // Threads: none on wasm32, where the page trains a slice at a time in a Web Worker instead.
 #[cfg(not(target_arch = "wasm32"))]
 pub mod parallel;

@@ -70,7 +70,7 @@ app.views = {
   sweep: new SweepView({
     successBody: $('sweep-success'), distanceBody: $('sweep-distance'), successHead: $('sweep-success-head'),
     distanceHead: $('sweep-distance-head'), canvas: $('chart-normalised'), tradeoff: $('chart-tradeoff'),
-    legend: $('normalised-legend'), summary: $('sweep-summary'),
+    legend: $('normalised-legend'), summary: $('sweep-summary'), pick: $('sweep-pick'),
   }),
   animator: new EpisodeAnimator((frame) => {
     // An episode being played takes the picture back from the inspector.

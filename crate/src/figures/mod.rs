@@ -21,7 +21,7 @@ mod reproduction;
 #[cfg(test)]
 mod tests;
 
-use crate::config::Config;
+use crate::captions::{captions, Captions, Words};
 use crate::error::ConfigError;
 use crate::metrics::Curves;
 use crate::palette;
@@ -96,51 +96,6 @@ fn thin_band(band: &[(f64, f64, f64)]) -> Vec<(f64, f64, f64)> {
         .collect()
 }
 
-/// `3x3` as the paper writes it, `3×3`.
-fn grid_name(grid: &str) -> String {
-    grid.replace('x', "×")
-}
-
-/// `s` as the paper's tables print it: `0`, `0.04`, `0.1`.
-fn s_text(s: f64) -> String {
-    format!("{s}")
-}
-
-/// The lines under a figure's title naming its configuration: the grid and its objects, the
-/// rule, the scale factors, runs, episodes and seed; then the learning parameters, the step
-/// limit, the success definition and the distance model.
-fn config_lines(c: &Config, scales: &[f64]) -> Vec<String> {
-    let objects: Vec<String> = c.objects.iter().map(|o| format!("G{}", o + 1)).collect();
-    let objects = if objects.is_empty() {
-        "no objects".to_string()
-    } else {
-        format!("objects {}", objects.join(", "))
-    };
-    let s: Vec<String> = scales.iter().map(|&s| s_text(s)).collect();
-    vec![
-        format!(
-            "{} ({objects}) · rule {} ({}) · s = {} · {} runs × {} episodes · seed {}",
-            grid_name(&c.grid),
-            c.algorithm.name(),
-            crate::schema::algorithm_label(c.algorithm),
-            s.join(", "),
-            c.runs,
-            c.episodes,
-            c.seed
-        ),
-        format!(
-            "α {}, γ {}, ε {} · at most {} steps · success: {} · distance: {} ({})",
-            c.alpha,
-            c.gamma,
-            c.epsilon,
-            c.max_steps,
-            c.success.name(),
-            c.distance.name(),
-            c.distance.unit()
-        ),
-    ]
-}
-
 /// One series per scale factor; a success rate (`scale_pct`) is drawn in percent, its band
 /// clipped to 0–100% (the binomial band of a rate near 0 or 1 would leave the range).
 fn per_episode(report: &SweepReport, pick: Pick, scale_pct: bool) -> Vec<Series> {
@@ -180,145 +135,97 @@ fn per_episode(report: &SweepReport, pick: Pick, scale_pct: bool) -> Vec<Series>
         .collect()
 }
 
-/// The picks Fig. 8 marks: ours by the Fig. 8 rule, ours balanced, and the paper's (Section V)
-/// when the layout is the paper's; picks at one `s` share one line, their names joined.
+/// The picks Fig. 8 marks ([`crate::captions::marks`]), as vertical lines.
 fn picks(report: &SweepReport) -> Vec<Vertical> {
-    let mut all = vec![
-        (
-            report.optimum_scale,
-            "Fig. 8 rule (ours)",
-            palette::REDDISH_PURPLE,
-            false,
-        ),
-        (
-            report.balanced_scale,
-            "balanced (ours)",
-            palette::BLUISH_GREEN,
-            false,
-        ),
-    ];
-    if let Some(p) = crate::paper::comparable(&report.config) {
-        all.push((p.chosen_scale, "paper's pick", palette::ORANGE, true));
-    }
-    let mut out: Vec<(f64, Vec<&str>, palette::Colour, bool)> = Vec::new();
-    for (x, name, colour, dashed) in all {
-        match out.iter_mut().find(|v| v.0 == x) {
-            Some(v) => v.1.push(name),
-            None => out.push((x, vec![name], colour, dashed)),
-        }
-    }
-    out.into_iter()
-        .map(|(x, names, colour, dashed)| Vertical {
-            x,
-            label: format!("{}: s = {x:.2}", names.join(" = "))
-                .replace(" (ours) = balanced (ours)", " = balanced (ours)"),
-            colour,
-            dashed,
+    crate::captions::marks(report)
+        .into_iter()
+        .map(|m| Vertical {
+            x: m.x,
+            label: m.label,
+            colour: m.colour,
+            dashed: m.dashed,
         })
         .collect()
 }
 
-/// Fig. 8: the three normalised metrics against `s`, a marker at every swept `s`, the picks
-/// marked. The paper's colours for its curves (black, blue, red) in the palette.
-fn normalised(report: &SweepReport, lines: Vec<String>) -> Figure {
-    let over_s = |f: fn(&crate::tables::Normalised) -> f64, label: &str, colour| Series {
-        label: label.to_string(),
-        colour,
-        points: report
-            .results
-            .iter()
-            .map(|r| (r.scale, f(&r.normalised)))
-            .collect(),
-        band: Vec::new(),
-        errors: Vec::new(),
-        marker: Marker::Dot,
-        stroke: Stroke::Solid,
-    };
+/// Fig. 8: the three normalised metrics against `s` ([`crate::captions::FIG8`]), a marker at
+/// every swept `s`, the picks marked.
+fn normalised(report: &SweepReport, words: &Words, lines: Vec<String>) -> Figure {
+    let series = crate::captions::FIG8
+        .iter()
+        .map(|m| Series {
+            label: m.label.to_string(),
+            colour: m.colour,
+            points: report
+                .results
+                .iter()
+                .map(|r| (r.scale, (m.value)(&r.normalised)))
+                .collect(),
+            band: Vec::new(),
+            errors: Vec::new(),
+            marker: Marker::Dot,
+            stroke: Stroke::Solid,
+        })
+        .collect();
     let scales: Vec<f64> = report.results.iter().map(|r| r.scale).collect();
     Figure {
-        title: format!(
-            "Fig. 8 — Normalised distance metrics against s, {}",
-            grid_name(&report.config.grid)
-        ),
+        title: words.title.clone(),
         subtitle: lines,
         size: (1000, 600),
         panels: vec![Panel {
             heading: String::new(),
-            x_label: "scale factor s (Eq. 3)".into(),
-            y_label: "normalised value (0 = least over s, 1 = most)".into(),
+            x_label: words.x_label.clone(),
+            y_label: words.y_label.clone(),
             x_ticks: XTicks::At(scales),
             y_range: Some((-0.05, 1.05)),
-            series: vec![
-                over_s(|n| n.total_distance, "total distance", palette::BLACK),
-                over_s(|n| n.min_distance, "minimum distance", palette::BLUE),
-                over_s(
-                    |n| n.episode_count,
-                    "distance episode count",
-                    palette::VERMILLION,
-                ),
-            ],
+            series,
             verticals: picks(report),
         }],
     }
 }
 
-/// The figures of `report`, described.
+/// The figures of `report`, described, with the words of [`crate::captions`].
 fn figures(report: &SweepReport) -> Vec<(&'static str, Figure)> {
     let c = &report.config;
-    let grid = grid_name(&c.grid);
     let scales: Vec<f64> = report.results.iter().map(|r| r.scale).collect();
-    let lines = config_lines(c, &scales);
+    let Captions {
+        lines,
+        band_note,
+        figures: words,
+    } = captions(c, &scales);
     let mut banded = lines.clone();
-    banded[1].push_str(" · shaded: 95% interval of the mean over runs");
-    let unit = c.distance.unit();
+    banded[1].push_str(band_note);
     let success_pick: Pick = match c.success {
         crate::success::Success::Terminated => |c| &c.success_rate,
         crate::success::Success::Clean => |c| &c.clean_success_rate,
     };
-    let per_episode_figures: [(&str, String, String, Pick, bool); 3] = [
-        (
-            "reward.svg",
-            format!("Fig. 5 — Average reward per episode, {grid}"),
-            "average reward (Eq. 2, summed over the episode)".into(),
-            |c| &c.mean_reward,
-            false,
-        ),
-        (
-            "success.svg",
-            format!("Fig. 6 — Success rate ({}), {grid}", c.success.name()),
-            "success rate (% of runs)".into(),
-            success_pick,
-            true,
-        ),
-        (
-            "distance.svg",
-            format!("Fig. 7 — Average distance per step, {grid}"),
-            format!("distance per step ({unit})"),
-            |c| &c.mean_step_distance,
-            false,
-        ),
+    let picks: [(Pick, bool); 3] = [
+        (|c| &c.mean_reward, false),
+        (success_pick, true),
+        (|c| &c.mean_step_distance, false),
     ];
+    let per_episode_figures = words.iter().zip(picks);
     let mut out: Vec<(&'static str, Figure)> = per_episode_figures
         .into_iter()
-        .map(|(file, title, y_label, pick, pct)| {
+        .map(|(w, (pick, pct))| {
             let figure = Figure {
-                title,
+                title: w.title.clone(),
                 subtitle: banded.clone(),
                 size: (1000, 600),
                 panels: vec![Panel {
                     heading: String::new(),
-                    x_label: "episode".into(),
-                    y_label,
+                    x_label: w.x_label.clone(),
+                    y_label: w.y_label.clone(),
                     x_ticks: XTicks::Integers,
                     y_range: pct.then_some((0.0, 100.0)),
                     series: per_episode(report, pick, pct),
                     verticals: Vec::new(),
                 }],
             };
-            (file, figure)
+            (w.file, figure)
         })
         .collect();
-    out.push(("normalised.svg", normalised(report, lines.clone())));
+    out.push((words[3].file, normalised(report, &words[3], lines.clone())));
     if let Some(published) = crate::paper::comparable(c) {
         out.push((
             REPRODUCTION,

@@ -5,7 +5,7 @@
 //! which quantity, the mark says whose.
 
 use super::chart::{Figure, Marker, Panel, Series, Stroke, XTicks};
-use super::grid_name;
+use crate::captions::grid_name;
 use crate::intervals::{row_intervals, Interval};
 use crate::palette::{self, Colour};
 use crate::paper::Published;

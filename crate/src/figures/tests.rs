@@ -1,6 +1,7 @@
 //! The figures' tests: the set's plumbing, thinning, and what the SVG text shows.
 
 use super::*;
+use crate::captions::grid_name;
 
 fn scratch(name: &str) -> std::path::PathBuf {
     let dir = std::env::temp_dir().join(format!("qsd-figures-{name}-{}", std::process::id()));
@@ -518,5 +519,37 @@ fn a_long_curve_is_drawn_from_at_most_max_points() {
             );
         }
         assert!(svg.len() < 400_000, "{file}: {} bytes", svg.len());
+    }
+}
+
+#[test]
+fn the_pages_words_are_the_cli_figures_words() {
+    // The page draws its exported figures with `captions` and `marks` (the wasm binding
+    // `figure_words`, `sweep_pick`): each must be what the CLI's SVG prints.
+    for report in [paper_3x3(), paper_4x4()] {
+        let scales: Vec<f64> = report.results.iter().map(|r| r.scale).collect();
+        let words = crate::captions::captions(&report.config, &scales);
+        let all = drawn(report);
+        for (i, w) in words.figures.iter().enumerate() {
+            let (_, svg, _) = find(&all, w.file);
+            let t = texts(svg);
+            assert_eq!(t[0], w.title, "{}", w.file);
+            let band = if i < 3 { words.band_note } else { "" };
+            assert_eq!(t[1], words.lines[0], "{}", w.file);
+            assert_eq!(t[2], format!("{}{band}", words.lines[1]), "{}", w.file);
+            assert!(
+                t.contains(&w.x_label) && t.contains(&w.y_label),
+                "{}: {t:?}",
+                w.file
+            );
+        }
+        let (_, svg, _) = find(&all, "normalised.svg");
+        let t = texts(svg);
+        for m in crate::captions::marks(report) {
+            assert!(t.contains(&m.label), "{}: {t:?}", m.label);
+        }
+        for m in crate::captions::FIG8 {
+            assert!(t.contains(&m.label.to_string()), "{}", m.label);
+        }
     }
 }

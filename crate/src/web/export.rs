@@ -65,3 +65,33 @@ pub fn sweep_file_name(config: JsValue, scales: Vec<f64>, format: &str) -> Resul
     let config = parse_config(config).map_err(config_error)?;
     Ok(names::sweep(&config, &scales, export))
 }
+
+/// The words of the figures ([`crate::captions::captions`]), the very ones `qsd figures`
+/// prints: `{lines, figures: [{file, title, x_label, y_label}]}` for Figs. 5, 6, 7 and 8, for
+/// `config` swept over `scales` (a train result: its own `scale`). The page draws its
+/// exported PNG/SVG with them.
+#[wasm_bindgen]
+pub fn figure_words(config: JsValue, scales: Vec<f64>) -> Result<JsValue, JsValue> {
+    let config = parse_config(config).map_err(config_error)?;
+    super::to_js(&crate::captions::captions(&config, &scales))
+}
+
+/// Fig. 8's curves and marked picks as `qsd figures` draws them, and the pick in context
+/// ([`crate::pick::context`]): `{metrics: [{key, label, colour}], marks: [{x, label, colour,
+/// dashed}], context: {pick, baseline, saving, window, paper_picks, paper_pick_here,
+/// teaching}}`; `sweep` is the parsed sweep JSON.
+#[wasm_bindgen]
+pub fn sweep_pick(sweep: JsValue) -> Result<JsValue, JsValue> {
+    let r: SweepReport = read(sweep, "sweep", "a sweep result (qsd sweep --format json)")?;
+    #[derive(serde::Serialize)]
+    struct Pick {
+        metrics: [crate::captions::Metric; 3],
+        marks: Vec<crate::captions::Mark>,
+        context: crate::pick::PickContext,
+    }
+    super::to_js(&Pick {
+        metrics: crate::captions::FIG8,
+        marks: crate::captions::marks(&r),
+        context: crate::pick::context(&r),
+    })
+}

@@ -15,20 +15,35 @@ export function layoutLabel(config) {
   return `, ${config.grid} objects ${named}`;
 }
 
-/** A run's label, e.g. "qsd, s = 0.10, joint" (what Keep puts in the legend). */
-export function runLabel(config, finished) {
-  return `${config.algorithm}, s = ${config.scale.toFixed(2)}, ${config.distance}${layoutLabel(config)}${finished ? '' : ' (partial)'}`;
+/** A menu label's short form: "Q-SD (Eq. 3)" → "Q-SD", "Shaped reward: r − s·d inside the target" → "Shaped reward". */
+const short = (label) => label.replace(/:.*$/, '').replace(/ \(.*\)$/, '');
+
+/** A choice's menu label from the core's schema (its name when the schema has none). */
+const choiceLabel = (field, value) => CHOICES[field]?.find((o) => o.name === value)?.label ?? value;
+
+/** The distance model in words when it is not the default (Euclidean cells): ", distance in metres (table)". */
+function distanceWords(config) {
+  if (config.distance === defaultsFor().distance) return '';
+  return `, distance: ${choiceLabel('distance', config.distance).toLowerCase()}`;
 }
 
 /**
- * A run's label in plain words for a class: "s = 0.20", plus only what differs from the
+ * A run's label in plain words, e.g. "Q-SD, s = 0.10" or "Q-learning, s = 0.00, distance: joint
+ * angles" (the rule by its name, the distance model only when it is not the default): what the
+ * legends, captions and messages say.
+ */
+export function runLabel(config, finished) {
+  return `${short(choiceLabel('algorithm', config.algorithm))}, s = ${config.scale.toFixed(2)}${distanceWords(config)}${layoutLabel(config)}${finished ? '' : ' (partial)'}`;
+}
+
+/**
+ * A run's label in fewer words for a class: "s = 0.20", plus only what differs from the
  * paper's Q-SD in cells on its own table ("s = 0.20, Q-learning, 4x4").
  */
 export function plainLabel(config, finished) {
   const parts = [`s = ${config.scale.toFixed(2)}`];
-  const name = (field, value) => CHOICES[field]?.find((o) => o.name === value)?.label ?? value;
-  if (config.algorithm !== 'qsd') parts.push(name('algorithm', config.algorithm));
-  if (config.distance !== 'euclidean') parts.push(name('distance', config.distance).toLowerCase());
+  if (config.algorithm !== 'qsd') parts.push(short(choiceLabel('algorithm', config.algorithm)));
+  if (config.distance !== defaultsFor().distance) parts.push(choiceLabel('distance', config.distance).toLowerCase());
   const layout = layoutLabel(config).replace(/^, /, '');
   if (layout) parts.push(layout);
   return `${parts.join(', ')}${finished ? '' : ' (partial)'}`;

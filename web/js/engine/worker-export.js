@@ -7,6 +7,13 @@
 //                                            the curves of a run still training (Lab's, as the page holds them)
 //   { type: 'export-file', id, of: 'sweep', format: 'json'|'tables-csv', json }  json: the sweep's text
 //   → { type: 'export-file', id, name, text }   (a JSON export's text is `json` itself, verbatim)
+//
+// The figures' words (crate/src/captions.rs: what `qsd figures` prints), for the page's exported PNG/SVG:
+//   { type: 'figure-words', id, of: 'train', config }   config: the run's
+//   { type: 'figure-words', id, of: 'sweep', json }     json: the sweep's text
+//   → { type: 'figure-words', id, words, pick, stem }   pick: a sweep's Fig. 8 curves, marked picks and
+//     the pick in context (sweep_pick; null for a train); stem: the export's file name without its
+//     extension (`qsd-train-3x3-qsd-s0.10-seed1`), each figure's name is `stem-reward.png`, …
 
 /** A curves object (Float64Arrays by name, as progress messages carry them) as plain arrays. */
 function arrays(curves) {
@@ -33,4 +40,19 @@ export function exportFile(qsd, msg) {
   }
   const name = qsd.train_file_name(parsed.config, msg.format);
   return { name, text: msg.format === 'json' ? msg.json : qsd.train_csv(parsed) };
+}
+
+/**
+ * The words of the figures `msg` asks for.
+ * @param {object} qsd the wasm core's module
+ * @returns {{ words: object, pick: object|null, stem: string }}
+ */
+export function figureWords(qsd, msg) {
+  const stem = (name) => name.replace(/\.[a-z]+$/, '');
+  if (msg.of === 'sweep') {
+    const parsed = JSON.parse(msg.json);
+    const scales = parsed.results.map((r) => r.scale);
+    return { words: qsd.figure_words(parsed.config, scales), pick: qsd.sweep_pick(parsed), stem: stem(qsd.sweep_file_name(parsed.config, scales, 'json')) };
+  }
+  return { words: qsd.figure_words(msg.config, [msg.config.scale]), pick: null, stem: stem(qsd.train_file_name(msg.config, 'json')) };
 }

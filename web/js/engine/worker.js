@@ -30,6 +30,8 @@
 //   { type: 'export', id }                   → { type: 'export-result', id, json } or { type: 'error', id, message }
 //   { type: 'export-file', id, of, format, … } → { type: 'export-file', id, name, text }  a file the core writes
 //                                            and names (worker-export.js); a refusal is { type: 'error', id, message }
+//   { type: 'figure-words', id, of, … }      → { type: 'figure-words', id, words, pick, stem }  the figures' words
+//                                            (worker-export.js)
 //   { type: 'crash' }                        calls debug_panic() (for the crash-recovery test)
 // The inspector (worker-inspect.js): one run of a config, move by move, beside the Lab. `run` is
 // the core's 0-based run (the page's "run 1" is run 0). Every `inspected` answer is
@@ -65,7 +67,7 @@
 
 import init, * as qsd from '../../pkg/qsd.js';
 import { createInspectHandler } from './worker-inspect.js';
-import { exportFile } from './worker-export.js';
+import { exportFile, figureWords } from './worker-export.js';
 import { warmUp } from './warm-up.js';
 
 const SLICE_MS = 16;      // target duration of one advance() at full pace
@@ -418,6 +420,9 @@ function handle(msg) {
       break;
     case 'export-file':
       self.postMessage({ type: 'export-file', id: msg.id, ...exportFile(qsd, msg) });
+      break;
+    case 'figure-words':
+      self.postMessage({ type: 'figure-words', id: msg.id, ...plain(figureWords(qsd, msg)) });
       break;
     case 'crash':
       qsd.debug_panic();

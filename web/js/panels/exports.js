@@ -7,6 +7,7 @@
 // the shown run's finished result, an earlier run's, or partial curves.
 
 import { download } from './export.js';
+import { figureFile } from '../views/figure.js';
 import { say } from '../app/notices.js';
 import { runLabel } from '../app/labels.js';
 
@@ -75,12 +76,57 @@ export function createExports(app) {
     return save({ of: 'train', format: 'csv', json: result.json }, (name) => `Downloaded ${name}: the curves of ${about}.`);
   });
 
-  $('export-figures').addEventListener('click', async () => {
+  /** The next frame, painted: a status set before slow work is seen before it starts. */
+  const painted = () => new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
+
+  /**
+   * What Export figures draws: the training charts when a run has curves, the sweep's when
+   * there is a sweep (either alone, or both), each under the core's words for its result
+   * (the worker's figure-words message, what `qsd figures` prints).
+   */
+  async function figureSpecs() {
+    const out = [];
+    const { run, result, sweep } = session;
+    const config = result?.config ?? run.config;
+    if (config && views.charts.hasData()) {
+      const { words, stem } = await app.engine.request({ type: 'figure-words', of: 'train', config });
+      for (const f of views.charts.figureSpecs(words)) out.push({ ...f, name: `${stem}-${f.name.replace(/^qsd-/, '')}` });
+    }
+    if (sweep.last) {
+      const { words, pick, stem } = await app.engine.request({ type: 'figure-words', of: 'sweep', json: sweep.last.json });
+      for (const f of views.sweep.figureSpecs(words, pick)) out.push({ ...f, name: `${stem}-${f.name.replace(/^qsd-/, '')}` });
+    }
+    return out;
+  }
+
+  const figuresButton = $('export-figures');
+  const working = $('figures-working');
+  figuresButton.addEventListener('click', async () => {
     const format = $('figure-format').value;
-    const files = await views.charts.figures(format);
-    files.push(...(await views.sweep.figures(format)));
-    for (const f of files) download(f.name, f.blob);
-    say(`Downloaded ${files.map((f) => f.name).join(', ')}.`, true);
+    // A slow export says so, and the button waits for it (nothing of the session changes).
+    figuresButton.disabled = true;
+    working.hidden = false;
+    working.textContent = 'Exporting figures…';
+    const started = performance.now();
+    try {
+      const specs = await figureSpecs();
+      if (!specs.length) return say('Nothing to export yet: train or run a sweep first.', true);
+      const files = [];
+      for (const [i, f] of specs.entries()) {
+        working.textContent = `Exporting figures… ${i + 1} of ${specs.length}`;
+        await painted();
+        files.push(await figureFile(f.name, f.figure, format));
+      }
+      for (const f of files) download(f.name, f.blob);
+      working.dataset.ms = String(Math.round(performance.now() - started));
+      say(`Downloaded ${files.map((f) => f.name).join(', ')}.`, true);
+    } catch (e) {
+      say(`Could not export the figures: ${e.message}`, true);
+    } finally {
+      working.hidden = true;
+      working.textContent = '';
+      figuresButton.disabled = false;
+    }
   });
 
   /** The last sweep as `format` (json, tables-csv). */

@@ -3,7 +3,7 @@
 // with kept curves from earlier runs drawn underneath for comparison.
 
 import { COLORS, SERIES_COLORS, TEXT, fitCanvas } from './canvas-util.js';
-import { CanvasPainter, SvgPainter, drawChartFrame, drawChartLines, drawLineChart, layoutChart, placeLabels } from './plot.js';
+import { CanvasPainter, drawChartFrame, drawChartLines, layoutChart, placeLabels } from './plot.js';
 
 /** The distance chart's two views: per step (the paper's Fig. 7) or per episode. */
 const DISTANCE_VIEWS = {
@@ -48,7 +48,6 @@ export function bandsOf(curves, stderr) {
 
 /** The run before the current one: faint, dotted, behind everything. */
 const GHOST_COLOR = '#a3adb8';
-const EXPORT_SIZE = { width: 720, height: 320 };
 
 /**
  * @typedef {object} CurveSet
@@ -375,46 +374,35 @@ export class ChartPanel {
     return li;
   }
 
-  /**
-   * The charts as image files for download.
-   * @param {'png'|'svg'} format
-   * @returns {Promise<{ name: string, blob: Blob }[]>}
-   */
-  async figures(format) {
-    const files = [];
-    for (const chart of CHARTS) {
-      const { width, height } = EXPORT_SIZE;
-      const legendH = 18 * (this.frozen().length + (this.current ? 1 : 0));
-      if (format === 'svg') {
-        const p = new SvgPainter(width, height + legendH);
-        drawLineChart(p, this.spec(chart, width, height, true, 2));
-        this.drawLegend(p, height);
-        files.push({ name: `qsd-${chart.id}.svg`, blob: new Blob([p.toString()], { type: 'image/svg+xml' }) });
-      } else {
-        // Exported at 2× for print; drawn off screen so the page is untouched.
-        const canvas = document.createElement('canvas');
-        canvas.width = width * 2;
-        canvas.height = (height + legendH) * 2;
-        const ctx = canvas.getContext('2d');
-        ctx.scale(2, 2);
-        const p = new CanvasPainter(ctx);
-        p.rect(0, 0, width, height + legendH, { fill: COLORS.paper });
-        drawLineChart(p, this.spec(chart, width, height, true, 2));
-        this.drawLegend(p, height);
-        const blob = await new Promise((resolve) => canvas.toBlob(resolve, 'image/png'));
-        files.push({ name: `qsd-${chart.id}.png`, blob });
-      }
-    }
-    return files;
+  /** `true` when some curve has a point to draw (an export of empty charts is refused). */
+  hasData() {
+    const sets = [...this.frozen(), ...(this.current ? [this.current] : [])];
+    return sets.some((set) => Object.values(set.curves ?? {}).some((v) => v.length > 0));
   }
 
-  /** A legend under an exported figure (the page's legend is HTML). */
-  drawLegend(p, top) {
-    const series = this.series(CHARTS[0]);
-    series.forEach((set, i) => {
-      const y = top + 9 + 18 * i;
-      p.line([[56, y], [82, y]], { color: set.color, width: 2.2, dash: set.dash });
-      p.text(set.label, 90, y, { baseline: 'middle', size: 12 });
+  /**
+   * The charts as exported figures (figure.js), under the core's words for the run shown
+   * (`words`: the binding `figure_words`, what `qsd figures` prints), or [] with no curve.
+   * The legend names every curve in plain words. The distance chart seen per episode keeps
+   * the core's title with "per episode" for "per step".
+   * @param {{ lines: string[], band_note: string, figures: { title: string, x_label: string, y_label: string }[] }} words
+   * @returns {{ name: string, figure: import('./figure.js').FigureSpec }[]}
+   */
+  figureSpecs(words) {
+    if (!this.hasData()) return [];
+    const lines = [words.lines[0], `${words.lines[1]}${this.showBands ? words.band_note : ''}`];
+    return CHARTS.map((chart, i) => {
+      const w = words.figures[i];
+      const perEpisode = chart.curve === 'mean_episode_distance';
+      const swap = (t) => (perEpisode ? t.replace('per step', 'per episode') : t);
+      const series = this.series(chart).map((s) => ({ ...s, label: s.label.replace(/ \(current\)$/, '') }));
+      return {
+        name: `qsd-${chart.id}`,
+        figure: {
+          title: swap(w.title), lines,
+          chart: { ...this.spec(chart, 0, 0, true, 2), title: undefined, xLabel: w.x_label, yLabel: swap(w.y_label), yShort: undefined, series },
+        },
+      };
     });
   }
 }

@@ -39,11 +39,13 @@ import { Decimated, decimate } from './decimate.js';
 export { CanvasPainter, SvgPainter } from './painters.js';
 
 /** About `count` round tick values covering [min, max]. */
-export function niceTicks(min, max, count = 5) {
+export function niceTicks(min, max, count = 5, whole = false) {
   if (!(max > min)) return [min];
   const raw = (max - min) / count;
   const mag = 10 ** Math.floor(Math.log10(raw));
-  const step = [1, 2, 2.5, 5, 10].map((m) => m * mag).find((s) => s >= raw) ?? 10 * mag;
+  // Whole steps only on an axis of episodes: 1, 2, 5, 10, 20, 50…, never 2.5 or 0.5.
+  const steps = [1, 2, 2.5, 5, 10].map((m) => m * mag).filter((s) => !whole || (s >= 1 && Number.isInteger(s)));
+  const step = steps.find((s) => s >= raw) ?? (whole ? Math.max(1, 10 * mag) : 10 * mag);
   const ticks = [];
   for (let v = Math.ceil(min / step - 1e-9) * step; v <= max + step * 1e-9; v += step) ticks.push(Math.abs(v) < step * 1e-9 ? 0 : v);
   return ticks;
@@ -131,7 +133,9 @@ export function layoutChart(spec) {
   const { width, height, yScale = 1 } = spec;
   // Margins grow with the text (presenter mode draws every label larger).
   const fs = spec.font ?? 1;
-  const margin = { left: Math.round(52 * fs), right: Math.round(16 * fs), top: Math.round((spec.title ? 30 : 12) * fs), bottom: Math.round((spec.xLabel ? 38 : 24) * fs) };
+  // `inset` keeps room above the plot (an exported figure's title) and to its right (its legend).
+  const inset = spec.inset ?? { top: 0, right: 0 };
+  const margin = { left: Math.round(52 * fs), right: Math.round(16 * fs) + inset.right, top: Math.round((spec.title ? 30 : 12) * fs) + inset.top, bottom: Math.round((spec.xLabel ? 38 : 24) * fs) };
   const plotW = width - margin.left - margin.right;
   const plotH = height - margin.top - margin.bottom;
 
@@ -187,7 +191,7 @@ export function layoutChart(spec) {
     yMax += pad;
     if (spec.snapY && count) [yMin, yMax] = snapOut(yMin, yMax);
   }
-  return { spec, margin, plotW, plotH, xMin, xMax, yMin, yMax, count, ref, lines, bands };
+  return { spec, margin, plotW, plotH, xMin, xMax, yMin, yMax, count, ref, lines, bands, episodes };
 }
 
 /** Round [lo, hi] out to multiples of a fifth of its tick step (2–4 % of the span). */
@@ -229,10 +233,19 @@ export function drawChartFrame(p, layout) {
     p.line([[margin.left, ys(t)], [margin.left + plotW, ys(t)]], { color: COLORS.grid });
     p.text(formatTick(t), margin.left - 6, ys(t), { align: 'right', baseline: 'middle', size: 11 * fs, color: COLORS.muted });
   }
-  for (const t of count ? niceTicks(xMin, xMax, xTicks) : []) {
+  // Episodes are whole numbers; an axis of swept s may be ticked at every s (`xTicksAt`).
+  const xAt = spec.xTicksAt?.length ? spec.xTicksAt : niceTicks(xMin, xMax, xTicks, layout.episodes);
+  const xText = spec.xTicksAt?.length ? (t) => t.toFixed(2) : formatTick;
+  let lastRight = -Infinity;
+  for (const t of count ? xAt : []) {
     if (t < xMin || t > xMax) continue;
+    if (spec.xGrid) p.line([[xs(t), margin.top], [xs(t), margin.top + plotH]], { color: COLORS.grid });
     p.line([[xs(t), margin.top + plotH], [xs(t), margin.top + plotH + 4]], { color: COLORS.axis });
-    p.text(formatTick(t), xs(t), margin.top + plotH + 7, { align: 'center', baseline: 'top', size: 11 * fs, color: COLORS.muted });
+    // A label too close to the last one is left out (the tick stays).
+    const w = labelWidth(xText(t), 11 * fs);
+    if (xs(t) - w / 2 < lastRight + 4) continue;
+    lastRight = xs(t) + w / 2;
+    p.text(xText(t), xs(t), margin.top + plotH + 7, { align: 'center', baseline: 'top', size: 11 * fs, color: COLORS.muted });
   }
   p.line([[margin.left, margin.top], [margin.left, margin.top + plotH], [margin.left + plotW, margin.top + plotH]], { color: COLORS.axis });
   if (spec.xLabel) p.text(spec.xLabel, margin.left + plotW / 2, height - 6, { align: 'center', size: 12 * fs, color: COLORS.muted });

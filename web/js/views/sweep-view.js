@@ -5,7 +5,7 @@
 // distance scatter with the Pareto front.
 
 import { COLORS, SERIES_COLORS, fitCanvas } from './canvas-util.js';
-import { CanvasPainter, SvgPainter, drawChartFrame, drawChartLines, drawLineChart, layoutChart, placePointLabels, scales } from './plot.js';
+import { CanvasPainter, drawChartFrame, drawChartLines, drawLineChart, layoutChart, placePointLabels, scales } from './plot.js';
 import { DISTANCE_MODELS, SUCCESS_DEFINITIONS } from '../app/state.js';
 
 const NORMALISED = [
@@ -77,6 +77,7 @@ export class SweepView {
   /** @param {object|null} result parsed sweep result_json */
   show(result) {
     this.result = result;
+    this.showPick(null);
     const { successBody, distanceBody, successHead, distanceHead, legend, summary } = this.els;
     if (!result) {
       for (const el of [successBody, distanceBody, successHead, distanceHead]) el.replaceChildren();
@@ -129,6 +130,50 @@ export class SweepView {
     this.drawCharts();
   }
 
+  /**
+   * The Fig. 8 pick in context (or nothing, with null): what it saves against the smallest s,
+   * with its 95% interval, the paper's own picks, and why a teaching preset's "paper" columns
+   * differ. `pick` is the core's (the binding `sweep_pick`: crate/src/pick.rs); nothing is
+   * computed here.
+   */
+  showPick(pick) {
+    const el = this.els.pick;
+    if (!el) return;
+    const c = pick?.context;
+    el.hidden = !c || !this.result;
+    if (el.hidden) return el.replaceChildren();
+    const unit = DISTANCE_MODELS[this.result.config.distance]?.unit ?? 'units';
+    const p = (text) => {
+      const line = document.createElement('p');
+      line.textContent = text;
+      return line;
+    };
+    const lines = [];
+    const base = c.baseline === 0 ? 's = 0 (plain Q-learning)' : `s = ${fmt(c.baseline)}, the smallest s swept`;
+    const d = c.saving;
+    if (d && Number.isFinite(d.relative_percent)) {
+      const pct = -d.relative_percent;
+      const less = (v) => `${Math.abs(v).toFixed(1)}% ${v >= 0 ? 'less' : 'more'}`;
+      const saying = `The Fig. 8 pick, s = ${fmt(c.pick)}, moves ${less(pct)} per step than ${base}: ${fmt(d.b, 3)} against ${fmt(d.a, 3)} ${unit} per step, averaged over episodes ${c.window.first}–${c.window.last}.`;
+      const ci = d.relative_ci95;
+      if (!ci) lines.push(p(`${saying} (One run per s: no interval.)`));
+      else {
+        const [lo, hi] = [-ci[1], -ci[0]];
+        const clear = lo > 0 || hi < 0;
+        lines.push(p(`${saying} 95% interval: ${less(lo)} to ${less(hi)}${clear ? '.' : ' — it includes no change, so this sweep cannot tell the saving from noise.'}`));
+      }
+    } else if (Number.isFinite(c.pick)) {
+      lines.push(p(`The Fig. 8 pick is ${base} itself: nothing to save against.`));
+    }
+    const picks = c.paper_picks.map((q) => `s = ${fmt(q.scale)} on its ${q.grid.replace('x', '×')} table (reporting ${(q.reduction * 100).toFixed(q.reduction * 1000 % 1 ? 2 : 1)}% less distance)`);
+    const here = Number.isFinite(c.paper_pick_here) ? ` For this table the paper's pick is s = ${fmt(c.paper_pick_here)}.` : '';
+    lines.push(p(`The paper picked ${picks.join(' and ')}.${here}`));
+    if (c.teaching) {
+      lines.push(p('These settings are a teaching reading of the paper, calibrated to its success rates only: its distances come out lower than Tables V/VI by design, so the “paper” columns are not meant to match (the Replica presets reproduce them).'));
+    }
+    el.replaceChildren(...lines);
+  }
+
   /** What the two rules pick, and when a pick sits at the edge of the swept list. */
   sentences(result) {
     const at = (s) => result.results.find((r) => r.scale === s);
@@ -171,18 +216,30 @@ export class SweepView {
     };
   }
 
-  /** Success against total distance, one dot per s (labelled), the Pareto front ringed. */
-  drawTradeoff(p, width, height) {
+  /** The trade-off's chart: success against total distance, one dot per s. */
+  tradeoffSpec(width, height) {
     const results = this.result?.results ?? [];
     const unit = DISTANCE_MODELS[this.result?.config.distance]?.unit ?? 'units';
     // Dots only (width 0): the points are in the order of s, not a path along the x axis.
-    const layout = layoutChart({
+    return {
       width, height, xLabel: `Total distance (${unit})`, yLabel: 'Max success (%)', yScale: 100,
       series: [{ label: 'one point per s', color: SERIES_COLORS[0], dots: true, width: 0, data: results.map((r) => [r.table.total_distance, r.table.max_success_rate]) }],
       empty: 'Run a sweep to see the trade-off', xRange: [0, 1], xPad: 0.08,
-    });
+    };
+  }
+
+  /** Success against total distance, one dot per s (labelled), the Pareto front ringed. */
+  drawTradeoff(p, width, height) {
+    const layout = layoutChart(this.tradeoffSpec(width, height));
     drawChartFrame(p, layout);
     drawChartLines(p, layout);
+    this.labelTradeoff(p, layout);
+  }
+
+  /** The trade-off's dots named by their s, the Pareto front ringed. */
+  labelTradeoff(p, layout) {
+    const results = this.result?.results ?? [];
+    const fs = layout.spec.font ?? 1;
     const { xs, ys } = scales(layout);
     const front = new Set(this.result?.pareto_front ?? []);
     // Points closer than a label's height share one label ("s = 0.00, 0.04").
@@ -190,16 +247,16 @@ export class SweepView {
     for (const r of results) {
       const x = xs(r.table.total_distance);
       const y = ys(r.table.max_success_rate * 100);
-      if (front.has(r.scale)) p.circle(x, y, 6, { stroke: COLORS.current });
-      const near = groups.find((g) => Math.abs(g.x - x) < 40 && Math.abs(g.y - y) < 12);
+      if (front.has(r.scale)) p.circle(x, y, 6 * fs, { stroke: COLORS.current });
+      const near = groups.find((g) => Math.abs(g.x - x) < 40 * fs && Math.abs(g.y - y) < 12 * fs);
       if (near) near.scales.push(r.scale);
       else groups.push({ x, y, scales: [r.scale] });
     }
     // Each label takes a free corner of its point inside the plot; none overlaps another.
     const { margin, plotW, plotH } = layout;
     const bounds = { left: margin.left + 2, top: margin.top, right: margin.left + plotW - 2, bottom: margin.top + plotH };
-    const labels = placePointLabels(groups.map((g) => ({ text: `s = ${g.scales.map((s) => fmt(s)).join(', ')}`, x: g.x, y: g.y })), bounds, 11);
-    for (const b of labels) p.text(b.text, b.x, b.top + b.h, { size: 11, color: COLORS.muted, align: 'right', baseline: 'bottom' });
+    const labels = placePointLabels(groups.map((g) => ({ text: `s = ${g.scales.map((s) => fmt(s)).join(', ')}`, x: g.x, y: g.y })), bounds, 11 * fs);
+    for (const b of labels) p.text(b.text, b.x, b.top + b.h, { size: 11 * fs, color: COLORS.muted, align: 'right', baseline: 'bottom' });
     this.tradeoffLabels = labels;
   }
 
@@ -211,26 +268,32 @@ export class SweepView {
     this.drawTradeoff(new CanvasPainter(b.ctx), b.width, b.height);
   }
 
-  /** The sweep's figures (Fig. 8 and the trade-off) as files, or [] before a sweep. */
-  async figures(format) {
-    if (!this.result) return [];
-    const draws = [['qsd-normalised', (p) => drawLineChart(p, this.spec(720, 320))], ['qsd-tradeoff', (p) => this.drawTradeoff(p, 720, 320)]];
-    const files = [];
-    for (const [name, draw] of draws) {
-      if (format === 'svg') {
-        const p = new SvgPainter(720, 320);
-        draw(p);
-        files.push({ name: `${name}.svg`, blob: new Blob([p.toString()], { type: 'image/svg+xml' }) });
-        continue;
-      }
-      const c = document.createElement('canvas');
-      c.width = 1440;
-      c.height = 640;
-      const ctx = c.getContext('2d');
-      ctx.scale(2, 2);
-      draw(new CanvasPainter(ctx));
-      files.push({ name: `${name}.png`, blob: await new Promise((resolve) => c.toBlob(resolve, 'image/png')) });
-    }
-    return files;
+  /**
+   * The sweep's exported figures (figure.js), or [] before a sweep: Fig. 8 with the core's
+   * words, curves and marked picks (`words`: the binding `figure_words`; `pick`: `sweep_pick`,
+   * what `qsd figures` draws), a marker at every swept s; and the trade-off.
+   * @returns {{ name: string, figure: import('./figure.js').FigureSpec }[]}
+   */
+  figureSpecs(words, pick) {
+    const r = this.result;
+    if (!r) return [];
+    const hex = (c) => `#${[c.r, c.g, c.b].map((v) => v.toString(16).padStart(2, '0')).join('')}`;
+    const w = words.figures[3];
+    const scalesSwept = r.results.map((x) => x.scale);
+    const fig8 = {
+      title: w.title, lines: words.lines,
+      chart: {
+        xLabel: w.x_label, yLabel: w.y_label, yRange: [-0.05, 1.05], xTicksAt: scalesSwept, xPad: 0.04,
+        series: pick.metrics.map((m) => ({ label: m.label, color: hex(m.colour), dots: true, width: 2, data: r.results.map((x) => [x.scale, x.normalised[m.key]]) })),
+      },
+      picks: pick.marks.map((m) => ({ x: m.x, label: m.label, color: hex(m.colour), dashed: m.dashed })),
+    };
+    const grid = w.title.slice(w.title.lastIndexOf(', ') + 2);
+    const tradeoff = {
+      title: `Success against distance, one point per s (ringed: the Pareto front), ${grid}`, lines: words.lines,
+      chart: { ...this.tradeoffSpec(0, 0), width: undefined, height: undefined, empty: undefined },
+      decorate: (p, layout) => this.labelTradeoff(p, layout),
+    };
+    return [{ name: 'qsd-normalised', figure: fig8 }, { name: 'qsd-tradeoff', figure: tradeoff }];
   }
 }
