@@ -35,7 +35,7 @@ test('Export JSON during a new run downloads the finished result under its own n
   const json = await downloaded(page, 'Export JSON');
   assert.equal(json.name, 'qsd-train-3x3-qsd-s0.10-seed1.json');
   assert.ok(json.text === finished, 'the download is the finished s = 0.10 result');
-  assert.match(await statusText(page), /^Downloaded qsd-train-3x3-qsd-s0\.10-seed1\.json: the finished result of qsd, s = 0\.10, euclidean \(not the run in progress\)/);
+  assert.match(await statusText(page), /^Downloaded qsd-train-3x3-qsd-s0\.10-seed1\.json: the finished result of Q-SD, s = 0\.10 \(not the run in progress\)/);
 
   await page.getByRole('button', { name: 'Pause', exact: true }).click();
   await waitForStatus(page, 'Paused: episode');
@@ -58,7 +58,7 @@ test('Export JSON during a new run downloads the finished result under its own n
     assert.equal(cells[11] === '' ? '' : Number(cells[11]), cellOf(shown.error[e]), `episode ${e + 1}'s standard error`);
   });
   assert.equal(lines.at(-1).split(',')[5], '', 'episode 100: no run has reached it yet');
-  assert.match(await statusText(page), new RegExp(`^Downloaded qsd-train-3x3-qsd-s0\\.20-seed1-partial\\.csv: partial curves of qsd, s = 0\\.20, euclidean: runs done ${done} of 20, episode ${episode} of 100`));
+  assert.match(await statusText(page), new RegExp(`^Downloaded qsd-train-3x3-qsd-s0\\.20-seed1-partial\\.csv: partial curves of Q-SD, s = 0\\.20: runs done ${done} of 20, episode ${episode} of 100`));
   assert.deepEqual(errors, []);
   await page.close();
 });

@@ -64,7 +64,7 @@ test('a corrupted saved record (bad result.json, bad sweep.json, a result withou
   const { page, errors, good } = await pageWithRecord();
   const cases = [
     { what: 'a bad result.json', record: { ...good, result: { ...good.result, json: '{"curves": [1, 2' } }, part: /the result: its result\.json is not valid JSON/, kept: /the last sweep/ },
-    { what: 'a bad sweep.json', record: { ...good, sweep: { json: 'not json' } }, part: /the sweep: its sweep\.json is not valid JSON/, kept: /the result of qsd, s = 0\.05/ },
+    { what: 'a bad sweep.json', record: { ...good, sweep: { json: 'not json' } }, part: /the sweep: its sweep\.json is not valid JSON/, kept: /the result of Q-SD, s = 0\.05/ },
     { what: 'a result without config', record: { ...good, result: { json: good.result.json } }, part: /the result: it has no config/, kept: /1 kept curve/ },
     { what: 'a result whose config the core refuses', record: { ...good, result: { ...good.result, config: { ...good.result.config, alpha: 7 } } }, part: /the result: its config: .*alpha/, kept: /the last sweep/ },
     { what: 'kept not an array', record: { ...good, kept: { 0: good.kept[0] } }, part: /the kept curves: they are not a list/, kept: /the result of qsd/ },
@@ -168,10 +168,10 @@ test('two tabs share one record no more: a tab opened by window.open (sessionSto
   await waitForStatus(b, 'Finished');
   await reload(b);
   assert.equal(await b.evaluate(() => window.qsdLab.tabId()), idB, 'a reload keeps the id');
-  assert.match(await statusText(b), /Restored from before the reload: the result of qsd, s = 0\.30/);
+  assert.match(await statusText(b), /Restored from before the reload: the result of Q-SD, s = 0\.30/);
   await reload(a.page);
   assert.equal(await a.page.evaluate(() => window.qsdLab.tabId()), idA);
-  assert.match(await statusText(a.page), /Restored from before the reload: the result of qsd, s = 0\.05/);
+  assert.match(await statusText(a.page), /Restored from before the reload: the result of Q-SD, s = 0\.05/);
   assert.deepEqual([...a.errors, ...bErrors], []);
   await b.close();
   await a.page.close();

@@ -69,8 +69,10 @@ test('Keep labels name the algorithm and the distance model', async () => {
   await waitForStatus(page, 'Finished');
   await page.getByRole('button', { name: 'Keep' }).click();
   const legend = await page.locator('#legend').textContent();
-  assert.match(legend, /q, s = 0\.10, paper-literal/);
-  assert.match(legend, /qsd, s = 0\.10, euclidean/);
+  // In plain words: the rule by its name, the distance model only when it is not the default.
+  assert.match(legend, /Q-learning, s = 0\.10, distance: paper, literal/);
+  assert.match(legend, /Q-SD, s = 0\.10(?!, distance)/);
+  assert.doesNotMatch(legend, /euclidean|qsd,/);
   await page.close();
 });
 

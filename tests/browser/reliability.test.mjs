@@ -22,7 +22,7 @@ test('a reload of the tab keeps the finished result, the kept curves and the swe
   await page.reload();
   await page.waitForFunction(() => window.qsdLab?.engineReady === true);
   await waitForStatus(page, 'Restored');
-  assert.match(await statusText(page), /Restored from before the reload: the result of qsd, s = 0\.05, euclidean; 1 kept curve; the last sweep\./);
+  assert.match(await statusText(page), /Restored from before the reload: the result of Q-SD, s = 0\.05; 1 kept curve; the last sweep\./);
   const after = await page.evaluate(() => ({ result: window.qsdLab.lastResultJson, sweep: window.qsdLab.sweepJson, kept: window.qsdLab.keptCount }));
   assert.equal(after.result, before.result);
   assert.equal(after.sweep, before.sweep);

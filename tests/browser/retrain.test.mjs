@@ -38,12 +38,12 @@ for (const preset of ['paper-3x3', 'paper-4x4']) {
     // would end the edit is set long, and the edit is ended below by the page's own hook.)
     await page.evaluate(() => window.qsdLab.setEditPause(1e9));
     for (const s of [0.1, 0.2, 0.05]) times.push(await moveS(page, s));
-    assert.match(await page.locator('#legend').textContent(), /before: qsd, s = 0\.00/, 'the result the edit started from is the ghost, with its label');
+    assert.match(await page.locator('#legend').textContent(), /before: Q-SD, s = 0\.00/, 'the result the edit started from is the ghost, with its label');
     assert.match(await page.locator('#current-label').textContent(), /s = 0\.05/);
     // Once the edit has ended (the user paused), the next move starts from s = 0.05.
     await page.evaluate(() => window.qsdLab.endEdit());
     times.push(await moveS(page, 0.15));
-    assert.match(await page.locator('#legend').textContent(), /before: qsd, s = 0\.05/, 'a new edit starts from the result shown');
+    assert.match(await page.locator('#legend').textContent(), /before: Q-SD, s = 0\.05/, 'a new edit starts from the result shown');
     assert.equal((await page.locator('#legend').textContent()).match(/before:/g).length, 1, 'one ghost, listed once');
     const ms = (k) => times.map((t) => Math.round(t[k])).join(', ');
     console.log(`# ${preset}, 1000 runs: first partial curve after ${ms('partial')} ms; finished after ${ms('finished')} ms (the 80 ms retrain delay included)`);
@@ -58,11 +58,11 @@ test('with retraining off, a changed s leaves the last run labelled as the last 
   await page.getByRole('button', { name: 'Train', exact: true }).click();
   await waitForStatus(page, 'Finished');
   await page.getByLabel('Scale factor s (exact)').fill('0.2');
-  await page.waitForFunction(() => /last run: qsd, s = 0\.00.*not the settings shown now/.test(document.getElementById('current-label').textContent));
+  await page.waitForFunction(() => /last run: Q-SD, s = 0\.00.*not the settings shown now/.test(document.getElementById('current-label').textContent));
   await page.waitForTimeout(400);
   assert.equal(await page.evaluate(() => window.qsdLab.run.config.scale), 0, 'nothing retrained');
   const gap = page.locator('#gap-text');
-  if (await gap.isVisible()) assert.match(await gap.textContent(), /^For the last run \(qsd, s = 0\.00/);
+  if (await gap.isVisible()) assert.match(await gap.textContent(), /^For the last run \(Q-SD, s = 0\.00/);
   await page.close();
 });
 
@@ -80,7 +80,7 @@ test('a chart reads out the episode and every curve, by pointer and by keyboard'
   await page.keyboard.press('Home');
   await page.keyboard.press('ArrowRight');
   const text = await readout.textContent();
-  assert.match(text, /^Episode 2 — before: qsd, s = 0\.00, euclidean: [\d.]+%; qsd, s = 0\.20, euclidean \(current\): [\d.]+%$/);
+  assert.match(text, /^Episode 2 — before: Q-SD, s = 0\.00: [\d.]+%; Q-SD, s = 0\.20 \(current\): [\d.]+%$/);
   // The values are the curves' own.
   const want = await page.evaluate(() => (window.qsdLab.run.curves.success_rate[1] * 100).toFixed(1));
   assert.ok(text.endsWith(`${want}%`), `${text} ends with ${want}%`);

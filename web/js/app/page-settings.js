@@ -28,7 +28,7 @@ export function applyPageSettings({ session, views }) {
   views.charts.setPlainLabels(Boolean(state.classroom));
   views.charts.setBands(state.bands !== false);
   views.animator.setSpeed(state.speed);
-  views.charts.setDistanceView(state.distance_view);
+  views.charts.setDistanceView(state.distance_view, DISTANCE_MODELS[state.distance]?.unit);
   const perEpisode = state.distance_view === 'episode';
   // The core's words for its distance model's unit (`distance_models` in its schema).
   const unit = DISTANCE_MODELS[state.distance]?.unit_words ?? 'distance units';

@@ -154,12 +154,15 @@ export class ChartPanel {
   }
 
   /**
-   * Show the distance chart per step (Fig. 7) or per episode.
+   * Show the distance chart per step (Fig. 7) or per episode, its axis in `unit` (e.g. cells).
    * @param {'step'|'episode'} view
+   * @param {string} [unit]
    */
-  setDistanceView(view) {
+  setDistanceView(view, unit) {
     const chart = CHARTS.find((c) => c.id === 'distance');
-    Object.assign(chart, DISTANCE_VIEWS[view] ?? DISTANCE_VIEWS.step);
+    const shown = DISTANCE_VIEWS[view] ?? DISTANCE_VIEWS.step;
+    // The axis names its unit ("Distance / step (cells)"), as the exported figure's does.
+    Object.assign(chart, shown, unit ? { yLabel: `${shown.yLabel} (${unit})`, yShort: `${shown.yShort} (${unit})` } : {});
     this.markReference();
     this.redraw();
   }

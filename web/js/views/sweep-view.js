@@ -159,8 +159,10 @@ export class SweepView {
       if (!ci) lines.push(p(`${saying} (One run per s: no interval.)`));
       else {
         const [lo, hi] = [-ci[1], -ci[0]];
-        const clear = lo > 0 || hi < 0;
-        lines.push(p(`${saying} 95% interval: ${less(lo)} to ${less(hi)}${clear ? '.' : ' — it includes no change, so this sweep cannot tell the saving from noise.'}`));
+        const range = lo > 0 ? `${lo.toFixed(1)}% to ${hi.toFixed(1)}% less.`
+          : hi < 0 ? `${(-hi).toFixed(1)}% to ${(-lo).toFixed(1)}% more.`
+            : `${less(lo)} to ${less(hi)}: it includes no change, so this sweep cannot tell the saving from noise.`;
+        lines.push(p(`${saying} 95% interval: ${range}`));
       }
     } else if (Number.isFinite(c.pick)) {
       lines.push(p(`The Fig. 8 pick is ${base} itself: nothing to save against.`));
