@@ -10,8 +10,9 @@
 
 use serde::Serialize;
 
-/// One colour: its name and its red, green and blue components.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+/// One colour: its name and its red, green and blue components. Serialised as its `#rrggbb`
+/// text (as the page draws with it).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Colour {
     /// The palette's name for it, e.g. `"sky blue"`.
     pub name: &'static str,
@@ -27,6 +28,12 @@ impl Colour {
     /// `#rrggbb`, as CSS and SVG write it.
     pub fn hex(self) -> String {
         format!("#{:02x}{:02x}{:02x}", self.r, self.g, self.b)
+    }
+}
+
+impl Serialize for Colour {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&self.hex())
     }
 }
 

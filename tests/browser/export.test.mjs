@@ -105,15 +105,16 @@ for (const distance of ['metres', 'joint', 'time']) {
   });
 }
 
-test('Export figures downloads one PNG per chart', async () => {
+test('Export figures downloads one PNG per chart, named for the run', async () => {
   const { page } = await openLab(env, 'runs=20');
   await page.getByRole('button', { name: 'Train', exact: true }).click();
   await waitForStatus(page, 'Finished');
   const names = [];
-  page.on('download', (d) => names.push(d.suggestedFilename()));
+  const all = new Promise((resolve) => page.on('download', (d) => { names.push(d.suggestedFilename()); if (names.length === 3) resolve(); }));
   await page.getByRole('button', { name: 'Export figures', exact: true }).click();
   await waitForStatus(page, 'Downloaded qsd-');
-  await page.waitForTimeout(500);
-  assert.deepEqual(names.sort(), ['qsd-distance.png', 'qsd-reward.png', 'qsd-success.png']);
+  await all;
+  const stem = 'qsd-train-3x3-qsd-s0.00-seed1';
+  assert.deepEqual(names.sort(), [`${stem}-distance.png`, `${stem}-reward.png`, `${stem}-success.png`]);
   await page.close();
 });

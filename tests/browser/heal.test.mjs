@@ -67,7 +67,7 @@ test('a corrupted saved record (bad result.json, bad sweep.json, a result withou
     { what: 'a bad sweep.json', record: { ...good, sweep: { json: 'not json' } }, part: /the sweep: its sweep\.json is not valid JSON/, kept: /the result of Q-SD, s = 0\.05/ },
     { what: 'a result without config', record: { ...good, result: { json: good.result.json } }, part: /the result: it has no config/, kept: /1 kept curve/ },
     { what: 'a result whose config the core refuses', record: { ...good, result: { ...good.result, config: { ...good.result.config, alpha: 7 } } }, part: /the result: its config: .*alpha/, kept: /the last sweep/ },
-    { what: 'kept not an array', record: { ...good, kept: { 0: good.kept[0] } }, part: /the kept curves: they are not a list/, kept: /the result of qsd/ },
+    { what: 'kept not an array', record: { ...good, kept: { 0: good.kept[0] } }, part: /the kept curves: they are not a list/, kept: /the result of Q-SD/ },
   ];
   for (const c of cases) {
     await writeRecord(page, c.record);

@@ -60,7 +60,7 @@ test('classroom=1 keeps s, Train, the preset, Keep and the sweep, hides the rest
   await page.getByRole('button', { name: 'Keep', exact: true }).click();
   const kept = page.locator('#legend li span[title]').first();
   assert.equal(await kept.textContent(), 's = 0.05');
-  assert.equal(await kept.getAttribute('title'), 'qsd, s = 0.05, euclidean');
+  assert.equal(await kept.getAttribute('title'), 'Q-SD, s = 0.05');
   assert.equal(await page.locator('#current-label').textContent(), 'current run: s = 0.05');
   await page.close();
 });

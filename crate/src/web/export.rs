@@ -77,7 +77,7 @@ pub fn figure_words(config: JsValue, scales: Vec<f64>) -> Result<JsValue, JsValu
 }
 
 /// Fig. 8's curves and marked picks as `qsd figures` draws them, and the pick in context
-/// ([`crate::pick::context`]): `{metrics: [{key, label, colour}], marks: [{x, label, colour,
+/// ([`crate::pick::context`]), colours as `#rrggbb`: `{metrics: [{key, label, colour}], marks: [{x, label, colour,
 /// dashed}], context: {pick, baseline, saving, window, paper_picks, paper_pick_here,
 /// teaching}}`; `sweep` is the parsed sweep JSON.
 #[wasm_bindgen]

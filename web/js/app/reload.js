@@ -9,6 +9,7 @@
 import { say } from './notices.js';
 import { createPersistence } from './persist.js';
 import { runLabel } from './labels.js';
+import { showSweepPick } from './sweep-pick.js';
 
 /** A report's curves as the typed arrays the charts draw (JSON's null, "no value", as NaN). */
 function typed(curves) {
@@ -158,6 +159,7 @@ export function createReload(app) {
           if (r.problem) throw new Error(r.problem);
           session.sweep.last = { json: r.json, parsed: r.parsed };
           views.sweep.show(r.parsed);
+          showSweepPick(app, session.sweep.last);
           parts.push('the last sweep');
         } catch (e) {
           if (!r.problem) {

@@ -6,6 +6,7 @@ import { toConfig } from '../app/state.js';
 import { focusFor } from '../app/core-fields.js';
 import { say, showRunError } from '../app/notices.js';
 import { SweepPool, sweepWorkerCount } from '../app/sweep-pool.js';
+import { showSweepPick } from '../app/sweep-pick.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -97,19 +98,12 @@ export function createSweepController(app) {
     say(`The sweep failed: ${message}`, true);
   }
 
-  /** The pick in context, from the core (the worker's figure-words), once it answers. */
-  function showPick(last) {
-    app.engine.request({ type: 'figure-words', of: 'sweep', json: last.json })
-      .then(({ pick }) => { if (sweep.last === last) views.sweep.showPick(pick); })
-      .catch(() => {}); // the tables stand without it
-  }
-
   function onSweepDone(json) {
     sweep.active = null;
     sweep.last = { json, parsed: JSON.parse(json) };
     $('sweep-progress').value = 1;
     views.sweep.show(sweep.last.parsed);
-    showPick(sweep.last);
+    showSweepPick(app, sweep.last);
     const { optimum_scale: fig8, balanced_scale: balanced } = sweep.last.parsed;
     const pick = (name, s) => (Number.isFinite(s) ? `${name} s = ${s.toFixed(2)}` : null);
     const picks = [pick('Fig. 8 rule', fig8), pick('balanced rule', balanced)].filter(Boolean);

@@ -279,16 +279,15 @@ export class SweepView {
   figureSpecs(words, pick) {
     const r = this.result;
     if (!r) return [];
-    const hex = (c) => `#${[c.r, c.g, c.b].map((v) => v.toString(16).padStart(2, '0')).join('')}`;
     const w = words.figures[3];
     const scalesSwept = r.results.map((x) => x.scale);
     const fig8 = {
       title: w.title, lines: words.lines,
       chart: {
         xLabel: w.x_label, yLabel: w.y_label, yRange: [-0.05, 1.05], xTicksAt: scalesSwept, xPad: 0.04,
-        series: pick.metrics.map((m) => ({ label: m.label, color: hex(m.colour), dots: true, width: 2, data: r.results.map((x) => [x.scale, x.normalised[m.key]]) })),
+        series: pick.metrics.map((m) => ({ label: m.label, color: m.colour, dots: true, width: 2, data: r.results.map((x) => [x.scale, x.normalised[m.key]]) })),
       },
-      picks: pick.marks.map((m) => ({ x: m.x, label: m.label, color: hex(m.colour), dashed: m.dashed })),
+      picks: pick.marks.map((m) => ({ x: m.x, label: m.label, color: m.colour, dashed: m.dashed })),
     };
     const grid = w.title.slice(w.title.lastIndexOf(', ') + 2);
     const tradeoff = {
