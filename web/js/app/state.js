@@ -94,6 +94,12 @@ export const DISTANCE_MODELS = Object.create(null);
 /** The core's success definitions by name: `{ label, words, curve }` (the curve it reads). */
 export const SUCCESS_DEFINITIONS = Object.create(null);
 
+/**
+ * The figures' colour-blind-safe palette (Okabe–Ito, crate/src/palette.rs), `[{ name, hex }]`
+ * in the order series take it: the CLI's figures and the page's charts draw with the same list.
+ */
+export const PALETTE = [];
+
 /** The core's choice options by field: `[{ name, label }]`. */
 export const CHOICES = Object.create(null);
 
@@ -106,6 +112,7 @@ const BY_URL = new Map();
  * @param {{ fields: object[], presets: object[], distance_models: object[], choices: Record<string, object[]> }} schema
  */
 export function installSchema(schema) {
+  PALETTE.splice(0, PALETTE.length, ...schema.palette);
   for (const f of schema.fields) {
     FIELDS[f.key] = {
       type: f.kind, url: f.flag, label: f.label, help: f.help, allowed: f.allowed, unit: f.unit,

@@ -2,6 +2,8 @@
 // screens, and the page's colours (kept here so charts, legend and exported
 // figures agree).
 
+import { PALETTE } from '../app/state.js';
+
 /** Colours of the page, matching css/lab.css. */
 export const COLORS = {
   ink: '#1f2933',
@@ -23,8 +25,23 @@ export const COLORS = {
   warn: '#c0392b',
 };
 
-/** Distinct, colour-blind-friendly colours for kept curves (Okabe–Ito). */
-export const SERIES_COLORS = ['#0072b2', '#e69f00', '#009e73', '#cc79a7', '#56b4e9', '#d55e00', '#8c6d1f', '#999999'];
+/**
+ * The core's palette colour called `name` (e.g. "blue"), grey until the schema has arrived.
+ * @param {string} name
+ */
+export function paletteColor(name) {
+  return PALETTE.find((c) => c.name === name)?.hex ?? '#777777';
+}
+
+/**
+ * The n-th series colour after black, which is the current curve's: kept curves and the sweep's
+ * points take the core's palette in its series order, as the CLI's figures do.
+ * @param {number} n
+ */
+export function seriesColor(n) {
+  const colours = PALETTE.filter((c) => c.name !== 'black');
+  return colours.length ? colours[n % colours.length].hex : '#777777';
+}
 
 /** Each drawn canvas's CSS box, kept by one observer (made on first use: Node has none). */
 const boxes = new WeakMap();

@@ -2,7 +2,7 @@
 // success rate and average distance per episode, drawn live while training,
 // with kept curves from earlier runs drawn underneath for comparison.
 
-import { COLORS, SERIES_COLORS, TEXT, fitCanvas } from './canvas-util.js';
+import { COLORS, TEXT, fitCanvas, seriesColor } from './canvas-util.js';
 import { CanvasPainter, drawChartFrame, drawChartLines, layoutChart, placeLabels } from './plot.js';
 
 /** The distance chart's two views: per step (the paper's Fig. 7) or per episode. */
@@ -412,5 +412,5 @@ export class ChartPanel {
 
 /** Colour for the n-th kept curve. */
 export function keptColor(n) {
-  return SERIES_COLORS[n % SERIES_COLORS.length];
+  return seriesColor(n);
 }

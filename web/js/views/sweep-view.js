@@ -4,14 +4,15 @@
 // balanced rule), the normalised metrics of Fig. 8 and a success-against-
 // distance scatter with the Pareto front.
 
-import { COLORS, SERIES_COLORS, fitCanvas } from './canvas-util.js';
+import { COLORS, fitCanvas, paletteColor, seriesColor } from './canvas-util.js';
 import { CanvasPainter, drawChartFrame, drawChartLines, drawLineChart, layoutChart, placePointLabels, scales } from './plot.js';
 import { DISTANCE_MODELS, SUCCESS_DEFINITIONS } from '../app/state.js';
 
+/** Fig. 8's three curves, in the colours the CLI's Fig. 8 gives them (the paper's black, blue and red). */
 const NORMALISED = [
-  { key: 'total_distance', label: 'Total distance (normalised)', color: SERIES_COLORS[0] },
-  { key: 'min_distance', label: 'Minimum distance (normalised)', color: SERIES_COLORS[1] },
-  { key: 'episode_count', label: 'Distance low from (normalised)', color: SERIES_COLORS[2] },
+  { key: 'total_distance', label: 'Total distance (normalised)', colour: 'black' },
+  { key: 'min_distance', label: 'Minimum distance (normalised)', colour: 'blue' },
+  { key: 'episode_count', label: 'Distance low from (normalised)', colour: 'vermillion' },
 ];
 
 const fmt = (v, digits = 2) => (v === null || v === undefined || !Number.isFinite(v) ? '—' : v.toFixed(digits));
@@ -122,7 +123,7 @@ export class SweepView {
       const li = document.createElement('li');
       const swatch = document.createElement('span');
       swatch.className = 'swatch';
-      swatch.style.background = m.color;
+      swatch.style.background = paletteColor(m.colour);
       li.append(swatch, document.createTextNode(m.label));
       return li;
     }));
@@ -211,7 +212,7 @@ export class SweepView {
     const r = this.result;
     return {
       width, height, xLabel: 'Scale factor s', yLabel: 'Normalised value',
-      series: NORMALISED.map((m) => ({ label: m.label, color: m.color, dots: true, data: results.map((x) => [x.scale, x.normalised[m.key]]) })),
+      series: NORMALISED.map((m) => ({ label: m.label, color: paletteColor(m.colour), dots: true, data: results.map((x) => [x.scale, x.normalised[m.key]]) })),
       marker: Number.isFinite(r?.optimum_scale) ? { x: r.optimum_scale, label: `Fig. 8 pick s = ${fmt(r.optimum_scale)}` } : undefined,
       empty: 'Run a sweep to compare scale factors',
       xRange: [0, 0.3],
@@ -225,7 +226,7 @@ export class SweepView {
     // Dots only (width 0): the points are in the order of s, not a path along the x axis.
     return {
       width, height, xLabel: `Total distance (${unit})`, yLabel: 'Max success (%)', yScale: 100,
-      series: [{ label: 'one point per s', color: SERIES_COLORS[0], dots: true, width: 0, data: results.map((r) => [r.table.total_distance, r.table.max_success_rate]) }],
+      series: [{ label: 'one point per s', color: seriesColor(3), dots: true, width: 0, data: results.map((r) => [r.table.total_distance, r.table.max_success_rate]) }],
       empty: 'Run a sweep to see the trade-off', xRange: [0, 1], xPad: 0.08,
     };
   }
