@@ -39,6 +39,8 @@ qsd="$ROOT/target/release/qsd"
 for a in q qsd sarsa expected-sarsa shaped aware; do # the inspector's Q-table file of run 7
   "$qsd" train --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --algorithm "$a" --save-q "$ref/q-3x3-$a-run7.json" --run 7 --format json >/dev/null
 done
+# Learning spreads: run 7's table after 40 episodes (the scrubber's episode 40 of 100)
+"$qsd" train --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --episodes 40 --save-q "$ref/q-3x3-qsd-run7-episode40.json" --run 7 --format json >/dev/null
 for d in metres joint time; do # costs through crate::math (libm): the same bits on both targets
   "$qsd" train --preset paper-3x3 --scale 0.1 --runs 50 --seed 7 --distance "$d" --format json >"$ref/train-3x3-$d.json"
   "$qsd" optimum --preset paper-3x3 --distance "$d" --format json >"$ref/optimum-3x3-$d.json"

@@ -5,8 +5,8 @@
 
 use js_sys::Reflect;
 use qsd::web::{
-    arm_poses, compare_effect, config_warnings, load_q, load_q_bytes, plan_sweep, play_moves,
-    resolve_config, validate_config, Inspector, Lab,
+    arm_poses, compare_effect, config_warnings, learning_spread, load_q, load_q_bytes, plan_sweep,
+    play_moves, resolve_config, validate_config, Inspector, Lab,
 };
 use wasm_bindgen::prelude::*;
 use wasm_bindgen_test::*;
@@ -634,4 +634,46 @@ fn the_csvs_the_page_exports_are_the_native_clis_byte_for_byte() {
     assert_eq!(prop(&e, "field").as_string().unwrap(), "format");
     let bad = js_sys::Object::new().into();
     assert!(qsd::web::train_csv(bad).is_err());
+}
+
+#[wasm_bindgen_test]
+fn the_scrubbers_episode_is_the_native_run_after_that_many_episodes() {
+    // Native `train --episodes 40 --save-q --run 7`: run 7's table after 40 episodes (ε does
+    // not depend on how many episodes follow). The scrubber retrains run 7 of the 100-episode
+    // config to episode 40 in wasm.
+    let native = js_sys::JSON::parse(&native_reference("q-3x3-qsd-run7-episode40.json")).unwrap();
+    let spread = learning_spread(config("paper-3x3"), 7.0, 40.0).unwrap();
+    let rows = js_sys::Array::from(&prop(&native, "rows"));
+    let start = rows.get(0);
+    assert_eq!(prop(&start, "state").as_string().unwrap(), "0000-0000");
+    assert_eq!(prop(&spread, "start").as_string().unwrap(), "0000-0000");
+    let want: Vec<f32> = js_sys::Array::from(&prop(&start, "q"))
+        .iter()
+        .map(|v| v.as_f64().unwrap() as f32)
+        .collect();
+    let got: Vec<f32> = js_sys::Array::from(&prop(&spread, "row"))
+        .iter()
+        .map(|v| v.as_f64().unwrap() as f32)
+        .collect();
+    let bits = |q: &[f32]| q.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&got), bits(&want));
+    assert!(got.iter().any(|&v| v != 0.0));
+    assert_eq!(field(&spread, "moves"), field(&native, "moves"));
+    // Every visit is a move; the levels hold all 256 states.
+    let levels = js_sys::Array::from(&prop(&spread, "levels"));
+    let (mut visits, mut states) = (0.0, 0.0);
+    for level in levels.iter() {
+        states += prop(&level, "states").as_f64().unwrap();
+        for v in js_sys::Array::from(&prop(&level, "visits")).iter() {
+            visits += v.as_f64().unwrap();
+        }
+    }
+    assert_eq!(
+        (states, Some(visits)),
+        (256.0, prop(&spread, "moves").as_f64())
+    );
+    let e = learning_spread(config("paper-3x3"), 7.0, 101.0).unwrap_err();
+    assert_eq!(prop(&e, "field").as_string().unwrap(), "episode");
+    let e = learning_spread(config("paper-3x3"), 7.0, 2.5).unwrap_err();
+    assert_eq!(prop(&e, "field").as_string().unwrap(), "episode");
 }

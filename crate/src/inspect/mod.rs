@@ -12,6 +12,7 @@ pub mod play;
 pub mod qfile;
 #[cfg(test)]
 mod qfile_tests;
+pub mod spread;
 pub mod state;
 pub mod strict;
 #[cfg(test)]
@@ -27,6 +28,7 @@ use std::collections::VecDeque;
 pub use loose::Loose;
 pub use play::{play, Played, PlayedMove};
 pub use qfile::{LoadedAgent, QFile};
+pub use spread::{spread, Level, Spread};
 pub use state::{parse_state, state_text};
 
 /// How many of the latest moves [`Inspector::back`] can take back (and [`Inspector::records`]

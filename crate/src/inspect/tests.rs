@@ -5,7 +5,7 @@ use crate::config::Config;
 use crate::presets::Preset;
 use crate::rules::Algorithm;
 
-fn config(edit: impl FnOnce(&mut Config)) -> Checked {
+pub(super) fn config(edit: impl FnOnce(&mut Config)) -> Checked {
     let mut c = Preset::Paper3x3.config();
     c.scale = 0.1;
     c.runs = 5;
@@ -14,7 +14,7 @@ fn config(edit: impl FnOnce(&mut Config)) -> Checked {
     c.check().unwrap()
 }
 
-fn bits(q: &[f32]) -> Vec<u32> {
+pub(super) fn bits(q: &[f32]) -> Vec<u32> {
     q.iter().map(|v| v.to_bits()).collect()
 }
 

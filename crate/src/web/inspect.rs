@@ -8,16 +8,22 @@ use crate::inspect::{self, LoadedAgent};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-/// A run index from JavaScript: a whole number from 0, else a typed `run` error.
-fn run_index(run: f64) -> Result<u64, JsValue> {
-    if run.fract() == 0.0 && (0.0..=f64::from(u32::MAX)).contains(&run) {
-        Ok(run as u64)
+/// A whole number from 0 from JavaScript (a run, a number of episodes), else a typed error
+/// naming `field`: "must be a whole {what} from 0".
+fn whole(value: f64, field: &'static str, what: &str) -> Result<u64, JsValue> {
+    if value.fract() == 0.0 && (0.0..=f64::from(u32::MAX)).contains(&value) {
+        Ok(value as u64)
     } else {
         Err(config_error(ConfigError::invalid(
-            "run",
-            format!("must be a whole run number from 0, got {run}"),
+            field,
+            format!("must be a whole {what} from 0, got {value}"),
         )))
     }
+}
+
+/// A run index from JavaScript, else a typed `run` error.
+fn run_index(run: f64) -> Result<u64, JsValue> {
+    whole(run, "run", "run number")
 }
 
 /// An arm cell from JavaScript (`null` or `undefined`: not moved yet).
@@ -199,4 +205,17 @@ pub fn play_moves(config: JsValue, cells: Vec<u32>) -> Result<JsValue, JsValue> 
     let experiment = crate::Experiment::new(config_from(config)?);
     let cells: Vec<usize> = cells.into_iter().map(|g| g as usize).collect();
     to_js(&inspect::play(&experiment, &cells).map_err(config_error)?)
+}
+
+/// Learning spreads ([`inspect::spread`]): run `run` (0-based) of `config` trained again to
+/// the end of episode `episode` (0 to `episodes`), as `{run, episode, episodes, moves, start,
+/// arm, row, greedy, states, seen, levels}`: `Q(start state, ·)`, the greedy tour, and how
+/// often each state was visited, by number of clean cells. A bad config, run or episode
+/// throws `{field, …, message}`.
+#[wasm_bindgen]
+pub fn learning_spread(config: JsValue, run: f64, episode: f64) -> Result<JsValue, JsValue> {
+    let checked = config_from(config)?;
+    let episode = whole(episode, "episode", "number of episodes")? as usize;
+    let spread = inspect::spread(checked, run_index(run)?, episode);
+    to_js(&spread.map_err(config_error)?)
 }
