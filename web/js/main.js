@@ -45,6 +45,7 @@ import { createWarnings } from './app/warnings.js';
 import { createCompare } from './app/compare.js';
 import { createActions } from './app/actions.js';
 import { createBeTheArm } from './panels/be-the-arm.js';
+import { createSpread } from './panels/spread.js';
 
 const $ = (id) => document.getElementById(id);
 const WORKER_URL = new URL('./engine/worker.js', import.meta.url);
@@ -120,6 +121,7 @@ Object.assign(app, {
   warnings: createWarnings(app),
   compare: createCompare(app),
   play: createBeTheArm(app),
+  spread: createSpread(app),
 });
 app.engine = new Engine(WORKER_URL, engineEvents(app));
 

@@ -32,6 +32,7 @@ export function createActions(app) {
   function follow() {
     app.inspector.settingsChanged();
     app.play.settingsChanged();
+    app.spread.follow();
     app.training.settingsChanged();
   }
 
@@ -77,6 +78,7 @@ export function createActions(app) {
       if (latest) {
         app.inspector.settingsChanged();
         app.play.settingsChanged();
+        app.spread.follow();
       }
       return done(latest);
     },
@@ -138,6 +140,10 @@ export function createActions(app) {
     editPick: (change) => app.inspector.editPick(change).then(done),
     /** Save the inspected run's Q-table (trained to its end first, as the CLI saves it). */
     saveQ: () => app.inspector.saveQ().then(done),
+    /** Learning spreads: show the inspected run as it was after episode `k`. */
+    spreadTo: (k) => app.spread.to(k).then(done),
+    /** Another run picked to inspect: the scrubber, if shown, follows it. */
+    spreadFollow: () => app.spread.follow().then(done),
     /** An episode is animated on the table picture: the inspector lets go of it. */
     releaseInspector: () => done(app.inspector.release()),
 

@@ -95,6 +95,7 @@ export function registerDerivedViews(app) {
   store.view('greedy-summary', () => app.greedySummary.update());
   store.view('picker', () => app.picker.sync());
   store.view('play', () => app.play.render());
+  store.view('spread', () => app.spread.render());
   store.view('warnings', () => app.warnings?.render());
   store.view('compare', () => app.compare?.render());
   // Last: what a reload keeps, written when it changed.

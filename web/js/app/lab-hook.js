@@ -39,6 +39,8 @@ export function installLabHook(app) {
     get inspect() { return session.inspect.answer; },
     get inspectRun() { return session.inspect.run; },
     get savedQ() { return session.inspect.savedText; },
+    /** Learning spreads: the episode shown and the core's answer for it ({row, greedy, seen, levels, …}), or null. */
+    get spread() { return { episode: session.spread.episode, error: session.spread.error, answer: session.spread.answer }; },
     /** Be the arm's episode ({config, cells, played}), or null. */
     get play() { return session.play; },
     get loadedQ() { return session.inspect.loaded; },
@@ -71,6 +73,7 @@ export function installLabHook(app) {
       for (;;) {
         while (busy()) await new Promise((r) => setTimeout(r, 10));
         await session.inspect.queue;
+        await session.spread.pending;
         await new Promise((r) => setTimeout(r, 0));
         if (!busy()) break;
       }

@@ -121,6 +121,23 @@ export function createSession(state) {
     writtenHash: null,
     /** an edited link is being read: the link view must not write the old settings over it */
     hashPending: false,
+    /** Learning spreads (spread.js): the inspected run as it was after episode `episode`. */
+    spread: {
+      /** the scrubber's position (its answer, once in, is `answer.episode`) */
+      episode: 0,
+      /** @type {number|null} the episode asked for next (a drag's latest position), or null */
+      want: null,
+      /** @type {Promise<void>|null} the requests in flight, or null */
+      pending: null,
+      /** config JSON + '#' + run of the answer ('' before one) */
+      key: '',
+      /** @type {object|null} the config of the answer */
+      config: null,
+      /** @type {object|null} the core's `learning_spread` answer, or null before one */
+      answer: null,
+      /** @type {string|null} why the last position could not be shown, or null */
+      error: null,
+    },
     /** @type {{config: object, cells: number[], played: object|null}|null} Be the arm's episode (be-the-arm.js), or null */
     play: null,
     /** @type {Result|null} the result the current edit started from: the "before" ghost (settings.js) */

@@ -17,6 +17,8 @@
 //                                            result_json texts (B against the pinned A)
 //   { type: 'plan-sweep', id, config, scales } → { type: 'planned', id, scales, error }  (scales text; error typed or null)
 //   { type: 'play', id, config, cells }      → { type: 'played', id, played, error }  Be the arm: cells scored (error typed)
+//   { type: 'spread', id, config, run, episode } → { type: 'spread', id, spread, error }  Learning spreads:
+//                                            run `run` after `episode` episodes (learning_spread; error typed)
 //   { type: 'train', config, pace, run }     start (or resume, if the same config is paused);
 //                                            `run` is the page's id, echoed in progress/finished
 //   { type: 'pause' } / { type: 'resume' }
@@ -347,6 +349,10 @@ function handle(msg) {
       break;
     case 'plan-sweep':
       answer(msg, 'planned', 'scales', () => Array.from(qsd.plan_sweep(msg.config, msg.scales)), typedError);
+      break;
+    case 'spread':
+      // Learning spreads: the inspected run trained again to the end of episode k.
+      answer(msg, 'spread', 'spread', () => plain(qsd.learning_spread(msg.config, msg.run, msg.episode)), typedError);
       break;
     case 'play':
       // Be the arm: the student's cells so far, scored as the learner's episodes are.

@@ -30,18 +30,21 @@ const NOTE = {
 /** Two states' texts have one layout (the same length, objects on the same cells). */
 const sameLayout = (a, b) => a.length === b.length && [...a].every((c, g) => (c === '-') === (b[g] === '-'));
 
+/**
+ * The run picked in Run to inspect (0-based, as the core counts), clamped to the settings' runs.
+ * @param {object} session the page's session
+ */
+export function pickedRun(session) {
+  const runs = Number(session.state.runs) || 1;
+  const n = Math.round(Number($('f-inspect-run').value) || 1);
+  return Math.min(Math.max(n, 1), runs) - 1;
+}
+
 /** @param {object} app the page (main.js) */
 export function createInspector(app) {
   const { session, views } = app;
   const ins = session.inspect;
   const episodeNote = $('table-note').textContent;
-
-  /** The run picked (0-based, as the core counts), clamped to the settings' runs. */
-  function pickedRun() {
-    const runs = Number(session.state.runs) || 1;
-    const n = Math.round(Number($('f-inspect-run').value) || 1);
-    return Math.min(Math.max(n, 1), runs) - 1;
-  }
 
   /** Queue `fn` after the requests before it; errors are said, never thrown. */
   function queue(fn) {
@@ -52,7 +55,7 @@ export function createInspector(app) {
   /** An inspector for the settings and the picked run (a new one when either changed). */
   async function ensure(quiet = false) {
     const config = toConfig(session.state);
-    const run = pickedRun();
+    const run = pickedRun(session);
     const key = `${JSON.stringify(config)}#${run}`;
     if (ins.key === key && ins.answer) return true;
     const answer = await app.engine.request({ type: 'inspect', config, run });
@@ -242,7 +245,7 @@ export function createInspector(app) {
     });
   }
   $('f-inspect-run').addEventListener('change', () => {
-    $('f-inspect-run').value = String(pickedRun() + 1);
+    $('f-inspect-run').value = String(pickedRun(session) + 1);
     if (ins.active) {
       ins.source = 'run';
       actions.inspectShow();
@@ -282,7 +285,7 @@ export function createInspector(app) {
       ins.source = 'run';
       release();
     }
-    const key = `${JSON.stringify(toConfig(session.state))}#${pickedRun()}`;
+    const key = `${JSON.stringify(toConfig(session.state))}#${pickedRun(session)}`;
     if (!ins.answer || ins.key === key) return;
     ins.answer = null;
     ins.key = '';
