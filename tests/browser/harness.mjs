@@ -63,8 +63,27 @@ export async function openLab(env, hash = '') {
   page.on('worker', (worker) => worker.on('console', (msg) => { if (msg.type() === 'error') errors.push(`worker console: ${msg.text()}`); }));
   page.on('requestfailed', (req) => errors.push(`requestfailed: ${req.url()}`));
   await page.goto(`${env.url}${hash ? `#${hash}` : ''}`);
-  await page.waitForFunction(() => window.qsdLab?.engineReady === true, null, { timeout: 20_000 });
+  await waitEngineReady(page);
   return { page, errors };
+}
+
+/**
+ * Wait until the engine is ready and the page has read its link and its saved record. A loaded
+ * machine may take tens of seconds to compile the wasm (30 s was seen under stress), so the
+ * bound is generous; when it is reached the failure says where the page stood.
+ */
+export async function waitEngineReady(page, timeout = 90_000) {
+  try {
+    await page.waitForFunction(() => window.qsdLab?.engineReady === true, null, { timeout });
+  } catch (e) {
+    const where = await page.evaluate(() => ({
+      status: document.getElementById('status')?.textContent,
+      banner: document.getElementById('engine-error')?.hidden === false ? document.getElementById('engine-error-text')?.textContent : null,
+      hook: Boolean(window.qsdLab),
+      controlled: Boolean(navigator.serviceWorker?.controller),
+    })).catch((err) => ({ unreadable: String(err.message).slice(0, 120) }));
+    throw new Error(`the engine was not ready within ${timeout} ms: ${JSON.stringify(where)} (${e.message.split('\n')[0]})`);
+  }
 }
 
 /** Wait until the status live region contains `text`. */

@@ -5,7 +5,7 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { generator, launch, openLab, statusText, waitForStatus } from './harness.mjs';
+import { generator, launch, openLab, statusText, waitEngineReady, waitForStatus } from './harness.mjs';
 
 const SMALL = 'runs=5&episodes=20&max-steps=20&scale=0.05&scales=0,0.1';
 
@@ -33,7 +33,7 @@ const writeRecord = (page, record) => page.evaluate(async (rec) => {
 /** Reload and wait until the page has read the link and its record. */
 async function reload(page) {
   await page.reload();
-  await page.waitForFunction(() => window.qsdLab?.engineReady === true, null, { timeout: 20_000 });
+  await waitEngineReady(page);
   await page.evaluate(() => window.qsdLab.settled());
 }
 
@@ -155,7 +155,7 @@ test('two tabs share one record no more: a tab opened by window.open (sessionSto
   ]);
   const bErrors = [];
   b.on('pageerror', (e) => bErrors.push(e.message));
-  await b.waitForFunction(() => window.qsdLab?.engineReady === true, null, { timeout: 20_000 });
+  await waitEngineReady(b);
   await b.evaluate(() => window.qsdLab.settled());
   const idB = await b.evaluate(() => window.qsdLab.tabId());
   assert.notEqual(idB, idA, 'the opened tab has its own id');

@@ -4,7 +4,7 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { generator, launch, openLab, statusText, waitForStatus } from './harness.mjs';
+import { generator, launch, openLab, statusText, waitEngineReady, waitForStatus } from './harness.mjs';
 
 let env;
 before(async () => { env = await launch(); });
@@ -107,7 +107,7 @@ test('random hostile links never throw, and Train always answers', async () => {
     const hash = [...pairs, 'runs=3', 'episodes=3', 'max-steps=5'].join('&');
     await page.goto('about:blank');
     await page.goto(`${env.url}#${hash}`);
-    await page.waitForFunction(() => window.qsdLab?.engineReady === true, null, { timeout: 20_000 });
+    await waitEngineReady(page);
     await page.getByRole('button', { name: 'Train', exact: true }).click();
     // Train either finishes or says why it cannot start.
     await page.waitForFunction(() => /Finished|Fix |refuses|refused/.test(document.getElementById('status').textContent), null, { timeout: 20_000 })
