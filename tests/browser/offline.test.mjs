@@ -8,7 +8,7 @@ import { execFileSync } from 'node:child_process';
 import { cp, mkdtemp, readFile, rm, writeFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { launch, waitForStatus } from './harness.mjs';
+import { launch, waitEngineReady, waitForStatus } from './harness.mjs';
 import { startServer, WEB_ROOT } from './server.mjs';
 
 const MANIFEST = join(WEB_ROOT, '..', 'scripts', 'lib', 'build_manifest.py');
@@ -33,7 +33,7 @@ test('offline after the first visit: it loads, trains, opens a lesson and export
   await env.context.setOffline(true);
   try {
     await page.reload();
-    await page.waitForFunction(() => window.qsdLab?.engineReady === true, null, { timeout: 30_000 });
+    await waitEngineReady(page, 30_000);
     assert.equal(await page.locator('#offline-note').isVisible(), true, 'the page says it is offline');
     await page.getByRole('button', { name: 'Train', exact: true }).click();
     await waitForStatus(page, 'Finished');
@@ -117,7 +117,7 @@ test('the offline copy repairs itself online: a damaged wasm and a deleted modul
   const name = await damage(page, 'pkg/qsd_bg.wasm', 'not a wasm module');
   await damage(page, 'js/app/labels.js', null);
   await page.reload();
-  await page.waitForFunction(() => window.qsdLab?.engineReady === true, null, { timeout: 30_000 });
+  await waitEngineReady(page, 30_000);
   assert.equal(await storedHash(page, name, 'pkg/qsd_bg.wasm'), want['pkg/qsd_bg.wasm'], 'the wasm is stored again, whole');
   assert.equal(await storedHash(page, name, 'js/app/labels.js'), want['js/app/labels.js'], 'the deleted module is stored again');
   await page.getByRole('button', { name: 'Train', exact: true }).click();
@@ -145,7 +145,7 @@ test('offline, a damaged copy says what to do: a damaged wasm in the engine bann
   }
   // Online again: the next reload repairs both.
   await page.reload();
-  await page.waitForFunction(() => window.qsdLab?.engineReady === true, null, { timeout: 30_000 });
+  await waitEngineReady(page, 30_000);
   await page.close();
 });
 

@@ -20,7 +20,7 @@ test('a reload of the tab keeps the finished result, the kept curves and the swe
   const before = await page.evaluate(() => ({ result: window.qsdLab.lastResultJson, sweep: window.qsdLab.sweepJson }));
 
   await page.reload();
-  await page.waitForFunction(() => window.qsdLab?.engineReady === true);
+  await waitEngineReady(page, 30_000);
   await waitForStatus(page, 'Restored');
   assert.match(await statusText(page), /Restored from before the reload: the result of Q-SD, s = 0\.05; 1 kept curve; the last sweep\./);
   const after = await page.evaluate(() => ({ result: window.qsdLab.lastResultJson, sweep: window.qsdLab.sweepJson, kept: window.qsdLab.keptCount }));
@@ -49,7 +49,7 @@ test('a reload the moment the status says Finished keeps that result (it is save
   await waitForStatus(page, 'Finished');
   const before = await page.evaluate(() => window.qsdLab.lastResultJson);
   await page.reload();
-  await page.waitForFunction(() => window.qsdLab?.engineReady === true);
+  await waitEngineReady(page, 30_000);
   await waitForStatus(page, 'Restored');
   assert.equal(await page.evaluate(() => window.qsdLab.lastResultJson), before);
   assert.deepEqual(errors, []);
@@ -71,7 +71,7 @@ test('an engine crash while the sweep is assembled keeps the finished scale fact
     };
   });
   await page.goto(`${env.url}#runs=10&episodes=20&scales=0,0.1,0.2`);
-  await page.waitForFunction(() => window.qsdLab?.engineReady === true);
+  await waitEngineReady(page, 30_000);
   await page.getByRole('button', { name: 'Run sweep', exact: true }).click();
   await page.waitForFunction(() => window.qsdLab.sweepJson !== null, null, { timeout: 30_000 });
   const sweep = JSON.parse(await page.evaluate(() => window.qsdLab.sweepJson));

@@ -4,7 +4,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { launch, openLab } from './harness.mjs';
+import { launch, openLab, waitEngineReady } from './harness.mjs';
 
 let env;
 before(async () => { env = await launch(); });
@@ -47,7 +47,7 @@ test('a link and the same qsd flags resolve to identical configs', async () => {
     const hash = all.map(([k, v]) => `${k}=${encodeURIComponent(v)}`).join('&');
     await page.goto('about:blank');
     await page.goto(`${env.url}#${hash}`);
-    await page.waitForFunction(() => window.qsdLab?.engineReady === true);
+    await waitEngineReady(page, 30_000);
     const shown = await page.evaluate(() => window.qsdLab.config);
     const flags = all.flatMap(([k, v]) => [`--${k}`, v]);
     const cli = JSON.parse(execFileSync(bin, ['train', ...flags, '--format', 'json'], { encoding: 'utf8' }));

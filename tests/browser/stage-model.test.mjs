@@ -9,7 +9,7 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openLab, waitForStatus } from './harness.mjs';
+import { launch, openLab, waitEngineReady, waitForStatus } from './harness.mjs';
 
 let env;
 before(async () => { env = await launch(); });
@@ -65,7 +65,7 @@ const ACTIONS = [
   }],
   [1, 'reload', async (page) => {
     await page.reload();
-    await page.waitForFunction(() => window.qsdLab?.engineReady === true, null, { timeout: 30_000 });
+    await waitEngineReady(page, 30_000);
   }],
   [1, 'lesson step', async (page, pick) => {
     const step = pick([1, 2, 3]);

@@ -5,7 +5,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { readFile } from 'node:fs/promises';
-import { launch, openLab, waitForStatus } from './harness.mjs';
+import { launch, openLab, waitEngineReady, waitForStatus } from './harness.mjs';
 
 let env;
 before(async () => { env = await launch(); });
@@ -66,7 +66,7 @@ test('a bad scale list is refused by the core before any work, naming Scales', a
   // A link with a bad list is refused the same way when the sweep is asked for.
   await page.goto('about:blank');
   await page.goto(`${env.url}#runs=20&scales=0,5000`);
-  await page.waitForFunction(() => window.qsdLab?.engineReady === true);
+  await waitEngineReady(page, 30_000);
   await page.getByRole('button', { name: 'Run sweep', exact: true }).click();
   await waitForStatus(page, 'The core refuses this sweep: scales: must be in [0, 1000] (each), got 5000');
   assert.equal(await page.evaluate(() => document.activeElement.id), 'f-scales');
