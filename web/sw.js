@@ -59,20 +59,34 @@ self.addEventListener('activate', (event) => {
   })());
 });
 
-/** A listed file: the stored copy if it checks out, else the network's (stored again), else a 503 that says why. */
+/** The stored copy of `path` if it is whole (its hash matches), else null; a cache that cannot be read counts as no copy. */
+async function storedCopy(cache, key, path) {
+  try {
+    const stored = await cache.match(key);
+    return stored && (await sha256(stored)) === FILES[path] ? stored : null;
+  } catch {
+    return null;
+  }
+}
+
+/**
+ * A listed file: the stored copy if it checks out, else the network's (stored again), else a 503
+ * that says why. It never rejects: a rejected answer is a network error, and a module that gets
+ * one fails the whole page ("The lab could not start."), so an unreadable cache falls back to the
+ * network and a failed store is only a copy not repaired this time.
+ */
 async function serveListed(path) {
-  const cache = await caches.open(CACHE);
   const key = new URL(path, SCOPE);
-  const stored = await cache.match(key);
-  if (stored && (await sha256(stored)) === FILES[path]) return stored;
+  const cache = await caches.open(CACHE).catch(() => null);
+  const stored = cache && (await storedCopy(cache, key, path));
+  if (stored) return stored;
   try {
     const { response, good } = await fetchFresh(path);
     // Other bytes on the server are a newer build (the next update installs it): served, not stored.
-    if (good) await cache.put(key, response.clone());
+    if (good && cache) await cache.put(key, response.clone()).catch(() => {});
     return response;
   } catch {
-    const what = stored ? 'is damaged' : 'is missing';
-    return new Response(`The offline copy of the lab: ${path} ${what}, and the network is unavailable. Connect once and reload: the copy repairs itself.`, {
+    return new Response(`The offline copy of the lab: ${path} is damaged or missing, and the network is unavailable. Connect once and reload: the copy repairs itself.`, {
       status: 503,
       headers: { 'Content-Type': 'text/plain; charset=utf-8', 'X-QSD-Offline': 'damaged' },
     });

@@ -61,7 +61,12 @@ export async function openLab(env, hash = '') {
   page.on('console', (msg) => { if (msg.type() === 'error') errors.push(`console: ${msg.text()}`); });
   page.on('pageerror', (err) => errors.push(`pageerror: ${err.message}`));
   page.on('worker', (worker) => worker.on('console', (msg) => { if (msg.type() === 'error') errors.push(`worker console: ${msg.text()}`); }));
-  page.on('requestfailed', (req) => errors.push(`requestfailed: ${req.url()}`));
+  // A load the browser cancelled (net::ERR_ABORTED: a reload while loading, or the page's own
+  // one retry in web/js/boot.js) is not a failure of the page; any other failed request is.
+  page.on('requestfailed', (req) => {
+    const why = req.failure()?.errorText;
+    if (why !== 'net::ERR_ABORTED') errors.push(`requestfailed: ${req.url()} (${why})`);
+  });
   await page.goto(`${env.url}${hash ? `#${hash}` : ''}`);
   await waitEngineReady(page);
   return { page, errors };
@@ -73,17 +78,26 @@ export async function openLab(env, hash = '') {
  * bound is generous; when it is reached the failure says where the page stood.
  */
 export async function waitEngineReady(page, timeout = 90_000) {
+  // Ready, or the page says its scripts could not start (web/js/boot.js): waiting longer cannot help.
+  let failed = null;
   try {
-    await page.waitForFunction(() => window.qsdLab?.engineReady === true, null, { timeout });
+    await page.waitForFunction(() => window.qsdLab?.engineReady === true
+      || document.getElementById('status')?.textContent === 'The lab could not start.', null, { timeout });
   } catch (e) {
-    const where = await page.evaluate(() => ({
-      status: document.getElementById('status')?.textContent,
-      banner: document.getElementById('engine-error')?.hidden === false ? document.getElementById('engine-error-text')?.textContent : null,
-      hook: Boolean(window.qsdLab),
-      controlled: Boolean(navigator.serviceWorker?.controller),
-    })).catch((err) => ({ unreadable: String(err.message).slice(0, 120) }));
-    throw new Error(`the engine was not ready within ${timeout} ms: ${JSON.stringify(where)} (${e.message.split('\n')[0]})`);
+    failed = e.message.split('\n')[0];
   }
+  if (failed === null && await page.evaluate(() => window.qsdLab?.engineReady === true)) return;
+  const where = await page.evaluate(() => ({
+    status: document.getElementById('status')?.textContent,
+    banner: document.getElementById('engine-error')?.hidden === false ? document.getElementById('engine-error-text')?.textContent : null,
+    hook: Boolean(window.qsdLab),
+    controlled: Boolean(navigator.serviceWorker?.controller),
+    // The files that did not arrive whole: their status (0: a network error) and who served them.
+    files: performance.getEntriesByType('resource')
+      .filter((r) => r.responseStatus !== 200)
+      .map((r) => `${new URL(r.name).pathname} ${r.responseStatus} ${r.deliveryType ?? ''}${r.workerStart ? ' (service worker)' : ''}`),
+  })).catch((err) => ({ unreadable: String(err.message).slice(0, 120) }));
+  throw new Error(`the engine was not ready${failed ? ` within ${timeout} ms` : ''}: ${JSON.stringify(where)}${failed ? ` (${failed})` : ''}`);
 }
 
 /** Wait until the status live region contains `text`. */

@@ -176,3 +176,30 @@ test('two tabs share one record no more: a tab opened by window.open (sessionSto
   await b.close();
   await a.page.close();
 });
+
+test('a module that fails to load once (online) is loaded by one reload the page makes itself; one that always fails shows the banner after that one reload, no loop', async () => {
+  for (const failures of [1, Infinity]) {
+    // A browser of its own: its first visit is not yet served by the offline copy, so the
+    // test's route sees the page's module requests.
+    const own = await launch();
+    try {
+      const page = await own.context.newPage();
+      let asked = 0;
+      await page.route('**/js/app/offline.js', (route) => (++asked <= failures ? route.abort('connectionreset') : route.continue()));
+      await page.goto(`${own.url}#${SMALL}`);
+      if (failures === 1) {
+        await waitEngineReady(page);
+        assert.equal(asked, 2, 'the module was asked for twice: the failure and the reload');
+        assert.equal(await page.evaluate(() => sessionStorage.getItem('qsd-boot-retried')), null, 'the retry mark is cleared once the modules load');
+        await trainWorks(page, 'after the one reload');
+      } else {
+        await page.waitForFunction(() => document.getElementById('status')?.textContent === 'The lab could not start.');
+        assert.match(await page.locator('#engine-error-text').textContent(), /could not be loaded from this server/);
+        assert.equal(asked, 2, 'one reload, then the banner');
+        assert.notEqual(await page.evaluate(() => sessionStorage.getItem('qsd-boot-retried')), null, 'the mark stays: a reload by hand shows the banner at once');
+      }
+    } finally {
+      await own.close();
+    }
+  }
+});

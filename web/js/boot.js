@@ -2,11 +2,32 @@
 // while offline, a server without them), the page says so in its engine banner instead of
 // "Loading…" for ever. A module that fails to load fires `error` on its <script> element,
 // however deep in the import graph the failure was.
+//
+// Online, a failure may be passing (a busy machine, a file fetched while the server was being
+// updated): the page then reloads itself once, and shows the banner only if that load fails too.
+// The mark of that one retry lives in this tab's sessionStorage until the modules load.
 
 (() => {
   const main = document.querySelector('script[type="module"][src$="js/main.js"]');
   if (!main) return;
+  const RETRIED = 'qsd-boot-retried';
+  const mark = (set) => {
+    try {
+      if (set === undefined) return sessionStorage.getItem(RETRIED) !== null;
+      if (set) sessionStorage.setItem(RETRIED, String(Date.now()));
+      else sessionStorage.removeItem(RETRIED);
+      return true;
+    } catch {
+      return set === undefined; // no storage: never retry (a reload loop is worse than the banner)
+    }
+  };
+  main.addEventListener('load', () => mark(false));
   main.addEventListener('error', () => {
+    if (navigator.onLine && !mark() && mark(true)) {
+      console.warn('Q-SD Lab: the page’s scripts did not all load; reloading once.');
+      location.reload();
+      return;
+    }
     const show = () => {
       const banner = document.getElementById('engine-error');
       const text = document.getElementById('engine-error-text');
