@@ -21,7 +21,7 @@ mod tests;
 use crate::config::Checked;
 use crate::error::ConfigError;
 use crate::experiment::Experiment;
-use crate::learner::{Episode, Moved, Stepper, Undo};
+use crate::learner::{Episode, Moved, Stepper, Undo, Update};
 use serde::Serialize;
 use std::collections::VecDeque;
 
@@ -35,7 +35,8 @@ pub use state::{parse_state, state_text};
 /// keeps).
 pub const HISTORY: usize = 10_000;
 
-/// One move as the inspector shows it: [`Moved`] in the lab's vocabulary.
+/// One move as the inspector shows it: [`Moved`] in the lab's words (states as text, the
+/// episode 1-based, the arm's cell or none).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MoveRecord {
     /// The episode, 1-based (as in the CSV's `episode` column).
@@ -54,26 +55,9 @@ pub struct MoveRecord {
     /// How many cells tied at the row's maximum when it was chosen (a greedy choice is one of
     /// them, picked uniformly at random).
     pub ties: u32,
-    /// `r`, the reward of Eq. 2.
-    pub reward: f32,
-    /// `dmetric`, the distance the arm moved (Algorithm 2).
-    pub distance: f32,
-    /// `s × dmetric`.
-    pub scaled_distance: f32,
-    /// What the rule subtracts outside the α bracket (Eq. 3: `s × dmetric`; 0 for `shaped`,
-    /// whose target holds it, and for Eq. 1).
-    pub penalty: f32,
-    /// `Q(S,a)` before the update.
-    pub q_before: f32,
-    /// The value of `S′` the target bootstraps from: `max Q(S′,·)` (Eq. 1), or the rule's own;
-    /// 0 when `S′` is terminal.
-    pub bootstrap: f32,
-    /// The target inside the bracket: `r + γ · bootstrap` (the `shaped` rule: minus `s × dmetric`).
-    pub target: f32,
-    /// `α[target − Q(S,a)]`.
-    pub learning_step: f32,
-    /// `Q(S,a)` after the update: `Q(S,a) + learning_step − penalty` (Eq. 3).
-    pub q_after: f32,
+    /// The update's numbers (flattened: `reward`, `distance`, `scaled_distance`, … `q_after`).
+    #[serde(flatten)]
+    pub update: Update,
     /// `S′`.
     pub next_state: String,
     /// `S′ = S_T`: the table is clean, the episode ends.
@@ -196,15 +180,7 @@ impl Inspector {
             action: m.action,
             explored: m.choice.explored,
             ties: m.choice.ties,
-            reward: m.reward,
-            distance: m.distance,
-            scaled_distance: m.cost,
-            penalty: m.penalty,
-            q_before: m.q_before,
-            bootstrap: m.bootstrap,
-            target: m.target,
-            learning_step: m.learning_step,
-            q_after: m.q_after,
+            update: m.update,
             next_state: state_text(layout, m.next),
             terminated: m.terminated,
             truncated: m.truncated,

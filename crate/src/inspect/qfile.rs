@@ -19,6 +19,7 @@ use super::strict;
 use super::GreedyTour;
 use crate::config::{Checked, Config};
 use crate::error::ConfigError;
+use crate::learner::rivals::dense_row;
 use crate::learner::{greedy_table, Model};
 use crate::rng::RunRng;
 use serde::{Deserialize, Serialize};
@@ -335,7 +336,7 @@ pub fn load<E: Display>(
         if let Some(v) = row.q.iter().find(|v| !v.is_finite()) {
             return Err(refuse(format!("{}: {v} is not a finite f32", at("q"))));
         }
-        let index = bits as usize * positions + pos;
+        let index = dense_row(bits, pos, positions);
         if std::mem::replace(&mut seen[index], true) {
             return Err(refuse(format!("{}: this row is listed twice", at("state"))));
         }
@@ -381,12 +382,7 @@ impl LoadedAgent {
         let bits = parse_state(layout, state, "state")?;
         super::state::check_arm(layout, arm, "arm")?;
         let n = layout.cells();
-        let pos = if self.positions == 1 {
-            0
-        } else {
-            arm.unwrap_or(n)
-        };
-        let row = bits as usize * self.positions + pos;
+        let row = dense_row(bits, arm.unwrap_or(n), self.positions);
         Ok(self.q[row * n..][..n].to_vec())
     }
 

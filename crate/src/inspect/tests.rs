@@ -120,14 +120,14 @@ fn the_first_updates_of_a_seeded_run_by_hand() {
     let a = first.action;
     let d = ((a / 3) as f32).hypot((a % 3) as f32);
     let r = if a == 4 { -1.0 } else { 1.0 };
-    assert_eq!(first.distance, d);
-    assert_eq!(first.reward, r);
-    assert_eq!(first.scaled_distance, 0.1 * d);
-    assert_eq!(first.penalty, 0.1 * d);
-    assert_eq!((first.q_before, first.bootstrap), (0.0, 0.0));
-    assert_eq!(first.target, r);
-    assert_eq!(first.learning_step, 0.3 * r);
-    assert_eq!(first.q_after, 0.3 * r - 0.1 * d);
+    assert_eq!(first.update.distance, d);
+    assert_eq!(first.update.reward, r);
+    assert_eq!(first.update.scaled_distance, 0.1 * d);
+    assert_eq!(first.update.penalty, 0.1 * d);
+    assert_eq!((first.update.q_before, first.update.bootstrap), (0.0, 0.0));
+    assert_eq!(first.update.target, r);
+    assert_eq!(first.update.learning_step, 0.3 * r);
+    assert_eq!(first.update.q_after, 0.3 * r - 0.1 * d);
     assert!(!first.terminated && !first.truncated);
     let mut row = vec![0.0; 9];
     row[a] = 0.3 * r - 0.1 * d;
@@ -136,15 +136,22 @@ fn the_first_updates_of_a_seeded_run_by_hand() {
     let second = insp.step_move().unwrap();
     assert_eq!(second.state, first.next_state);
     assert_eq!(second.arm, Some(a));
-    let q = second.q_before;
-    let want = q + 0.3 * (second.reward + 0.9 * second.bootstrap - q) - second.scaled_distance;
-    assert_eq!(second.q_after, want);
+    let q = second.update.q_before;
+    let want = q + 0.3 * (second.update.reward + 0.9 * second.update.bootstrap - q)
+        - second.update.scaled_distance;
+    assert_eq!(second.update.q_after, want);
     // G2 is one cell from G1: Q = 0.3 × 1 − 0.1 × 1 = 0.2 (0.20000002 in f32 arithmetic).
-    assert_eq!((first.distance, first.q_after), (1.0, 0.200_000_02));
+    assert_eq!(
+        (first.update.distance, first.update.q_after),
+        (1.0, 0.200_000_02)
+    );
     assert_eq!(first.next_state, "0100-0000");
     // Then greedily, among the nine ties of a zero row, G1: one cell back, the same update.
     assert_eq!((second.explored, second.ties, second.action), (false, 9, 0));
-    assert_eq!((second.distance, second.q_after), (1.0, 0.200_000_02));
+    assert_eq!(
+        (second.update.distance, second.update.q_after),
+        (1.0, 0.200_000_02)
+    );
     assert_eq!(second.next_state, "1100-0000");
 }
 

@@ -236,10 +236,10 @@ impl<'a> Flight<'a> {
         // `QTable::new`), and r + γ·(−0.0) = r + (−0.0) = r bit for bit.
         let next_best = self.entries[next as usize].best();
         let mv = t.moves[self.prev * n + action];
-        let target = R::target(t.rewards_f32[code], t.gamma, next_best, mv.cost);
+        let target = R::target(t.rewards_f32[code], t.gamma, next_best, mv.scaled_distance);
         let q = &mut self.rows[slot * (n + 1) + action];
         let old = *q;
-        let new = learn(old, target, t.alpha, R::penalty(mv.cost));
+        let new = learn(old, target, t.alpha, R::penalty(mv.scaled_distance));
         *q = new;
         (next, code, mv.distance, old, new)
     }

@@ -32,4 +32,4 @@ mod warm;
 pub use fast::Learner;
 pub use model::{Episode, Model};
 pub use rivals::RivalLearner;
-pub use stepper::{greedy_table, Choice, Moved, Stepper, Undo};
+pub use stepper::{greedy_table, Choice, Moved, Stepper, Undo, Update};

@@ -8,12 +8,12 @@ use crate::rng::Chance;
 use crate::rules::Algorithm;
 use crate::success::Success;
 
-/// The cost of one move, precomputed for every (previous cell, chosen cell) pair.
+/// What one move costs a rule, precomputed for every (previous cell, chosen cell) pair.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) struct Move {
     /// `s × dmetric`, what a rule's penalty or target takes from the move
     /// ([`crate::rules::Rule::penalty`]): multiplied once here instead of every step.
-    pub(super) cost: f32,
+    pub(super) scaled_distance: f32,
     /// `dmetric` as the `f32` the distance table holds, widened once here instead of every step.
     pub(super) distance: f64,
 }
@@ -53,7 +53,7 @@ impl Model {
         let moves = (0..=layout.cells())
             .flat_map(|from| distances.row(from).iter())
             .map(|&d| Move {
-                cost: scale * d,
+                scaled_distance: scale * d,
                 distance: f64::from(d),
             })
             .collect();

@@ -20,6 +20,14 @@ pub fn positions(m: &Model) -> usize {
     }
 }
 
+/// The row of `state` with the arm over `prev` (a cell, or the start index) in a dense table
+/// of `positions` arm positions per state: a rule that ignores the arm ([`positions`] 1) has one
+/// row per state. The one place this index is written.
+pub fn dense_row(state: u32, prev: usize, positions: usize) -> usize {
+    let pos = if positions == 1 { 0 } else { prev };
+    state as usize * positions + pos
+}
+
 /// One run of any rule on a dense Q-table (zero-initialised) with its own generator.
 #[derive(Debug, Clone)]
 pub struct RivalLearner {
@@ -57,8 +65,7 @@ impl RivalLearner {
 
     /// Offset of the row of `state` with the arm over `prev` (a cell, or the start index).
     fn row(&self, m: &Model, state: u32, prev: usize) -> usize {
-        let pos = if self.positions == 1 { 0 } else { prev };
-        (state as usize * self.positions + pos) * m.actions()
+        dense_row(state, prev, self.positions) * m.actions()
     }
 
     fn choose(&mut self, m: &Model, row: usize, explore: bool) -> usize {
@@ -116,7 +123,7 @@ impl RivalLearner {
                 m.rewards_f32[code],
                 m.gamma,
                 bootstrap,
-                mv.cost,
+                mv.scaled_distance,
             );
             out.steps += 1;
             out.reward += m.rewards[code];

@@ -5,7 +5,7 @@
 //! table equals theirs bit for bit (tested in `crate::inspect`, for every rule).
 
 use super::greedy::greedy_walk;
-use super::rivals::positions;
+use super::rivals::{dense_row, positions};
 use super::{Episode, Model};
 use crate::policy::{greedy_given, row_max};
 use crate::rng::RunRng;
@@ -21,9 +21,35 @@ pub struct Choice {
     pub ties: u32,
 }
 
-/// One move and the update it caused, in the order of Eq. 3:
+/// The numbers of one update, in the order of Eq. 3:
 /// `Q(S,a) ← Q(S,a) + α[target − Q(S,a)] − penalty`, `target = r + γ · bootstrap` (Eq. 1; the
-/// rival rules change the bootstrap or the target, see [`crate::rules`]).
+/// rival rules change the bootstrap or the target, see [`crate::rules`]). The stepper's
+/// [`Moved`] and the inspector's record share it, so each number has one name.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Update {
+    /// `r`, the reward of Eq. 2, as learned from.
+    pub reward: f32,
+    /// `dmetric`, the distance the arm moved (Algorithm 2).
+    pub distance: f32,
+    /// `s × dmetric`.
+    pub scaled_distance: f32,
+    /// What the rule subtracts outside the α bracket (Eq. 3: `s × dmetric`; 0 for `shaped`,
+    /// whose target holds it, and for Eq. 1).
+    pub penalty: f32,
+    /// `Q(S,a)` before the update.
+    pub q_before: f32,
+    /// The value of `S′` the target bootstraps from: `max Q(S′,·)` (Eq. 1), or the rule's own;
+    /// 0 when `S′` is terminal.
+    pub bootstrap: f32,
+    /// The target inside the bracket: `r + γ · bootstrap` (the `shaped` rule: minus `s × dmetric`).
+    pub target: f32,
+    /// `α[target − Q(S,a)]`, the learning step.
+    pub learning_step: f32,
+    /// `Q(S,a)` after the update: `Q(S,a) + learning_step − penalty` (Eq. 3).
+    pub q_after: f32,
+}
+
+/// One move of a run and the [`Update`] it caused.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Moved {
     /// The episode, 0-based.
@@ -40,24 +66,8 @@ pub struct Moved {
     pub choice: Choice,
     /// `S′`.
     pub next: u32,
-    /// The reward (Eq. 2) as learned from.
-    pub reward: f32,
-    /// `dmetric`, the distance the arm moved.
-    pub distance: f32,
-    /// `s × dmetric`.
-    pub cost: f32,
-    /// What the rule subtracts outside the bracket (Eq. 3: all of `s × dmetric`).
-    pub penalty: f32,
-    /// `Q(S,a)` before the update.
-    pub q_before: f32,
-    /// The value of `S′` the target bootstraps from (0 at `S_T`).
-    pub bootstrap: f32,
-    /// The target inside the bracket.
-    pub target: f32,
-    /// `α[target − Q(S,a)]`, the learning step.
-    pub learning_step: f32,
-    /// `Q(S,a)` after the update.
-    pub q_after: f32,
+    /// The update's numbers.
+    pub update: Update,
     /// `S′ = S_T`: every free cell is clean, the episode ends.
     pub terminated: bool,
     /// The step limit ended the episode first.
@@ -151,8 +161,7 @@ impl Stepper {
 
     /// The row index of `state` with the arm over `prev` (a cell, or the start index).
     pub fn row_index(&self, state: u32, prev: usize) -> usize {
-        let pos = if self.positions == 1 { 0 } else { prev };
-        state as usize * self.positions + pos
+        dense_row(state, prev, self.positions)
     }
 
     /// Arm positions a row distinguishes: `cells + 1` for a positioned rule, else 1.
@@ -233,8 +242,8 @@ impl Stepper {
             (rule.bootstrap)(values, next_action.map(|(a, _)| a), m.epsilons[e])
         };
         let reward = m.rewards_f32[code];
-        let target = (rule.target)(reward, m.gamma, bootstrap, mv.cost);
-        let penalty = (rule.penalty)(mv.cost);
+        let target = (rule.target)(reward, m.gamma, bootstrap, mv.scaled_distance);
+        let penalty = (rule.penalty)(mv.scaled_distance);
         let cell = row * n + action;
         let old = self.q[cell];
         let new = learn(old, target, m.alpha, penalty);
@@ -273,15 +282,17 @@ impl Stepper {
             action,
             choice,
             next,
-            reward,
-            distance: mv.distance as f32,
-            cost: mv.cost,
-            penalty,
-            q_before: old,
-            bootstrap,
-            target,
-            learning_step: m.alpha * (target - old),
-            q_after: new,
+            update: Update {
+                reward,
+                distance: mv.distance as f32,
+                scaled_distance: mv.scaled_distance,
+                penalty,
+                q_before: old,
+                bootstrap,
+                target,
+                learning_step: m.alpha * (target - old),
+                q_after: new,
+            },
             terminated,
             truncated,
         };
@@ -323,8 +334,7 @@ pub fn greedy_table(
     let n = m.actions();
     let mut ties = Vec::new();
     let (ep, seq) = greedy_walk(m, |state, prev| {
-        let pos = if positions == 1 { 0 } else { prev };
-        let values = &q[(state as usize * positions + pos) * n..][..n];
+        let values = &q[dense_row(state, prev, positions) * n..][..n];
         let best = row_max(values);
         ties.push(best.ties);
         greedy_given(values, best, rng)

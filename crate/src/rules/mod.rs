@@ -83,14 +83,15 @@ impl Algorithm {
 /// what the target bootstraps from, the target itself and the penalty outside the bracket; the
 /// loops call nothing else, so a rule's whole definition is its `impl`.
 ///
-/// `cost` is the move's `s × dmetric` (scale factor times the distance the arm moved).
+/// `scaled_distance` is the move's `s × dmetric` (the scale factor `scale` times the distance
+/// the arm moved): one name from the config to the loop.
 pub trait Rule {
     /// The [`Algorithm`] this rule is.
     const ALGORITHM: Algorithm;
     /// On-policy: the next action is chosen (ε-greedily) *before* the update, and the bootstrap
     /// reads it ([`Rule::bootstrap`]'s `next_action`); the agent then takes that action.
     const ON_POLICY: bool = false;
-    /// The rule's states also hold the arm's cell (or "not moved yet"), so that a move's cost
+    /// The rule's states also hold the arm's cell (or "not moved yet"), so that a move's distance
     /// depends only on the state and the action.
     const POSITIONED: bool = false;
 
@@ -104,28 +105,35 @@ pub trait Rule {
     }
 
     /// The target inside the α bracket from the step's reward `r`, the discount `γ`, the
-    /// bootstrapped value and the move's `cost`. By default Eq. 1's `r + γ · bootstrap`: the
+    /// bootstrapped value and the move's `scaled_distance`. By default Eq. 1's `r + γ · bootstrap`: the
     /// distance stays out of the target.
     #[inline(always)]
-    fn target(reward: f32, gamma: f32, bootstrap: f32, _cost: f32) -> f32 {
+    fn target(reward: f32, gamma: f32, bootstrap: f32, _scaled_distance: f32) -> f32 {
         reward + gamma * bootstrap
     }
 
-    /// What the update subtracts outside the α bracket for a move of `cost`. By default
-    /// Eq. 3's `s × dmetric`, all of it.
+    /// What the update subtracts outside the α bracket for a move of `scaled_distance`. By
+    /// default Eq. 3's `s × dmetric`, all of it.
     #[inline(always)]
-    fn penalty(cost: f32) -> f32 {
-        cost
+    fn penalty(scaled_distance: f32) -> f32 {
+        scaled_distance
     }
 
     /// The new `Q(s, a)` from its old value `q`: [`learn`] with this rule's target and penalty.
     #[inline(always)]
-    fn update(q: f32, alpha: f32, reward: f32, gamma: f32, bootstrap: f32, cost: f32) -> f32 {
+    fn update(
+        q: f32,
+        alpha: f32,
+        reward: f32,
+        gamma: f32,
+        bootstrap: f32,
+        scaled_distance: f32,
+    ) -> f32 {
         learn(
             q,
-            Self::target(reward, gamma, bootstrap, cost),
+            Self::target(reward, gamma, bootstrap, scaled_distance),
             alpha,
-            Self::penalty(cost),
+            Self::penalty(scaled_distance),
         )
     }
 }

@@ -14,11 +14,11 @@ impl Rule for Shaped {
     /// `(r + γ max_a' Q(s', a')) − s × dmetric`, in that order (the rounding is part of the
     /// results).
     #[inline(always)]
-    fn target(reward: f32, gamma: f32, bootstrap: f32, cost: f32) -> f32 {
-        reward + gamma * bootstrap - cost
+    fn target(reward: f32, gamma: f32, bootstrap: f32, scaled_distance: f32) -> f32 {
+        reward + gamma * bootstrap - scaled_distance
     }
 
-    /// Nothing outside the bracket: the cost is in the target.
+    /// Nothing outside the bracket: `s × dmetric` is in the target.
     #[inline(always)]
     fn penalty(_: f32) -> f32 {
         0.0
