@@ -36,8 +36,9 @@ pub use state::{parse_state, state_text};
 pub const HISTORY: usize = 10_000;
 
 /// One move as the inspector shows it: [`Moved`] in the lab's words (states as text, the
-/// episode 1-based, the arm's cell or none).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+/// episode 1-based, the arm's cell or none). Serialised flat, [`Update`]'s fields in place of
+/// `update` (by hand: serde's `flatten` would add 3 KB to the wasm).
+#[derive(Debug, Clone, PartialEq)]
 pub struct MoveRecord {
     /// The episode, 1-based (as in the CSV's `episode` column).
     pub episode: usize,
@@ -55,8 +56,7 @@ pub struct MoveRecord {
     /// How many cells tied at the row's maximum when it was chosen (a greedy choice is one of
     /// them, picked uniformly at random).
     pub ties: u32,
-    /// The update's numbers (flattened: `reward`, `distance`, `scaled_distance`, … `q_after`).
-    #[serde(flatten)]
+    /// The update's numbers (serialised in place: `reward`, `distance`, … `q_after`).
     pub update: Update,
     /// `S′`.
     pub next_state: String,
@@ -64,6 +64,34 @@ pub struct MoveRecord {
     pub terminated: bool,
     /// The step limit ended the episode.
     pub truncated: bool,
+}
+
+impl Serialize for MoveRecord {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let u = &self.update;
+        let mut s = serializer.serialize_struct("MoveRecord", 19)?;
+        s.serialize_field("episode", &self.episode)?;
+        s.serialize_field("step", &self.step)?;
+        s.serialize_field("state", &self.state)?;
+        s.serialize_field("arm", &self.arm)?;
+        s.serialize_field("action", &self.action)?;
+        s.serialize_field("explored", &self.explored)?;
+        s.serialize_field("ties", &self.ties)?;
+        s.serialize_field("reward", &u.reward)?;
+        s.serialize_field("distance", &u.distance)?;
+        s.serialize_field("scaled_distance", &u.scaled_distance)?;
+        s.serialize_field("penalty", &u.penalty)?;
+        s.serialize_field("q_before", &u.q_before)?;
+        s.serialize_field("bootstrap", &u.bootstrap)?;
+        s.serialize_field("target", &u.target)?;
+        s.serialize_field("learning_step", &u.learning_step)?;
+        s.serialize_field("q_after", &u.q_after)?;
+        s.serialize_field("next_state", &self.next_state)?;
+        s.serialize_field("terminated", &self.terminated)?;
+        s.serialize_field("truncated", &self.truncated)?;
+        s.end()
+    }
 }
 
 /// Where an inspected run is.

@@ -146,6 +146,37 @@ fn the_first_updates_of_a_seeded_run_by_hand() {
         (1.0, 0.200_000_02)
     );
     assert_eq!(first.next_state, "0100-0000");
+    // Serialised flat, in the order the page's update panel reads it.
+    let json = serde_json::to_string(&first).unwrap();
+    let keys: Vec<&str> = json
+        .split(&['{', ','][..])
+        .filter_map(|part| part.split('"').nth(1))
+        .collect();
+    assert_eq!(
+        keys,
+        [
+            "episode",
+            "step",
+            "state",
+            "arm",
+            "action",
+            "explored",
+            "ties",
+            "reward",
+            "distance",
+            "scaled_distance",
+            "penalty",
+            "q_before",
+            "bootstrap",
+            "target",
+            "learning_step",
+            "q_after",
+            "next_state",
+            "terminated",
+            "truncated"
+        ],
+        "{json}"
+    );
     // Then greedily, among the nine ties of a zero row, G1: one cell back, the same update.
     assert_eq!((second.explored, second.ties, second.action), (false, 9, 0));
     assert_eq!(

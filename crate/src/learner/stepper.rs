@@ -25,7 +25,7 @@ pub struct Choice {
 /// `Q(S,a) ← Q(S,a) + α[target − Q(S,a)] − penalty`, `target = r + γ · bootstrap` (Eq. 1; the
 /// rival rules change the bootstrap or the target, see [`crate::rules`]). The stepper's
 /// [`Moved`] and the inspector's record share it, so each number has one name.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Update {
     /// `r`, the reward of Eq. 2, as learned from.
     pub reward: f32,
