@@ -196,6 +196,21 @@ pub struct Progress {
     pub block_end: u64,
 }
 
+impl Progress {
+    /// The share of the experiment's episodes done, 0 to 1: the runs before the block in full,
+    /// the block's runs `episode` episodes each (the page's progress bars; runs are trained in
+    /// blocks, each block episode by episode).
+    pub fn fraction(&self) -> f64 {
+        let total = self.runs as f64 * self.episodes as f64;
+        if total == 0.0 {
+            return 0.0;
+        }
+        let before = self.block_start as f64 * self.episodes as f64;
+        let block = (self.block_end - self.block_start) as f64 * self.episode as f64;
+        ((before + block) / total).min(1.0)
+    }
+}
+
 impl Trainer {
     /// A trainer for `exp`, before its first episode.
     pub fn new(exp: Experiment) -> Self {
@@ -456,6 +471,11 @@ mod tests {
             (p.runs_done, p.block_start, p.episode),
             (10, 10, 0),
             "{p:?}"
+        );
+        assert_eq!(
+            p.fraction(),
+            0.5,
+            "the first of two blocks is half the work"
         );
         while !t.advance(first_block) {}
         assert_eq!(t.report().unwrap(), e.train());

@@ -372,9 +372,13 @@ impl Lab {
         self.trainer.steps_done() as f64
     }
 
-    /// `{episode, episodes, runs, runs_done, block_start, block_end}`.
+    /// `{episode, episodes, runs, runs_done, block_start, block_end, fraction}`, `fraction`
+    /// the share done ([`crate::experiment::Progress::fraction`]).
     pub fn progress(&self) -> Result<JsValue, JsValue> {
-        to_js(&self.trainer.progress())
+        let progress = self.trainer.progress();
+        let object = to_js(&progress)?;
+        Reflect::set(&object, &"fraction".into(), &progress.fraction().into())?;
+        Ok(object)
     }
 
     /// The curves so far, as fresh `Float64Array`s (transferable to the main thread).

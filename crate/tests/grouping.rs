@@ -78,6 +78,8 @@ proptest! {
         let mut t = Trainer::new(exp);
         let mut calls = 0usize;
         let mut last_done = 0;
+        let mut last_fraction = 0.0;
+        prop_assert_eq!(t.progress().fraction(), 0.0);
         while !t.finished() {
             prop_assert!(t.report().is_none());
             t.advance(budgets[calls % budgets.len()]);
@@ -85,9 +87,13 @@ proptest! {
             let p = t.progress();
             prop_assert!(p.runs_done >= last_done);
             last_done = p.runs_done;
+            // The share done only grows, and stays within 0 to 1.
+            prop_assert!(p.fraction() >= last_fraction && p.fraction() <= 1.0, "{p:?}");
+            last_fraction = p.fraction();
             prop_assert!(calls <= 10 * 25 + 1, "trainer does not progress");
         }
         prop_assert_eq!(t.progress().runs_done, u64::from(want.config.runs));
+        prop_assert_eq!(t.progress().fraction(), 1.0);
         prop_assert_eq!(&t.curves(), &want.curves);
         prop_assert_eq!(t.report().unwrap(), want);
     }

@@ -11,7 +11,7 @@
  * @property {object|null} config the config it trains
  * @property {'idle'|'running'|'paused'|'finished'|'lost'} status  ('lost': the worker crashed under it)
  * @property {Record<string, Float64Array>|null} curves  the curves so far
- * @property {object|null} progress  the core's `{episode, episodes, runs, runs_done, block_start, block_end}`
+ * @property {object|null} progress  the core's `{episode, episodes, runs, runs_done, block_start, block_end, fraction}`
  * @property {boolean} stepping   the next progress answers Step episode
  */
 

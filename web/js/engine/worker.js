@@ -243,6 +243,13 @@ function continueTraining() {
   }
 }
 
+/** The next slice's step budget after a slice of `budget` steps took `dt` ms: steered towards
+ * SLICE_MS, by at most 4× per slice. */
+function steered(budget, dt) {
+  const factor = Math.min(4, Math.max(0.25, SLICE_MS / Math.max(dt, 0.25)));
+  return Math.max(1, Math.min(2e9, Math.round(budget * factor)));
+}
+
 /** One slice of work: a pool worker's scale job if it has one, otherwise the training. */
 function runSlice() {
   if (job.lab) return runJobSlice();
@@ -255,11 +262,7 @@ function runSlice() {
   const dt = performance.now() - t0;
   train.busySteps += lab.steps_done() - before;
   train.busyMs += dt;
-  if (max) {
-    // Steer the budget towards SLICE_MS, changing it by at most 4× per slice.
-    const factor = Math.min(4, Math.max(0.25, SLICE_MS / Math.max(dt, 0.25)));
-    train.budget = Math.max(1, Math.min(2e9, Math.round(train.budget * factor)));
-  }
+  if (max) train.budget = steered(train.budget, dt);
   if (done) {
     train.running = false;
     postProgress();
@@ -270,18 +273,10 @@ function runSlice() {
   continueTraining();
 }
 
-/** Share of a Lab's work done, from its progress (runs are trained in blocks). */
-function labFraction(p) {
-  const total = p.runs * p.episodes;
-  return total > 0 ? Math.min(1, (p.block_start * p.episodes + (p.block_end - p.block_start) * p.episode) / total) : 0;
-}
-
 function runJobSlice() {
   const t0 = performance.now();
   const done = job.lab.advance(job.budget);
-  const dt = performance.now() - t0;
-  const factor = Math.min(4, Math.max(0.25, SLICE_MS / Math.max(dt, 0.25)));
-  job.budget = Math.max(1, Math.min(2e9, Math.round(job.budget * factor)));
+  job.budget = steered(job.budget, performance.now() - t0);
   if (done) {
     const json = job.lab.result_json();
     job.lab.free();
@@ -290,7 +285,7 @@ function runJobSlice() {
     return;
   }
   if (performance.now() - job.lastReport >= REPORT_MS) {
-    self.postMessage({ type: 'job-progress', job: job.id, fraction: labFraction(plain(job.lab.progress())) });
+    self.postMessage({ type: 'job-progress', job: job.id, fraction: plain(job.lab.progress()).fraction });
     job.lastReport = performance.now();
   }
   queueSlice();
