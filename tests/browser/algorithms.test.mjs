@@ -4,8 +4,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { readFile } from 'node:fs/promises';
-import { launch, openLab, waitForStatus } from './harness.mjs';
+import { downloaded, launch, openLab, waitForStatus } from './harness.mjs';
 
 let env;
 before(async () => { env = await launch(); });
@@ -26,11 +25,7 @@ for (const algorithm of ['sarsa', 'aware']) {
     assert.match(await page.evaluate(() => location.hash), new RegExp(`algorithm=${algorithm}`));
     await page.getByRole('button', { name: 'Train', exact: true }).click();
     await waitForStatus(page, 'Finished');
-    const [download] = await Promise.all([
-      page.waitForEvent('download'),
-      page.getByRole('button', { name: 'Export JSON', exact: true }).click(),
-    ]);
-    const text = await readFile(await download.path(), 'utf8');
+    const { text } = await downloaded(page, 'Export JSON');
     assert.equal(JSON.parse(text).config.algorithm, algorithm);
     assert.equal(text.replace(/\n$/, ''), cli.replace(/\n$/, ''));
     assert.deepEqual(errors, []);

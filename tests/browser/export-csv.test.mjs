@@ -7,8 +7,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
-import { readFile } from 'node:fs/promises';
-import { launch, openLab, statusText, waitForStatus } from './harness.mjs';
+import { downloaded, launch, openLab, statusText, waitForStatus } from './harness.mjs';
 
 let env;
 before(async () => { env = await launch(); });
@@ -26,14 +25,6 @@ function qsd(args) {
 }
 
 const flags = (settings) => Object.entries(settings).flatMap(([k, v]) => [`--${k}`, v]);
-
-async function downloaded(page, buttonName) {
-  const [download] = await Promise.all([
-    page.waitForEvent('download'),
-    page.getByRole('button', { name: buttonName, exact: true }).click(),
-  ]);
-  return { name: download.suggestedFilename(), text: await readFile(await download.path(), 'utf8') };
-}
 
 /** Asserts `page` equals `cli` byte for byte, showing where they part when they do not. */
 function assertSameBytes(page, cli, what) {

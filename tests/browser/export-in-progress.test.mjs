@@ -5,20 +5,11 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFile } from 'node:fs/promises';
-import { launch, openLab, statusText, waitForStatus } from './harness.mjs';
+import { downloaded, launch, openLab, statusText, waitForStatus } from './harness.mjs';
 
 let env;
 before(async () => { env = await launch(); });
 after(async () => { await env?.close(); });
-
-async function downloaded(page, buttonName) {
-  const [download] = await Promise.all([
-    page.waitForEvent('download'),
-    page.getByRole('button', { name: buttonName, exact: true }).click(),
-  ]);
-  return { name: download.suggestedFilename(), text: await readFile(await download.path(), 'utf8') };
-}
 
 test('Export JSON during a new run downloads the finished result under its own name; Export CSV mid-run is marked partial', async () => {
   const { page, errors } = await openLab(env, 'runs=20&scale=0.1');

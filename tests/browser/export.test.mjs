@@ -6,8 +6,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
-import { readFile } from 'node:fs/promises';
-import { launch, openLab, waitForStatus } from './harness.mjs';
+import { downloaded, launch, openLab, waitForStatus } from './harness.mjs';
 
 let env;
 before(async () => { env = await launch(); });
@@ -21,14 +20,6 @@ function qsdBin() {
   assert.ok(bin, 'QSD_BIN is not set: point it at the release qsd binary (e.g. QSD_BIN=target/release/qsd)');
   assert.ok(existsSync(bin), `QSD_BIN=${bin} does not exist`);
   return bin;
-}
-
-async function downloaded(page, buttonName) {
-  const [download] = await Promise.all([
-    page.waitForEvent('download'),
-    page.getByRole('button', { name: buttonName, exact: true }).click(),
-  ]);
-  return { name: download.suggestedFilename(), text: await readFile(await download.path(), 'utf8') };
 }
 
 const trimNewline = (s) => s.replace(/\r?\n$/, '');

@@ -2,7 +2,7 @@
 // Debian Chromium driven by playwright-core (never a downloaded browser),
 // and a page that records console errors.
 
-import { mkdtemp, rm } from 'node:fs/promises';
+import { mkdtemp, readFile, rm } from 'node:fs/promises';
 import { existsSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import { tmpdir } from 'node:os';
@@ -98,6 +98,18 @@ export async function waitEngineReady(page, timeout = 90_000) {
       .map((r) => `${new URL(r.name).pathname} ${r.responseStatus} ${r.deliveryType ?? ''}${r.workerStart ? ' (service worker)' : ''}`),
   })).catch((err) => ({ unreadable: String(err.message).slice(0, 120) }));
   throw new Error(`the engine was not ready${failed ? ` within ${timeout} ms` : ''}: ${JSON.stringify(where)}${failed ? ` (${failed})` : ''}`);
+}
+
+/**
+ * Click the button named `buttonName` and wait for the file it downloads.
+ * @returns {Promise<{ name: string, text: string }>} its suggested file name and its text
+ */
+export async function downloaded(page, buttonName) {
+  const [download] = await Promise.all([
+    page.waitForEvent('download'),
+    page.getByRole('button', { name: buttonName, exact: true }).click(),
+  ]);
+  return { name: download.suggestedFilename(), text: await readFile(await download.path(), 'utf8') };
 }
 
 /** Wait until the status live region contains `text`. */

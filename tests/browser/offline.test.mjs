@@ -8,7 +8,7 @@ import { execFileSync } from 'node:child_process';
 import { cp, mkdtemp, readFile, rm, writeFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { launch, waitEngineReady, waitForStatus } from './harness.mjs';
+import { downloaded, launch, waitEngineReady, waitForStatus } from './harness.mjs';
 import { startServer, WEB_ROOT } from './server.mjs';
 
 const MANIFEST = join(WEB_ROOT, '..', 'scripts', 'lib', 'build_manifest.py');
@@ -37,11 +37,7 @@ test('offline after the first visit: it loads, trains, opens a lesson and export
     assert.equal(await page.locator('#offline-note').isVisible(), true, 'the page says it is offline');
     await page.getByRole('button', { name: 'Train', exact: true }).click();
     await waitForStatus(page, 'Finished');
-    const [download] = await Promise.all([
-      page.waitForEvent('download'),
-      page.getByRole('button', { name: 'Export JSON', exact: true }).click(),
-    ]);
-    const text = await readFile(await download.path(), 'utf8');
+    const { text } = await downloaded(page, 'Export JSON');
     const cli = execFileSync(bin, ['train', '--runs', '30', '--scale', '0.1', '--format', 'json'], { encoding: 'utf8' });
     assert.equal(text.trimEnd(), cli.trimEnd());
     // A sweep's pool workers load the core from the copy too.

@@ -4,8 +4,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { readFile } from 'node:fs/promises';
-import { launch, openLab, waitForStatus } from './harness.mjs';
+import { downloaded, launch, openLab, waitForStatus } from './harness.mjs';
 
 let env;
 before(async () => {
@@ -24,11 +23,7 @@ test('a sweep on 2 workers exports the CLI’s sweep JSON byte for byte', async 
   await waitForStatus(page, 'Sweep finished', 60_000);
   assert.equal(await page.evaluate(() => window.qsdLab.sweepWorkers), 2);
   assert.equal(await page.locator('#sweep-success tr').count(), 3);
-  const [download] = await Promise.all([
-    page.waitForEvent('download'),
-    page.getByRole('button', { name: 'Export sweep JSON' }).click(),
-  ]);
-  const text = await readFile(await download.path(), 'utf8');
+  const { text } = await downloaded(page, 'Export sweep JSON');
   const cli = execFileSync(bin, ['sweep', '--preset', 'paper-3x3', '--objects', '4,7', '--runs', '20', '--episodes', '40', '--scales', '0,0.1,0.2', '--format', 'json'], { encoding: 'utf8', maxBuffer: 64 << 20 });
   assert.ok(text.trimEnd() === cli.trimEnd(), 'the parallel sweep JSON equals the CLI output');
   assert.deepEqual(errors, []);

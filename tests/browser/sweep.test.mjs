@@ -4,8 +4,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { readFile } from 'node:fs/promises';
-import { launch, openLab, waitEngineReady, waitForStatus } from './harness.mjs';
+import { downloaded, launch, openLab, waitEngineReady, waitForStatus } from './harness.mjs';
 
 let env;
 before(async () => { env = await launch(); });
@@ -23,11 +22,7 @@ test('a sweep fills the tables, marks the optimum and exports the CLI’s JSON',
   assert.ok(await page.locator('#sweep-success tr.optimum').count() >= 1, 'the picks are marked');
   assert.equal(await page.evaluate(() => document.querySelector('progress').value), 1);
 
-  const [download] = await Promise.all([
-    page.waitForEvent('download'),
-    page.getByRole('button', { name: 'Export sweep JSON' }).click(),
-  ]);
-  const text = await readFile(await download.path(), 'utf8');
+  const { text } = await downloaded(page, 'Export sweep JSON');
   const cli = execFileSync(bin, ['sweep', '--grid', '3x3', '--runs', '20', '--episodes', '40', '--scales', '0,0.1,0.2', '--format', 'json'], { encoding: 'utf8', maxBuffer: 64 << 20 });
   assert.ok(text.trimEnd() === cli.trimEnd(), 'the sweep JSON equals the CLI output');
   const { optimum_scale: optimum, balanced_scale: balanced } = JSON.parse(cli);
