@@ -81,12 +81,12 @@ export async function waitEngineReady(page, timeout = 90_000) {
   // Ready, or the page says its scripts could not start (web/js/boot.js): waiting longer cannot help.
   let failed = null;
   try {
-    await page.waitForFunction(() => window.qsdLab?.engineReady === true
-      || document.getElementById('status')?.textContent === 'The lab could not start.', null, { timeout });
+    const outcome = await page.waitForFunction(() => (window.qsdLab?.engineReady === true ? 'ready'
+      : document.getElementById('status')?.textContent === 'The lab could not start.' && 'failed'), null, { timeout });
+    if (await outcome.jsonValue() === 'ready') return;
   } catch (e) {
     failed = e.message.split('\n')[0];
   }
-  if (failed === null && await page.evaluate(() => window.qsdLab?.engineReady === true)) return;
   const where = await page.evaluate(() => ({
     status: document.getElementById('status')?.textContent,
     banner: document.getElementById('engine-error')?.hidden === false ? document.getElementById('engine-error-text')?.textContent : null,

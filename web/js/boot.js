@@ -11,19 +11,19 @@
   const main = document.querySelector('script[type="module"][src$="js/main.js"]');
   if (!main) return;
   const RETRIED = 'qsd-boot-retried';
-  const mark = (set) => {
-    try {
-      if (set === undefined) return sessionStorage.getItem(RETRIED) !== null;
-      if (set) sessionStorage.setItem(RETRIED, String(Date.now()));
-      else sessionStorage.removeItem(RETRIED);
-      return true;
-    } catch {
-      return set === undefined; // no storage: never retry (a reload loop is worse than the banner)
-    }
+  // Without storage the page never retries: a reload loop is worse than the banner.
+  const retried = () => {
+    try { return sessionStorage.getItem(RETRIED) !== null; } catch { return true; }
   };
-  main.addEventListener('load', () => mark(false));
+  /** Marks the one retry; false when it cannot be marked. */
+  const markRetry = () => {
+    try { sessionStorage.setItem(RETRIED, '1'); return true; } catch { return false; }
+  };
+  main.addEventListener('load', () => {
+    try { sessionStorage.removeItem(RETRIED); } catch { /* nothing was marked */ }
+  });
   main.addEventListener('error', () => {
-    if (navigator.onLine && !mark() && mark(true)) {
+    if (navigator.onLine && !retried() && markRetry()) {
       console.warn('Q-SD Lab: the page’s scripts did not all load; reloading once.');
       location.reload();
       return;
