@@ -73,15 +73,17 @@ pub fn workers_within(
     let one = bytes_needed(exps, 1);
     if one > budget {
         let episodes = exps.first().map_or(0, |e| e.checked().config().episodes);
-        return Err(ConfigError::invalid(
+        return Err(ConfigError::TooLarge {
             field,
-            format!(
+            bytes: one,
+            limit: budget,
+            reason: format!(
                 "{} experiment(s) of {episodes} episodes need {} of memory even on one thread; the limit is {} (give fewer {field} or episodes)",
                 exps.len(),
                 human_bytes(one),
                 human_bytes(budget)
             ),
-        ));
+        });
     }
     let extra = bytes_needed(exps, 2) - one;
     let fit = (budget - one).checked_div(extra).map_or(threads, |more| {

@@ -61,25 +61,14 @@ pub const ALL_NAMES: &str = "q,qsd,sarsa,expected-sarsa,shaped,aware";
 pub fn parse_algorithms(text: &str) -> Result<Vec<Algorithm>, ConfigError> {
     let mut list: Vec<Algorithm> = Vec::new();
     for name in text.split(',').map(str::trim) {
-        let a = Algorithm::parse(name).ok_or_else(|| {
-            ConfigError::invalid(
-                "algorithms",
-                format!(
-                    "unknown {}; allowed: {}",
-                    crate::fmt::quoted(name),
-                    Algorithm::NAMES
-                ),
-            )
-        })?;
+        let a = Algorithm::parse(name)
+            .ok_or_else(|| ConfigError::unknown_name("algorithms", name, Algorithm::NAMES))?;
         if list.contains(&a) {
-            return Err(ConfigError::invalid(
-                "algorithms",
-                format!(
-                    "{} given twice; each of {} at most once",
-                    crate::fmt::quoted(name),
-                    Algorithm::NAMES
-                ),
-            ));
+            return Err(ConfigError::Repeated {
+                field: "algorithms",
+                got: crate::fmt::quoted(name),
+                last_wins: false,
+            });
         }
         list.push(a);
     }
@@ -158,7 +147,7 @@ mod tests {
         let e = parse_algorithms(&vec!["q"; 3000].join(",")).unwrap_err();
         assert_eq!(
             e.to_string(),
-            "algorithms: \"q\" given twice; each of q, qsd, sarsa, expected-sarsa, shaped, aware at most once"
+            "algorithms: \"q\" given twice; give each at most once"
         );
         assert_eq!(parse_algorithms(ALL_NAMES).unwrap(), Algorithm::ALL);
         let base = Preset::Paper3x3.config().check().unwrap();

@@ -79,6 +79,17 @@ impl Checked {
         &self.layout
     }
 
+    /// What the shortest cleaning tour depends on, as one text: the layout (grid and objects),
+    /// the distance model and the start rule, not `s`, α or the rule. Two configurations with
+    /// the same key have the same [`crate::optimum::shortest_tour`]; a sweep shares one solve,
+    /// and the page keeps one until the key changes.
+    pub fn optimum_key(&self) -> String {
+        let c = &self.config;
+        let objects: Vec<String> = self.layout.objects().iter().map(usize::to_string).collect();
+        let (distance, start) = (c.distance.name(), c.start.text());
+        format!("{}|{}|{distance}|{start}", c.grid, objects.join(","))
+    }
+
     /// The same configuration with another scale factor (sweeps); `scale` is validated.
     pub fn with_scale(&self, scale: f64) -> Result<Checked, ConfigError> {
         let mut c = self.config.clone();
@@ -105,13 +116,14 @@ impl Config {
         let layout = Layout::new(rows, cols, &self.objects)?;
         if let Some(start) = self.start.cell() {
             if start >= layout.cells() {
-                return Err(ConfigError::invalid(
+                return Err(ConfigError::range(
                     "start",
                     format!(
-                        "must be a cell 0 to {} of the {} grid, none or stay; got {start}",
+                        "a cell 0 to {} of the {} grid, none or stay",
                         layout.cells() - 1,
                         self.grid
                     ),
+                    start,
                 ));
             }
         }
@@ -121,16 +133,18 @@ impl Config {
             let cells = layout.cells() as u64;
             let bytes = layout.states() as u64 * (cells + 1) * cells * 4;
             if bytes > crate::layout::MAX_Q_TABLE_BYTES {
-                return Err(ConfigError::invalid(
-                    "algorithm",
-                    format!(
+                return Err(ConfigError::TooLarge {
+                    field: "algorithm",
+                    bytes,
+                    limit: crate::layout::MAX_Q_TABLE_BYTES,
+                    reason: format!(
                         "aware keeps the arm's cell in the state, so this layout needs a {} Q-table (2^{} states x {} positions x {cells} actions x 4 bytes); the limit is {}",
                         crate::layout::human_bytes(bytes),
                         layout.free().len(),
                         cells + 1,
                         crate::layout::human_bytes(crate::layout::MAX_Q_TABLE_BYTES)
                     ),
-                ));
+                });
             }
         }
         let mut config = self;
@@ -180,7 +194,7 @@ mod tests {
             ),
             (
                 |c| c.start = crate::start::Start::Cell(9),
-                "start: must be a cell 0 to 8 of the 3x3 grid, none or stay; got 9",
+                "start: must be a cell 0 to 8 of the 3x3 grid, none or stay, got 9",
             ),
             (
                 |c| {

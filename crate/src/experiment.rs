@@ -128,12 +128,9 @@ impl Experiment {
     /// this one: for experiments of the same layout, distance model and start rule (a sweep's,
     /// which differ only in `s`). Does nothing if this one has solved its own already.
     pub fn share_optimum(&self, from: &Experiment) {
-        let key = |e: &Experiment| {
-            let c = e.checked.config();
-            (c.grid.clone(), c.objects.clone(), c.distance, c.start)
-        };
-        debug_assert!(
-            key(self) == key(from),
+        debug_assert_eq!(
+            self.checked.optimum_key(),
+            from.checked.optimum_key(),
             "the same layout, distances and start"
         );
         let _ = self.optimal.set(from.optimal_tour_length());

@@ -31,9 +31,10 @@ impl Layout {
     /// Builds a layout, refusing bad shapes, bad object lists and tables over [`MAX_Q_TABLE_BYTES`].
     pub fn new(rows: usize, cols: usize, objects: &[usize]) -> Result<Self, ConfigError> {
         if !(1..=MAX_SIDE).contains(&rows) || !(1..=MAX_SIDE).contains(&cols) {
-            return Err(ConfigError::invalid(
+            return Err(ConfigError::range(
                 "grid",
-                format!("rows and columns must each be 1 to {MAX_SIDE}, got {rows}x{cols}"),
+                crate::schema::field("grid").allowed,
+                format!("{rows}x{cols}"),
             ));
         }
         let cells = rows * cols;
@@ -60,9 +61,11 @@ impl Layout {
         }
         let bytes = q_table_bytes(free.len(), cells);
         if bytes > MAX_Q_TABLE_BYTES {
-            return Err(ConfigError::invalid(
-                "grid",
-                format!(
+            return Err(ConfigError::TooLarge {
+                field: "grid",
+                bytes,
+                limit: MAX_Q_TABLE_BYTES,
+                reason: format!(
                     "a {rows}x{cols} grid with {} free cells needs a {} Q-table (2^{} states x {cells} actions x 4 bytes); the limit is {}, so a {rows}x{cols} grid may have at most {} free cells (give it at least {} objects)",
                     free.len(),
                     human_bytes(bytes),
@@ -71,7 +74,7 @@ impl Layout {
                     max_free(cells),
                     cells - max_free(cells)
                 ),
-            ));
+            });
         }
         Ok(Layout {
             rows,
@@ -84,7 +87,7 @@ impl Layout {
     /// Parses `RxC` (e.g. `3x3`) into `(rows, cols)`.
     pub fn parse_grid(text: &str) -> Result<(usize, usize), ConfigError> {
         let bad = || {
-            ConfigError::invalid(
+            ConfigError::malformed(
                 "grid",
                 format!(
                     "expected ROWSxCOLS with each 1 to {MAX_SIDE} (e.g. 3x3), got {}",
@@ -96,7 +99,11 @@ impl Layout {
         let rows = r.trim().parse::<usize>().map_err(|_| bad())?;
         let cols = c.trim().parse::<usize>().map_err(|_| bad())?;
         if !(1..=MAX_SIDE).contains(&rows) || !(1..=MAX_SIDE).contains(&cols) {
-            return Err(bad());
+            return Err(ConfigError::range(
+                "grid",
+                crate::schema::field("grid").allowed,
+                format!("{rows}x{cols}"),
+            ));
         }
         Ok((rows, cols))
     }

@@ -55,14 +55,7 @@ impl Preset {
             .into_iter()
             .find(|p| p.name() == name)
             .ok_or_else(|| {
-                ConfigError::invalid(
-                    "preset",
-                    format!(
-                        "unknown {}; allowed: {}",
-                        crate::fmt::quoted(name),
-                        crate::schema::field("preset").allowed
-                    ),
-                )
+                ConfigError::unknown_name("preset", name, crate::schema::field("preset").allowed)
             })
     }
 

@@ -53,22 +53,19 @@ pub fn resolve<'a>(given: impl IntoIterator<Item = (&'a str, &'a str)>) -> Resol
         match schema::by_flag(key).filter(|f| f.config) {
             Some(f) => {
                 if let Some(slot) = values.iter_mut().find(|(g, _)| g.flag == f.flag) {
-                    problems.push(ConfigError::invalid(
-                        f.flag,
-                        format!(
-                            "given more than once; the last value, {}, is used",
-                            crate::fmt::quoted(text)
-                        ),
-                    ));
+                    problems.push(ConfigError::Repeated {
+                        field: f.flag,
+                        got: crate::fmt::quoted(text),
+                        last_wins: true,
+                    });
                     slot.1 = text;
                 } else {
                     values.push((f, text));
                 }
             }
-            None => problems.push(ConfigError::invalid(
-                "key",
-                format!("{} is not recognised; ignored", crate::fmt::quoted(key)),
-            )),
+            None => problems.push(ConfigError::UnknownKey {
+                got: crate::fmt::quoted(key),
+            }),
         }
     }
     let get = |flag: &str| values.iter().find(|(f, _)| f.flag == flag).map(|(_, t)| *t);
@@ -134,16 +131,7 @@ fn choice<T>(
     text: &str,
     parse: fn(&str) -> Option<T>,
 ) -> Result<T, ConfigError> {
-    parse(text.trim()).ok_or_else(|| {
-        ConfigError::invalid(
-            f.flag,
-            format!(
-                "unknown {}; allowed: {}",
-                crate::fmt::quoted(text.trim()),
-                f.allowed
-            ),
-        )
-    })
+    parse(text.trim()).ok_or_else(|| ConfigError::unknown_name(f.flag, text.trim(), f.allowed))
 }
 
 /// The real-valued field of `c` with this flag.

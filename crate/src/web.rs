@@ -1,7 +1,7 @@
 //! The wasm bindings: the only place that touches JavaScript (with its parts `web/inspect.rs`,
 //! the inspector's bindings, and `web/export.rs`, the exported files'). Everything here converts JS values to core types and back; the
 //! work is done by [`Trainer`], [`crate::sweep::assemble`], [`crate::inspect`],
-//! [`crate::effect`] and [`crate::kinematics`]. Configuration errors cross typed, as `{field, allowed, got, message}`.
+//! [`crate::effect`] and [`crate::kinematics`]. Configuration errors cross typed, as `{kind, field, allowed, got, reason, message}`.
 
 use crate::config::Config;
 use crate::distance::DistanceModel;
@@ -33,33 +33,16 @@ fn js_error(message: impl std::fmt::Display) -> JsValue {
     js_sys::Error::new(&message.to_string()).into()
 }
 
-/// A [`ConfigError`] as JavaScript sees it: `{field, allowed, got, message}`, so the page
-/// finds the control from `field` and never reads the message to do so.
-#[derive(Serialize)]
-struct TypedError<'a> {
-    field: &'a str,
-    allowed: Option<&'a str>,
-    got: Option<&'a str>,
-    message: String,
-}
-
-fn typed(e: &ConfigError) -> TypedError<'_> {
-    TypedError {
-        field: e.field(),
-        allowed: e.allowed(),
-        got: e.got(),
-        message: e.to_string(),
-    }
-}
-
-/// A thrown [`ConfigError`]: a JS `Error` with the message, carrying `field`, `allowed` and
-/// `got` as properties (the worker copies them into its messages).
+/// A thrown [`ConfigError`]: a JS `Error` with the message, carrying the parts of
+/// [`crate::error::Typed`] (`kind`, `field`, `allowed`, `got`, `bytes`, `limit`, `reason`) as
+/// properties, so the page finds its control and its words from them (the worker copies them
+/// into its messages) and never reads the message to do so.
 fn config_error(e: ConfigError) -> JsValue {
     let error = js_sys::Error::new(&e.to_string());
-    let t = typed(&e);
-    let _ = Reflect::set(&error, &"field".into(), &t.field.into());
-    let _ = Reflect::set(&error, &"allowed".into(), &t.allowed.into());
-    let _ = Reflect::set(&error, &"got".into(), &t.got.into());
+    if let Ok(parts) = to_js(&e.typed()) {
+        let target: &Object = error.unchecked_ref();
+        Object::assign(target, parts.unchecked_ref::<Object>());
+    }
     error.into()
 }
 
@@ -71,7 +54,7 @@ fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsValue> {
 
 fn parse_config(value: JsValue) -> Result<Config, ConfigError> {
     serde_wasm_bindgen::from_value(value)
-        .map_err(|e| ConfigError::invalid("config", format!("not a configuration: {e}")))
+        .map_err(|e| ConfigError::malformed("config", format!("not a configuration: {e}")))
 }
 
 fn config_from(value: JsValue) -> Result<crate::Checked, JsValue> {
@@ -117,6 +100,8 @@ struct SchemaOut {
     distance_models: Vec<ModelOut>,
     /// Each success definition with what it counts and the curve it reads.
     success_definitions: Vec<SuccessOut>,
+    /// Each update rule in words ([`crate::rules::Words`]), in menu order.
+    rules: Vec<crate::rules::Words>,
     /// Each choice field's options, by its JSON name.
     choices: std::collections::BTreeMap<&'static str, Vec<OptionOut>>,
     resolution_rule: &'static str,
@@ -132,7 +117,8 @@ struct ColourOut {
 
 /// The core's configuration schema: every field (names, kind, range, unit, help), every preset
 /// with its full configuration and the paper's scale factors, every distance model with its
-/// unit, every success definition with its words and curve, the resolution rule's text and the
+/// unit, every success definition with its words and curve, every update rule in words
+/// ([`crate::rules::Words`]), the resolution rule's text and the
 /// figures' colour-blind-safe palette ([`crate::palette`]). The page builds its controls from this.
 #[wasm_bindgen]
 pub fn schema() -> Result<JsValue, JsValue> {
@@ -165,6 +151,10 @@ pub fn schema() -> Result<JsValue, JsValue> {
                 curve: s.curve(),
             })
             .collect(),
+        rules: crate::rules::Algorithm::ALL
+            .iter()
+            .map(|a| a.words())
+            .collect(),
         choices: schema::FIELDS
             .iter()
             .filter_map(|f| match f.kind {
@@ -193,12 +183,12 @@ pub fn schema() -> Result<JsValue, JsValue> {
 #[derive(Serialize)]
 struct ResolvedOut<'a> {
     config: Config,
-    problems: Vec<TypedError<'a>>,
+    problems: Vec<crate::error::Typed<'a>>,
     warnings: Vec<crate::warnings::Warning>,
 }
 
 /// The core's resolution rule on a link's keys: `pairs` is `[[key, text], …]` (URL keys are
-/// the CLI's flags). Returns `{config, problems: [{field, allowed, got, message}], warnings:
+/// the CLI's flags). Returns `{config, problems: [{kind, field, allowed, got, reason, message}], warnings:
 /// [{field, message}]}`; a field with a problem keeps the preset's value. Exactly what `qsd`
 /// does with the same flags. `warnings` are the resolved configuration's
 /// ([`crate::Checked::warnings`]; empty when it does not pass [`Config::check`]).
@@ -215,7 +205,7 @@ pub fn resolve_config(pairs: JsValue) -> Result<JsValue, JsValue> {
         .unwrap_or_default();
     to_js(&ResolvedOut {
         config: r.config,
-        problems: r.problems.iter().map(typed).collect(),
+        problems: r.problems.iter().map(ConfigError::typed).collect(),
         warnings,
     })
 }
@@ -234,7 +224,7 @@ pub fn config_warnings(config: JsValue) -> Result<JsValue, JsValue> {
 pub fn validate_config(config: JsValue) -> Result<JsValue, JsValue> {
     match parse_config(config).and_then(Config::check) {
         Ok(_) => Ok(JsValue::NULL),
-        Err(e) => to_js(&typed(&e)),
+        Err(e) => to_js(&e.typed()),
     }
 }
 
@@ -297,6 +287,13 @@ pub fn train(config: JsValue) -> Result<String, JsValue> {
 #[wasm_bindgen]
 pub fn optimum(config: JsValue) -> Result<JsValue, JsValue> {
     to_js(&Experiment::new(config_from(config)?).optimum())
+}
+
+/// What a configuration's shortest tour depends on ([`crate::Checked::optimum_key`]): the page
+/// keeps a solved [`optimum`] until this changes.
+#[wasm_bindgen]
+pub fn optimum_key(config: JsValue) -> Result<String, JsValue> {
+    Ok(config_from(config)?.optimum_key())
 }
 
 /// Assembles a sweep from train results computed separately (e.g. one scale factor per worker):

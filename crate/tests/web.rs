@@ -127,6 +127,102 @@ fn bad_configurations_come_back_as_typed_errors() {
     assert_eq!(prop(&e, "field").as_string().unwrap(), "config");
 }
 
+/// Every kind of refusal reaches JavaScript as its parts, `{kind, field, allowed, got, reason,
+/// message}`: from the link rule's problems, from `validate_config`, and thrown by `Lab` (an
+/// `Error` carrying them), so the page never reads a message to find a control or its words.
+#[wasm_bindgen_test]
+fn every_error_kind_reaches_javascript_as_its_parts() {
+    let first_problem =
+        |pairs: &[(&str, &str)]| js_sys::Array::from(&prop(&resolve(pairs), "problems")).get(0);
+    let text = |v: &JsValue, key: &str| prop(v, key).as_string();
+    let cases = [
+        (
+            first_problem(&[("epsilon", "7")]),
+            "out-of-range",
+            "epsilon",
+            Some("7"),
+        ),
+        (
+            first_problem(&[("objects", "4,x")]),
+            "malformed",
+            "objects",
+            None,
+        ),
+        (
+            first_problem(&[("distance", "manhattan")]),
+            "unknown-name",
+            "distance",
+            Some("\"manhattan\""),
+        ),
+        (
+            first_problem(&[("speed-of-light", "1")]),
+            "unknown-key",
+            "key",
+            Some("\"speed-of-light\""),
+        ),
+        (
+            first_problem(&[("runs", "5"), ("runs", "6")]),
+            "repeated",
+            "runs",
+            Some("\"6\""),
+        ),
+        (
+            validate_config(config_with(
+                "paper-3x3",
+                &[("grid", "5x5"), ("objects", "none")],
+            ))
+            .unwrap(),
+            "too-large",
+            "grid",
+            None,
+        ),
+        (
+            validate_config(config_with(
+                "paper-3x3",
+                &[("objects", "0,1,2,3,4,5,6,7,8")],
+            ))
+            .unwrap(),
+            "invalid",
+            "objects",
+            None,
+        ),
+    ];
+    for (e, kind, field, got) in cases {
+        assert_eq!(text(&e, "kind").as_deref(), Some(kind));
+        assert_eq!(text(&e, "field").as_deref(), Some(field), "{kind}");
+        assert_eq!(text(&e, "got").as_deref(), got, "{kind}");
+        let reason = text(&e, "reason").unwrap();
+        assert_eq!(
+            text(&e, "message").unwrap(),
+            format!("{field}: {reason}"),
+            "{kind}"
+        );
+        let sized = prop(&e, "bytes").as_f64().zip(prop(&e, "limit").as_f64());
+        assert_eq!(
+            sized.is_some_and(|(b, l)| b > l),
+            kind == "too-large",
+            "{kind}"
+        );
+        if kind != "unknown-key" {
+            assert!(
+                text(&e, "allowed").is_some(),
+                "{kind}: the field's allowed values"
+            );
+        }
+    }
+    // Thrown: a JS Error with the same parts.
+    let thrown = Lab::new(config_with(
+        "paper-3x3",
+        &[("grid", "5x5"), ("objects", "none")],
+    ))
+    .err()
+    .expect("a 5x5 all-free table is over the Q-table limit");
+    assert!(thrown.is_instance_of::<js_sys::Error>());
+    assert_eq!(text(&thrown, "kind").as_deref(), Some("too-large"));
+    assert_eq!(text(&thrown, "field").as_deref(), Some("grid"));
+    assert!(prop(&thrown, "bytes").as_f64().unwrap() > prop(&thrown, "limit").as_f64().unwrap());
+}
+
 #[wasm_bindgen_test]
 fn a_sweep_plan_is_checked_before_any_work() {
     let scales = plan_sweep(config("paper-4x4"), "").unwrap();

@@ -21,10 +21,12 @@ const HASH = new URLSearchParams(SETTINGS).toString();
 let env;
 let core;
 let config;
+let rule;
 before(async () => {
   env = await launch();
   core = await loadCore();
   ({ config } = await core.resolve(Object.entries(SETTINGS)));
+  rule = core.qsd.schema().rules.find((r) => r.name === config.algorithm); // the rule's own words
   await mkdir(SHOTS, { recursive: true });
 });
 after(async () => { await env?.close(); });
@@ -50,12 +52,12 @@ test('Step move and Back show the core’s records for the same seed, run 1 = co
   for (let i = 0; i < 5; i++) {
     await press(page, 'Step move', i + 1);
     assert.deepEqual(await page.evaluate(() => window.qsdLab.inspect.record), out[i], `move ${i + 1} is the core’s record`);
-    assert.equal(await panel(page), updateText(out[i], config).equation);
+    assert.equal(await panel(page), updateText(out[i], config, rule).equation);
   }
   assert.match(await page.locator('#u-choice').textContent(), /greedy|random move \(ε\)/);
   await press(page, 'Back one move', 4);
   assert.deepEqual(await page.evaluate(() => window.qsdLab.inspect.record), out[3], 'Back shows the move before');
-  assert.equal(await panel(page), updateText(out[3], config).equation);
+  assert.equal(await panel(page), updateText(out[3], config, rule).equation);
   await press(page, 'Step move', 5);
   assert.deepEqual(await page.evaluate(() => window.qsdLab.inspect.record), out[4], 'the same move again, exactly');
   // The keys: M and B outside text boxes; an M typed into the seed box is only typed.

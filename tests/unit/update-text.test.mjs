@@ -7,6 +7,10 @@ import assert from 'node:assert/strict';
 import { q3, short, updateText, choiceText } from '../../web/js/views/update-text.js';
 
 const config = { algorithm: 'qsd', alpha: 0.3, gamma: 0.9, scale: 0.1, epsilon: 0.14 };
+// The rules' words as the core's schema gives them (crate/src/rules/: Rule::BOOTSTRAP_WORDS, PENALTY_PLACE).
+const QSD = { bootstrap: 'max Q(S′,·)', penalty: 'outside' };
+const Q = { bootstrap: 'max Q(S′,·)', penalty: 'none' };
+const SHAPED = { bootstrap: 'max Q(S′,·)', penalty: 'inside' };
 // Move 2: from G5 to G7, 1.414 cells, reward 1, Q(S,a) 0 → 0.3 × 1 − 0.1 × 1.414 = 0.159.
 const move2 = {
   episode: 1, step: 2, state: '0000-0000', arm: 4, action: 6, explored: false, ties: 8, reward: 1,
@@ -23,7 +27,7 @@ test('numbers: three decimals with a true minus, parameters as written', () => {
 });
 
 test('Eq. 3 is written with the record’s numbers, the penalty outside the bracket', () => {
-  const t = updateText(move2, config);
+  const t = updateText(move2, config, QSD);
   assert.equal(t.equation, 'Q(S,a) ← 0.000 + 0.3 × [1 + 0.9 × 0.000 − 0.000] − 0.1 × 1.414 = 0.159');
   assert.equal(t.learning, 'learning step α × [target − Q(S,a)] = 0.3 × [1.000 − 0.000] = 0.300');
   assert.equal(t.penalty, 'distance penalty s × d = 0.1 × 1.414 = 0.141');
@@ -34,15 +38,15 @@ test('Eq. 3 is written with the record’s numbers, the penalty outside the brac
 });
 
 test('Eq. 1 has no penalty; shaped puts it inside the target', () => {
-  assert.doesNotMatch(updateText(move2, { ...config, algorithm: 'q' }).equation, /0\.1 × 1\.414/);
-  assert.match(updateText(move2, { ...config, algorithm: 'q' }).penalty, /none/);
-  assert.equal(updateText(move2, { ...config, algorithm: 'shaped' }).equation,
+  assert.doesNotMatch(updateText(move2, { ...config, algorithm: 'q' }, Q).equation, /0\.1 × 1\.414/);
+  assert.match(updateText(move2, { ...config, algorithm: 'q' }, Q).penalty, /none/);
+  assert.equal(updateText(move2, { ...config, algorithm: 'shaped' }, SHAPED).equation,
     'Q(S,a) ← 0.000 + 0.3 × [1 − 0.1 × 1.414 + 0.9 × 0.000 − 0.000] = 0.159');
 });
 
 test('the first move starts from nowhere; an explored move says ε; the end says why', () => {
   const first = { ...move2, step: 1, arm: null, explored: true, ties: 9, terminated: true };
-  const t = updateText(first, config);
+  const t = updateText(first, config, QSD);
   assert.match(t.move, /from the start \(not moved yet\)/);
   assert.equal(t.choice, 'random move (ε)');
   assert.match(t.bootstrap, /S_T/);

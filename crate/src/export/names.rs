@@ -47,13 +47,10 @@ impl Export {
             .find(|e| e.name() == name)
             .ok_or_else(|| {
                 let names: Vec<&str> = allowed.iter().map(|e| e.name()).collect();
-                ConfigError::invalid(
+                ConfigError::range(
                     "format",
-                    format!(
-                        "must be one of {}, got {}",
-                        names.join(", "),
-                        crate::fmt::quoted(name)
-                    ),
+                    format!("one of {}", names.join(", ")),
+                    crate::fmt::quoted(name),
                 )
             })
     }

@@ -158,12 +158,10 @@ pub struct Inspector {
 pub fn check_run(checked: &Checked, run: u64) -> Result<(), ConfigError> {
     let runs = checked.config().runs;
     if run >= u64::from(runs) {
-        return Err(ConfigError::invalid(
+        return Err(ConfigError::range(
             "run",
-            format!(
-                "must be a run 0 to {} of the {runs} runs, got {run}",
-                runs - 1
-            ),
+            format!("a run 0 to {} of the {runs} runs", runs - 1),
+            run,
         ));
     }
     Ok(())

@@ -124,7 +124,7 @@ pub struct LoadedAgent {
 }
 
 fn refuse(reason: impl Into<String>) -> ConfigError {
-    ConfigError::invalid(FIELD, reason)
+    ConfigError::malformed(FIELD, reason)
 }
 
 /// What identifies a Q-table file, read before the rest (any JSON object has one).
@@ -149,12 +149,19 @@ pub fn not_json(reason: impl Display) -> ConfigError {
 /// of row overhead: about 230 MB.
 pub const MAX_TEXT_BYTES: usize = 256 << 20;
 
-/// The refusal of a file over [`MAX_TEXT_BYTES`], before any parsing.
-pub fn too_large() -> ConfigError {
-    refuse(format!(
-        "the file is larger than {}, more than the Q-table file of the largest table the lab allows can be",
-        crate::layout::human_bytes(MAX_TEXT_BYTES as u64)
-    ))
+/// The refusal of a file of `bytes` bytes (at least: a bounded read stops one past the limit)
+/// over [`MAX_TEXT_BYTES`], before any parsing.
+pub fn too_large(bytes: u64) -> ConfigError {
+    let limit = MAX_TEXT_BYTES as u64;
+    ConfigError::TooLarge {
+        field: FIELD,
+        bytes,
+        limit,
+        reason: format!(
+            "the file is larger than {}, more than the Q-table file of the largest table the lab allows can be",
+            crate::layout::human_bytes(limit)
+        ),
+    }
 }
 
 /// [`parse`] of a file's bytes, which must be UTF-8 text: a UTF-16 file (with or without its
@@ -167,7 +174,7 @@ pub fn parse_bytes(bytes: &[u8]) -> Result<LoadedAgent, ConfigError> {
 /// file, with or without its byte-order mark, or any other bytes are refused as such).
 pub fn text_of(bytes: &[u8]) -> Result<&str, ConfigError> {
     if bytes.len() > MAX_TEXT_BYTES {
-        return Err(too_large());
+        return Err(too_large(bytes.len() as u64));
     }
     let utf16 = bytes.starts_with(&[0xFF, 0xFE]) || bytes.starts_with(&[0xFE, 0xFF]);
     if utf16 || bytes.iter().take(64).any(|&b| b == 0) {
@@ -223,7 +230,7 @@ pub fn parse(text: &str) -> Result<LoadedAgent, ConfigError> {
 /// [`load`]) starts with it too, so both refuse the same files.
 pub fn precheck(text: &str) -> Result<(), ConfigError> {
     if text.len() > MAX_TEXT_BYTES {
-        return Err(too_large());
+        return Err(too_large(text.len() as u64));
     }
     strict::check(text).map_err(|p| refuse(p.to_string()))
 }

@@ -59,9 +59,10 @@ pub struct Spread {
 fn check_episode(checked: &Checked, k: usize) -> Result<(), ConfigError> {
     let episodes = checked.config().episodes as usize;
     if k > episodes {
-        return Err(ConfigError::invalid(
+        return Err(ConfigError::range(
             "episode",
-            format!("must be an episode 0 to {episodes} of the run, got {k}"),
+            format!("an episode 0 to {episodes} of the run"),
+            k,
         ));
     }
     Ok(())

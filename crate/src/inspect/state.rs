@@ -32,7 +32,7 @@ pub fn parse_state(layout: &Layout, text: &str, field: &'static str) -> Result<u
     let chars: Vec<char> = text.chars().collect();
     let grid = layout.grid_text();
     if chars.len() != layout.cells() {
-        return Err(ConfigError::invalid(
+        return Err(ConfigError::malformed(
             field,
             format!(
                 "{} has {} characters; the {grid} grid needs one per cell ({}), G1 first: 1 clean, 0 not clean, - object",
@@ -53,7 +53,7 @@ pub fn parse_state(layout: &Layout, text: &str, field: &'static str) -> Result<u
                 free += 1;
             }
             (_, true) => {
-                return Err(ConfigError::invalid(
+                return Err(ConfigError::malformed(
                     field,
                     format!(
                         "{}: G{} holds an object in this layout, so write '-' there, got {c:?}",
@@ -63,7 +63,7 @@ pub fn parse_state(layout: &Layout, text: &str, field: &'static str) -> Result<u
                 ))
             }
             (_, false) => {
-                return Err(ConfigError::invalid(
+                return Err(ConfigError::malformed(
                     field,
                     format!(
                         "{}: G{} is a free cell, so write 1 (clean) or 0 (not clean), got {c:?}",
@@ -84,13 +84,14 @@ pub fn check_arm(
     field: &'static str,
 ) -> Result<(), ConfigError> {
     match arm {
-        Some(g) if g >= layout.cells() => Err(ConfigError::invalid(
+        Some(g) if g >= layout.cells() => Err(ConfigError::range(
             field,
             format!(
-                "must be a cell 0 to {} of the {} grid, or not moved yet; got {g}",
+                "a cell 0 to {} of the {} grid, or not moved yet",
                 layout.cells() - 1,
                 layout.grid_text()
             ),
+            g,
         )),
         _ => Ok(()),
     }

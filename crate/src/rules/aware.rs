@@ -10,6 +10,8 @@ pub struct Aware;
 
 impl Rule for Aware {
     const ALGORITHM: Algorithm = Algorithm::Aware;
+    const LABEL: &'static str = "Position-aware Q-SD (the arm's cell in the state)";
+    const SHORT: &'static str = "Position-aware Q-SD";
     const POSITIONED: bool = true;
     // Q-SD's update (every default of [`Rule`]); only the table's rows differ.
 }

@@ -11,6 +11,9 @@ pub struct ExpectedSarsa;
 
 impl Rule for ExpectedSarsa {
     const ALGORITHM: Algorithm = Algorithm::ExpectedSarsa;
+    const LABEL: &'static str = "Expected SARSA (with the Q-SD penalty)";
+    const SHORT: &'static str = "Expected SARSA";
+    const BOOTSTRAP_WORDS: &'static str = "E_π Q(S′,·)";
 
     /// `E_π Q(s', ·)` under ε-greedy π: `ε · mean_a' Q(s', a') + (1 − ε) · max_a' Q(s', a')`.
     #[inline(always)]

@@ -88,6 +88,14 @@ impl Algorithm {
 pub trait Rule {
     /// The [`Algorithm`] this rule is.
     const ALGORITHM: Algorithm;
+    /// Its menu label, e.g. `Q-SD (Eq. 3)`.
+    const LABEL: &'static str;
+    /// Its name in a legend or a sentence, e.g. `Q-SD`.
+    const SHORT: &'static str;
+    /// The bootstrap term as the inspector writes it ([`Rule::bootstrap`]); by default Eq. 1's.
+    const BOOTSTRAP_WORDS: &'static str = "max Q(S′,·)";
+    /// Where the move's `s × dmetric` stands in the update; by default Eq. 3's place.
+    const PENALTY_PLACE: PenaltyPlace = PenaltyPlace::Outside;
     /// On-policy: the next action is chosen (ε-greedily) *before* the update, and the bootstrap
     /// reads it ([`Rule::bootstrap`]'s `next_action`); the agent then takes that action.
     const ON_POLICY: bool = false;
@@ -136,6 +144,37 @@ pub trait Rule {
             Self::penalty(scaled_distance),
         )
     }
+}
+
+/// Where a rule's `s × dmetric` stands in its update, as the page writes the update out.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PenaltyPlace {
+    /// Nowhere: the rule ignores `s` (Eq. 1).
+    None,
+    /// Subtracted after the α bracket (Eq. 3).
+    Outside,
+    /// Inside the target, as a reward (shaped).
+    Inside,
+}
+
+/// A rule in words, for the page: what it is called, what its target bootstraps from, where
+/// its penalty stands, and whether its states hold the arm's cell. Each rule owns its words
+/// ([`Rule`]'s constants); the page reads them through the schema and keeps no copy.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct Words {
+    /// The rule's name (CLI, URL, JSON).
+    pub name: &'static str,
+    /// [`Rule::LABEL`].
+    pub label: &'static str,
+    /// [`Rule::SHORT`].
+    pub short: &'static str,
+    /// [`Rule::BOOTSTRAP_WORDS`].
+    pub bootstrap: &'static str,
+    /// [`Rule::PENALTY_PLACE`].
+    pub penalty: PenaltyPlace,
+    /// [`Rule::POSITIONED`].
+    pub positioned: bool,
 }
 
 /// The rules the optimised loop of [`crate::learner`] runs: their bootstrap is
@@ -187,6 +226,20 @@ macro_rules! with_rule {
 }
 pub(crate) use with_rule;
 
+impl Algorithm {
+    /// The rule's [`Words`], from its [`Rule`] constants.
+    pub fn words(self) -> Words {
+        with_rule!(self, R => Words {
+            name: self.name(),
+            label: R::LABEL,
+            short: R::SHORT,
+            bootstrap: R::BOOTSTRAP_WORDS,
+            penalty: R::PENALTY_PLACE,
+            positioned: R::POSITIONED,
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -196,6 +249,35 @@ mod tests {
         for alg in Algorithm::ALL {
             assert_eq!(with_rule!(alg, R => R::ALGORITHM), alg);
             assert_eq!(Algorithm::parse(alg.name()), Some(alg));
+        }
+    }
+
+    /// Each rule's words say what its code does: where `s × dmetric` enters the update, and
+    /// whether its states hold the arm's cell.
+    #[test]
+    fn each_rules_words_say_what_its_update_does() {
+        for alg in Algorithm::ALL {
+            let w = alg.words();
+            let (outside, inside) = with_rule!(alg, R => {
+                let d = 0.25f32;
+                (R::penalty(d) == d, R::target(1.0, 0.9, 0.5, d) != R::target(1.0, 0.9, 0.5, 0.0))
+            });
+            let place = match (outside, inside) {
+                (false, false) => PenaltyPlace::None,
+                (true, false) => PenaltyPlace::Outside,
+                (false, true) => PenaltyPlace::Inside,
+                (true, true) => panic!("{}: the penalty counted twice", w.name),
+            };
+            assert_eq!(w.penalty, place, "{}", w.name);
+            assert_eq!(w.positioned, alg == Algorithm::Aware, "{}", w.name);
+            assert_eq!(w.name, alg.name());
+            assert!(
+                w.label.starts_with(w.short),
+                "{}: {} / {}",
+                w.name,
+                w.label,
+                w.short
+            );
         }
     }
 

@@ -10,6 +10,8 @@ pub struct Qsd;
 
 impl Rule for Qsd {
     const ALGORITHM: Algorithm = Algorithm::Qsd;
+    const LABEL: &'static str = "Q-SD (Eq. 3)";
+    const SHORT: &'static str = "Q-SD";
     // Eq. 3 is the default of every part: `max_a' Q(s', ·)`, `r + γ · that`, and `s × dmetric`
     // outside the bracket.
 }

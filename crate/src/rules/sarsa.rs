@@ -10,6 +10,9 @@ pub struct Sarsa;
 
 impl Rule for Sarsa {
     const ALGORITHM: Algorithm = Algorithm::Sarsa;
+    const LABEL: &'static str = "SARSA (with the Q-SD penalty)";
+    const SHORT: &'static str = "SARSA";
+    const BOOTSTRAP_WORDS: &'static str = "Q(S′,a′)";
     const ON_POLICY: bool = true;
 
     /// `Q(s', a')` for the action `a'` taken next.

@@ -1,6 +1,6 @@
 //! Shaped-reward Q-SD (a rival of Eq. 3).
 
-use super::{Algorithm, Rule};
+use super::{Algorithm, PenaltyPlace, Rule};
 
 /// Shaped-reward Q-SD: the distance penalty inside the target, as a reward,
 /// `Q(s, a) ← Q(s, a) + α[r + γ max_a' Q(s', a') − s × dmetric − Q(s, a)]`. Eq. 3 with scale
@@ -10,6 +10,9 @@ pub struct Shaped;
 
 impl Rule for Shaped {
     const ALGORITHM: Algorithm = Algorithm::Shaped;
+    const LABEL: &'static str = "Shaped reward: r − s·d inside the target";
+    const SHORT: &'static str = "Shaped reward";
+    const PENALTY_PLACE: PenaltyPlace = PenaltyPlace::Inside;
 
     /// `(r + γ max_a' Q(s', a')) − s × dmetric`, in that order (the rounding is part of the
     /// results).

@@ -37,7 +37,8 @@ pub const FIELDS: [Field; 21] = [
         help: "Grid as ROWSxCOLS; 3x3 and 4x4 bring the paper's objects unless --objects is given",
         unit: "",
         allowed: "ROWSxCOLS, each 1 to 8 (e.g. 3x3)",
-        range: None,
+        // Each side's range (the page's editor takes its limits from here).
+        range: Some(Range::closed(1.0, crate::layout::MAX_SIDE as f64)),
         config: true,
     },
     Field {

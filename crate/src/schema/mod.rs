@@ -96,16 +96,9 @@ impl Choice {
     }
 }
 
-/// A menu label for an update rule.
+/// A menu label for an update rule (the rule's own, [`crate::rules::Rule::LABEL`]).
 pub fn algorithm_label(a: Algorithm) -> &'static str {
-    match a {
-        Algorithm::Q => "Q-learning (Eq. 1)",
-        Algorithm::Qsd => "Q-SD (Eq. 3)",
-        Algorithm::Sarsa => "SARSA (with the Q-SD penalty)",
-        Algorithm::ExpectedSarsa => "Expected SARSA (with the Q-SD penalty)",
-        Algorithm::Shaped => "Shaped reward: r − s·d inside the target",
-        Algorithm::Aware => "Position-aware Q-SD (the arm's cell in the state)",
-    }
+    a.words().label
 }
 
 /// A menu label for a distance model.
@@ -187,7 +180,7 @@ pub struct Field {
     pub unit: &'static str,
     /// What is allowed, as error messages say it (`(0, 1]`).
     pub allowed: &'static str,
-    /// The numeric range, for real and whole numbers.
+    /// The numeric range, for real and whole numbers, and of each side of a grid.
     pub range: Option<Range>,
     /// `true` when the field is part of [`crate::Config`] (`scales` is a sweep's).
     pub config: bool,

@@ -9,7 +9,7 @@ impl Field {
     fn out_of_range(&self, got: impl Into<String>) -> ConfigError {
         ConfigError::OutOfRange {
             field: self.flag,
-            allowed: self.allowed,
+            allowed: self.allowed.into(),
             got: got.into(),
         }
     }
@@ -69,7 +69,7 @@ impl Field {
         let t = text.trim();
         match t.parse::<usize>() {
             Ok(cell) if !t.starts_with('+') => Ok(cell),
-            _ => Err(ConfigError::invalid(
+            _ => Err(ConfigError::malformed(
                 self.flag,
                 format!(
                     "{} is not a cell; allowed: {}",

@@ -9,7 +9,10 @@ fn allowed_text_matches_the_range() {
         let Some(r) = f.range else { continue };
         let open = if r.min_open { '(' } else { '[' };
         let text = format!("{open}{}, {}]", r.min, r.max);
-        if f.flag == "epsilon-min" {
+        if f.kind == Kind::Grid {
+            let sides = format!("each {} to {} ", r.min, r.max);
+            assert!(f.allowed.contains(&sides), "grid: {}", f.allowed);
+        } else if f.flag == "epsilon-min" {
             assert_eq!(f.allowed, "[0, epsilon]");
         } else if f.flag == "scales" {
             assert!(f.allowed.ends_with(&text), "{}: {}", f.flag, f.allowed);

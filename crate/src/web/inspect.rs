@@ -14,9 +14,10 @@ fn whole(value: f64, field: &'static str, what: &str) -> Result<u64, JsValue> {
     if value.fract() == 0.0 && (0.0..=f64::from(u32::MAX)).contains(&value) {
         Ok(value as u64)
     } else {
-        Err(config_error(ConfigError::invalid(
+        Err(config_error(ConfigError::range(
             field,
-            format!("must be a whole {what} from 0, got {value}"),
+            format!("a whole {what} from 0"),
+            value,
         )))
     }
 }
@@ -184,6 +185,12 @@ impl LoadedQ {
     /// `Q(S, ·)`, as [`Inspector::row`].
     pub fn row(&self, state: &str, arm: Option<u32>) -> Result<JsValue, JsValue> {
         to_js(&self.inner.row(state, arm_cell(arm)).map_err(config_error)?)
+    }
+
+    /// The start state of its layout, every free cell unclean (`0`, `-` on objects), written
+    /// as the records write states ([`crate::inspect::state_text`] of state 0).
+    pub fn start_state(&self) -> String {
+        crate::inspect::state_text(self.inner.checked().layout(), 0)
     }
 
     /// What `qsd play --format json` prints: `{config, run, episodes_trained, tour,

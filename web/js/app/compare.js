@@ -41,7 +41,7 @@ export function createCompare(app) {
       (answer) => {
         if (asked !== about) return; // another pair was asked for since
         asked = '';
-        show(answer.effect ? answer.effect.sentence : `No comparison: ${answer.error}`, about);
+        show(answer.effect ? answer.effect.sentence : `No comparison: ${answer.error.message}`, about);
       },
       () => { if (asked === about) asked = ''; },
     );

@@ -1,18 +1,21 @@
 // The core reads its own fields. A control's text, a link's keys and a
 // sweep's scale list go to the core (through the worker) and come back as
-// values or as typed errors `{field, allowed, got, message}`; this module
-// turns those into what a control shows, and finds the control an error is
-// about from its `field`, never from its message.
+// values or as typed errors `{kind, field, allowed, got, reason, message}`
+// (crate/src/error.rs); this module turns those into what a control shows, and
+// finds the control an error is about from its `field`, never from its message.
 
 import { FIELDS, configPairs, fieldOfUrl, toConfig } from './state.js';
 
 /** The core's fields shown by the layout editor rather than by a control of their own. */
 export const LAYOUT_FIELDS = ['grid', 'objects'];
 
-/** A typed error's reason, to read after the value it refused ("“1.5” is out of range …"). */
+/** A typed error's words, to read after the value it refused ("“1.5” is out of range …"). */
 export function coreReason(error) {
-  if (error.got !== null && error.allowed) return `is out of range (allowed: ${error.allowed})`;
-  return `is refused: ${error.message.replace(/^[\w-]+: /, '')}`;
+  switch (error.kind) {
+    case 'out-of-range': return `is out of range (allowed: ${error.allowed})`;
+    case 'unknown-name': return `is not one of ${error.allowed}`;
+    default: return `is refused: ${error.reason}`;
+  }
 }
 
 /** Where the keyboard goes for a field the core named: `{ field }` (a control), `{ focusId }` (the layout editor) or `{}`. */

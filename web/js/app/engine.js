@@ -60,7 +60,8 @@ export class Engine {
     if (msg.id !== undefined && this.pending.has(msg.id)) {
       const { resolve, reject } = this.pending.get(msg.id);
       this.pending.delete(msg.id);
-      if (msg.type === 'error') reject(new Error(msg.message));
+      // A refusal keeps the core's typed parts (kind, field, allowed, got, reason) on the Error.
+      if (msg.type === 'error') reject(Object.assign(new Error(msg.message), msg.error ?? {}));
       else resolve(msg);
       return;
     }

@@ -9,6 +9,8 @@ export function installLabHook(app) {
   window.qsdLab = {
     state: session.state,
     crashWorker: () => app.engine.post({ type: 'crash' }),
+    /** A request of the worker's protocol (web/js/engine/worker.js), answered as the page receives it. */
+    ask: (msg) => app.engine.request(msg),
     get run() { return { ...session.run }; },
     get lastResultJson() { return session.result?.json ?? null; },
     /** The engine's steps a second in the last finished training (the meter's figure), or 0. */

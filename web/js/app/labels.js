@@ -2,7 +2,7 @@
 // progress line, and the greedy policy's gap to the shortest tour. Pure
 // functions of a config, a progress report or a result.
 
-import { CHOICES, PRESETS, defaultsFor } from './state.js';
+import { CHOICES, PRESETS, RULES, defaultsFor } from './state.js';
 
 /** The layout in a label: nothing for the paper's 3×3, else "4x4" or "3x3 objects G3, G8" (the paper's cell names). */
 export function layoutLabel(config) {
@@ -15,8 +15,8 @@ export function layoutLabel(config) {
   return `, ${config.grid} objects ${named}`;
 }
 
-/** A menu label's short form: "Q-SD (Eq. 3)" → "Q-SD", "Shaped reward: r − s·d inside the target" → "Shaped reward". */
-const short = (label) => label.replace(/:.*$/, '').replace(/ \(.*\)$/, '');
+/** A rule's name in a legend or a sentence ("Q-SD", "Shaped reward"): the rule's own (the core's schema). */
+const ruleName = (algorithm) => RULES[algorithm]?.short ?? algorithm;
 
 /** A choice's menu label from the core's schema (its name when the schema has none). */
 const choiceLabel = (field, value) => CHOICES[field]?.find((o) => o.name === value)?.label ?? value;
@@ -33,7 +33,7 @@ function distanceWords(config) {
  * legends, captions and messages say.
  */
 export function runLabel(config, finished) {
-  return `${short(choiceLabel('algorithm', config.algorithm))}, s = ${config.scale.toFixed(2)}${distanceWords(config)}${layoutLabel(config)}${finished ? '' : ' (partial)'}`;
+  return `${ruleName(config.algorithm)}, s = ${config.scale.toFixed(2)}${distanceWords(config)}${layoutLabel(config)}${finished ? '' : ' (partial)'}`;
 }
 
 /**
@@ -42,7 +42,7 @@ export function runLabel(config, finished) {
  */
 export function plainLabel(config, finished) {
   const parts = [`s = ${config.scale.toFixed(2)}`];
-  if (config.algorithm !== 'qsd') parts.push(short(choiceLabel('algorithm', config.algorithm)));
+  if (config.algorithm !== defaultsFor().algorithm) parts.push(ruleName(config.algorithm));
   if (config.distance !== defaultsFor().distance) parts.push(choiceLabel('distance', config.distance).toLowerCase());
   const layout = layoutLabel(config).replace(/^, /, '');
   if (layout) parts.push(layout);

@@ -100,6 +100,12 @@ export const SUCCESS_DEFINITIONS = Object.create(null);
  */
 export const PALETTE = [];
 
+/**
+ * The core's update rules in words, by name: `{ label, short, bootstrap, penalty, positioned }`
+ * (crate/src/rules/, each rule's own constants; `penalty`: 'none', 'outside' or 'inside').
+ */
+export const RULES = Object.create(null);
+
 /** The core's choice options by field: `[{ name, label }]`. */
 export const CHOICES = Object.create(null);
 
@@ -113,6 +119,7 @@ const BY_URL = new Map();
  */
 export function installSchema(schema) {
   PALETTE.splice(0, PALETTE.length, ...schema.palette);
+  for (const r of schema.rules) RULES[r.name] = r;
   for (const f of schema.fields) {
     FIELDS[f.key] = {
       type: f.kind, url: f.flag, label: f.label, help: f.help, allowed: f.allowed, unit: f.unit,
@@ -257,14 +264,14 @@ export async function parseHash(hash, resolve, what = 'URL') {
   const given = new Map(pairs);
   for (const p of problems) {
     const name = fieldOfUrl(p.field);
-    const why = p.message.replace(/^[\w-]+: /, '');
-    if (p.message.includes('given more than once')) warnings.push(`${what} key ${p.field} is given more than once; the last value, ${given.get(p.field)}, is used`);
+    const why = p.reason;
+    if (p.kind === 'repeated') warnings.push(`${what} key ${p.field} is given more than once; the last value, ${given.get(p.field)}, is used`);
     else if (name) warnings.push(`${what} value ${p.field}=${given.get(p.field)}: ${why}; using ${formatField(name, state[name])}`);
     else warnings.push(`${what}: ${p.message}`);
   }
   const [rows, cols] = state.grid.split('x').map(Number);
   if ([rows, cols].some((n) => n < GRID_MIN || n > GRID_MAX)) {
-    warnings.push(`${what} value grid=${state.grid} has rows or columns the page does not show (${GRID_MIN} to ${GRID_MAX} each; the qsd command line allows ${FIELDS.grid.allowed.replace(/^ROWSxCOLS, each /, '').replace(/ \(.*$/, '')}); using ${defaults.grid}`);
+    warnings.push(`${what} value grid=${state.grid} has rows or columns the page does not show (${GRID_MIN} to ${GRID_MAX} each; the qsd command line allows ${FIELDS.grid.min} to ${FIELDS.grid.max}); using ${defaults.grid}`);
     Object.assign(state, { grid: defaults.grid, objects: defaults.objects });
   }
   for (const [name, value] of Object.entries(PAGE_LIMITS)) {

@@ -13,11 +13,6 @@ const LONG_RUN_SECONDS = 30;
 /** The page's speed before it has measured its own: ~50 ns a step, slower than measured here. */
 const DEFAULT_STEPS_PER_SECOND = 20e6;
 
-/** The fields the shortest tour depends on (not s, α, …). */
-function optimumKey(config) {
-  return JSON.stringify([config.grid, config.objects, config.distance, config.start]);
-}
-
 /**
  * @param {object} app the page (main.js): session, views, engine and the other controllers
  */
@@ -44,16 +39,18 @@ export function createValidation(app) {
         $('core-error').textContent = layout ? '' : text;
         $('core-error').hidden = !coreError || layout;
         if (coreError) showOptimum(null);
-        else requestOptimum();
+        else requestOptimum(answer.optimumKey);
       },
       () => {},
     );
   }
 
-  /** Ask the core for the shortest tour of a valid layout (cheap: Held–Karp over at most the Q-table limit). */
-  function requestOptimum() {
+  /**
+   * Ask the core for the shortest tour of a valid layout (cheap: Held–Karp over at most the
+   * Q-table limit), unless the one shown has the same `key` (the core's: what the tour depends on).
+   */
+  function requestOptimum(key) {
     const config = toConfig(session.state);
-    const key = optimumKey(config);
     if (session.optimum?.key === key) return showOptimum(session.optimum);
     const seq = ++session.seq.optimum;
     app.engine.request({ type: 'optimum', config }).then(

@@ -6,8 +6,6 @@
 // latest move's record with its state's row after the update, and the row of
 // the state the next move starts from.
 
-import { startState } from '../views/layout.js';
-
 /**
  * The handler for the worker's `inspect-*` messages.
  * @param {object} qsd the wasm module (`Inspector`, `load_q`, `load_q_bytes`)
@@ -99,7 +97,7 @@ export function createInspectHandler(qsd, plain, typedError, isFatal) {
           held.loaded = loaded;
           const config = plain(loaded.config());
           const play = plain(loaded.play());
-          const start = startState(config);
+          const start = loaded.start_state(); // the core's text of the layout's start state
           return { config, play, start, row: Array.from(loaded.row(start, undefined)), text: loaded.save_q() };
         });
         return true;

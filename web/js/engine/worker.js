@@ -11,7 +11,7 @@
 // Protocol (page → worker):
 //   { type: 'geometry', rows, cols }         → { type: 'geometry', rows, cols, table, poses }
 //   { type: 'resolve', id, pairs }           → { type: 'resolved', id, config, problems }  the core's rule on [[key, text], …]
-//   { type: 'validate', id, config }         → { type: 'validated', id, error, warnings }  (error: a typed error or
+//   { type: 'validate', id, config }         → { type: 'validated', id, error, warnings, optimumKey }  (error: a typed error or
 //                                            null; warnings: the core's [{field, message}] for a valid config)
 //   { type: 'compare', id, a, b }            → { type: 'compared', id, effect, error }  compare_effect of two
 //                                            result_json texts (B against the pinned A)
@@ -25,7 +25,7 @@
 //   { type: 'step-episode', config, run }    exactly one episode round (advance(1)), then paused
 //   { type: 'pace', pace }                   'max' or episode rounds per second ('20', '5', '1')
 //   { type: 'reset' }                        → { type: 'reset-done' }
-//   { type: 'optimum', id, config }          → { type: 'optimum', id, optimum }  (or error: string)
+//   { type: 'optimum', id, config }          → { type: 'optimum', id, optimum }  (or error: typed)
 //   { type: 'assemble', id, config, reports: result_json texts } → { type: 'assembled', id, json }  (assemble_sweep, on the parsed texts)
 //   { type: 'scale-job', config, job }       train one whole config in a pool worker (parallel sweep):
 //                                            → { type: 'job-progress', job, fraction } … { type: 'job-done', job, json }
@@ -127,9 +127,20 @@ function errorMessage(e) {
   return e instanceof Error ? e.message : String(e);
 }
 
-/** The core's typed error as a plain object (an Error's own properties do not survive postMessage). */
+const NOTHING_TO_EXPORT = 'Nothing to export yet: train to the end first.';
+
+/** The parts of the core's typed error (crate/src/error.rs, `Typed`) the page reads. */
+const TYPED_PARTS = ['kind', 'field', 'allowed', 'got', 'bytes', 'limit', 'reason'];
+
+/**
+ * The core's typed error as a plain object (an Error's own properties do not survive
+ * postMessage): `{kind, field, allowed, got, bytes, limit, reason, message}`. Anything else
+ * thrown (a trap, a bug) is kind `internal`, its message its reason.
+ */
 function typedError(e) {
-  return { field: e?.field ?? null, allowed: e?.allowed ?? null, got: e?.got ?? null, message: errorMessage(e) };
+  const typed = Object.fromEntries(TYPED_PARTS.map((k) => [k, e?.[k] ?? null]));
+  if (typed.kind === null) Object.assign(typed, { kind: 'internal', reason: errorMessage(e) });
+  return { ...typed, message: errorMessage(e) };
 }
 
 // console_error_panic_hook reports a Rust panic through console.error just
@@ -149,17 +160,17 @@ function isFatal(e) {
 
 /**
  * Answer request `msg` as `{type, id, [key]: fn(), error: null}`, or with `[key]: null` and the
- * core's refusal as `error` (`describe`: its message, or `typedError`). A wasm trap is no
- * refusal: it is thrown on, and ends the worker.
+ * core's refusal as `error` (its `typedError`). A wasm trap is no refusal: it is thrown on, and
+ * ends the worker.
  */
-function answer(msg, type, key, fn, describe = errorMessage) {
+function answer(msg, type, key, fn) {
   let value = null;
   let error = null;
   try {
     value = fn();
   } catch (e) {
     if (isFatal(e)) throw e;
-    error = describe(e);
+    error = typedError(e);
   }
   self.postMessage({ type, id: msg.id, [key]: value, error });
 }
@@ -177,7 +188,7 @@ function guard(fn, id) {
       self.close();
       return;
     }
-    self.postMessage({ type: 'error', id, message: errorMessage(e) });
+    self.postMessage({ type: 'error', id, message: errorMessage(e), error: typedError(e) });
   }
 }
 
@@ -337,7 +348,9 @@ function handle(msg) {
       const error = plain(qsd.validate_config(msg.config)) ?? null;
       // What the core says makes the settings' work impossible or meaningless (they still train).
       const warnings = error ? [] : plain(qsd.config_warnings(msg.config));
-      self.postMessage({ type: 'validated', id: msg.id, error, warnings });
+      // What the shortest tour depends on (the core's key): the page keeps a tour until it changes.
+      const optimumKey = error ? null : qsd.optimum_key(msg.config);
+      self.postMessage({ type: 'validated', id: msg.id, error, warnings, optimumKey });
       break;
     }
     case 'compare':
@@ -345,15 +358,15 @@ function handle(msg) {
       answer(msg, 'compared', 'effect', () => plain(qsd.compare_effect(JSON.parse(msg.a), JSON.parse(msg.b))));
       break;
     case 'plan-sweep':
-      answer(msg, 'planned', 'scales', () => Array.from(qsd.plan_sweep(msg.config, msg.scales)), typedError);
+      answer(msg, 'planned', 'scales', () => Array.from(qsd.plan_sweep(msg.config, msg.scales)));
       break;
     case 'spread':
       // Learning spreads: the inspected run trained again to the end of episode k.
-      answer(msg, 'spread', 'spread', () => plain(qsd.learning_spread(msg.config, msg.run, msg.episode)), typedError);
+      answer(msg, 'spread', 'spread', () => plain(qsd.learning_spread(msg.config, msg.run, msg.episode)));
       break;
     case 'play':
       // Be the arm: the student's cells so far, scored as the learner's episodes are.
-      answer(msg, 'played', 'played', () => plain(qsd.play_moves(msg.config, Uint32Array.from(msg.cells))), typedError);
+      answer(msg, 'played', 'played', () => plain(qsd.play_moves(msg.config, Uint32Array.from(msg.cells))));
       break;
     case 'train':
       if (msg.pace) train.pace = msg.pace;
@@ -417,7 +430,7 @@ function handle(msg) {
       break;
     case 'export':
       if (train.lab && train.lab.finished) self.postMessage({ type: 'export-result', id: msg.id, json: train.lab.result_json() });
-      else self.postMessage({ type: 'error', id: msg.id, message: 'Nothing to export yet: train to the end first.' });
+      else self.postMessage({ type: 'error', id: msg.id, message: NOTHING_TO_EXPORT, error: { kind: 'not-ready', field: null, reason: NOTHING_TO_EXPORT, message: NOTHING_TO_EXPORT } });
       break;
     case 'export-file':
       self.postMessage({ type: 'export-file', id: msg.id, ...exportFile(qsd, msg) });

@@ -6,7 +6,7 @@
 // inspector-view.js. The picture shows the inspected run or, once one is
 // loaded (q-file.js), a loaded Q-table (`session.inspect.source`).
 
-import { toConfig } from '../app/state.js';
+import { RULES, toConfig } from '../app/state.js';
 import { say } from '../app/notices.js';
 import { download } from './export.js';
 import { drawShown, shownState, stateWords, titleOf, tourText, writeUpdate } from '../views/inspector-view.js';
@@ -147,7 +147,7 @@ export function createInspector(app) {
     const objects = new Set([...b.shown.state].flatMap((c, g) => (c === '-' ? [g] : [])));
     const notOverPick = 'The greedy tour starts at the start state, so it is not drawn over a picked state: untick Pick a state to see it.';
     $('tour-text').textContent = showTour ? tourText(b.tour, { whose: b.whose, start, objects }) : tourAsked ? notOverPick : '';
-    if (ins.source === 'run') writeUpdate(ins.answer, ins.config);
+    if (ins.source === 'run') writeUpdate(ins.answer, ins.config, RULES[ins.config.algorithm]);
     else $('update-panel').hidden = true;
     // The state picker's buttons follow this layout (a view of the store: state-picker.js).
     ins.shownLayout = { state: b.shown.state, cols, algorithm: b.config.algorithm };

@@ -7,6 +7,7 @@
 // lives in `session.inspect.pick` ({state, arm}, the core's state text).
 
 import { say } from '../app/notices.js';
+import { RULES } from '../app/state.js';
 import { cellName } from '../views/update-text.js';
 
 const $ = (id) => document.getElementById(id);
@@ -131,8 +132,9 @@ export function createStatePicker(app) {
     const arm = pick.arm === null ? '' : String(pick.arm);
     if (arm !== shownArm) $('pick-arm').value = arm;
     shownArm = arm;
-    $('h-pick-arm').textContent = algorithm === 'aware'
-      ? 'The aware rule learns a row for each arm cell, so where the arm is changes the values.'
+    // Whether the rule's states hold the arm's cell is the rule's own fact (the core's schema).
+    $('h-pick-arm').textContent = RULES[algorithm]?.positioned
+      ? `The ${algorithm} rule learns a row for each arm cell, so where the arm is changes the values.`
       : `The ${algorithm} rule learns one row per state, whatever the arm’s cell: the arm moves only in the pictures.`;
   }
 

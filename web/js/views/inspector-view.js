@@ -84,12 +84,12 @@ export function drawShown(views, shown, { showQ, cols, title, tour = null }) {
   fillTable(shown, cols, `${title}. Q-values per cell, G1 first, row by row`);
 }
 
-/** The update panel for an answer (hidden before the first move). */
-export function writeUpdate(answer, config) {
+/** The update panel for an answer (hidden before the first move); `rule`: the rule's words (the core's). */
+export function writeUpdate(answer, config, rule) {
   const r = answer.record;
   $('update-panel').hidden = !r;
   if (!r) return;
-  const t = updateText(r, config);
+  const t = updateText(r, config, rule);
   $('u-move').textContent = t.move;
   $('u-choice').textContent = `How a was chosen: ${t.choice}.`;
   $('u-equation').textContent = t.equation;

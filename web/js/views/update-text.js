@@ -1,7 +1,9 @@
 // One inspected move written out as its rule's update with the numbers in it
 // (Eq. 1, Eq. 3 or a rival's), and how the cell was chosen. Pure: a record of
-// the core's inspector (crate/src/inspect/mod.rs, MoveRecord) and the config
-// in, text out, so it is unit-tested in Node (tests/unit/update-text.test.mjs).
+// the core's inspector (crate/src/inspect/mod.rs, MoveRecord), the config and
+// the rule's own words (crate/src/rules/, through the schema: what its target
+// bootstraps from, where its penalty stands) in, text out, so it is unit-tested
+// in Node (tests/unit/update-text.test.mjs). It knows no rule by name.
 
 const MINUS = '−';
 
@@ -23,16 +25,6 @@ export function short(x) {
 /** A cell's name: G1 is cell 0. */
 export const cellName = (g) => `G${g + 1}`;
 
-/** What the bootstrap term is called for each algorithm (the rules in crate/src/rules/). */
-const BOOTSTRAP = {
-  q: 'max Q(S′,·)',
-  qsd: 'max Q(S′,·)',
-  aware: 'max Q(S′,·)',
-  shaped: 'max Q(S′,·)',
-  sarsa: 'Q(S′,a′)',
-  'expected-sarsa': 'E_π Q(S′,·)',
-};
-
 /**
  * How the move's cell was chosen.
  * @param {{explored: boolean, ties: number}} record
@@ -47,12 +39,13 @@ export function choiceText(record) {
  * The update of one move, written out.
  * @param {object} r a MoveRecord (q_before, reward, bootstrap, target, learning_step, penalty,
  *   distance, scaled_distance, q_after, terminated, truncated, explored, ties, action, arm, …)
- * @param {{algorithm: string, alpha: number, gamma: number, scale: number}} config
+ * @param {{alpha: number, gamma: number, scale: number}} config
+ * @param {{bootstrap: string, penalty: 'none'|'outside'|'inside'}} rule the rule's words (the core's schema)
  * @returns {{ equation: string, learning: string, penalty: string, bootstrap: string,
  *   choice: string, move: string, outcome: string }}
  */
-export function updateText(r, config) {
-  const { algorithm, alpha, gamma, scale } = config;
+export function updateText(r, config, rule) {
+  const { alpha, gamma, scale } = config;
   const qb = q3(r.q_before);
   const boot = r.terminated ? '0' : q3(r.bootstrap);
   const a = short(alpha);
@@ -60,18 +53,18 @@ export function updateText(r, config) {
   const s = short(scale);
   const d = q3(r.distance);
   const reward = short(r.reward);
-  // Shaped Q-SD puts the distance inside the target; Eq. 1 has none; the rest subtract it outside.
-  const inside = algorithm === 'shaped' ? ` ${MINUS} ${s} × ${d}` : '';
-  const outside = algorithm === 'q' || algorithm === 'shaped' ? '' : ` ${MINUS} ${s} × ${d}`;
+  // Where the rule puts s × d: inside the target (shaped), after the bracket (Eq. 3), or nowhere (Eq. 1).
+  const inside = rule.penalty === 'inside' ? ` ${MINUS} ${s} × ${d}` : '';
+  const outside = rule.penalty === 'outside' ? ` ${MINUS} ${s} × ${d}` : '';
   const equation = `Q(S,a) ← ${qb} + ${a} × [${reward}${inside} + ${g} × ${boot} ${MINUS} ${qb}]${outside} = ${q3(r.q_after)}`;
   const learning = `learning step α × [target ${MINUS} Q(S,a)] = ${a} × [${q3(r.target)} ${MINUS} ${qb}] = ${q3(r.learning_step)}`;
   let penalty;
-  if (algorithm === 'q') penalty = 'distance penalty: none (Eq. 1 ignores s)';
-  else if (algorithm === 'shaped') penalty = `distance penalty s × d = ${s} × ${d} = ${q3(r.scaled_distance)}, inside the target`;
+  if (rule.penalty === 'none') penalty = 'distance penalty: none (this rule ignores s)';
+  else if (rule.penalty === 'inside') penalty = `distance penalty s × d = ${s} × ${d} = ${q3(r.scaled_distance)}, inside the target`;
   else penalty = `distance penalty s × d = ${s} × ${d} = ${q3(r.penalty)}`;
   const bootstrap = r.terminated
     ? 'S′ is the clean table S_T: nothing to bootstrap (0)'
-    : `${BOOTSTRAP[algorithm] ?? 'bootstrap'} = ${boot}`;
+    : `${rule.bootstrap} = ${boot}`;
   const from = r.arm === null || r.arm === undefined ? 'the start (not moved yet)' : cellName(r.arm);
   const move = `Episode ${r.episode}, move ${r.step}: from ${from} to ${cellName(r.action)}, d = ${d}, reward r = ${reward}`;
   let outcome = '';

@@ -181,10 +181,7 @@ impl SaveQ {
             (Some(_), None) => 0,
             (Some(_), Some(text)) => text.trim().parse::<u64>().map_err(|_| {
                 let last = checked.config().runs - 1;
-                ConfigError::invalid(
-                    "run",
-                    format!("must be a run 0 to {last}, got {}", qsd::fmt::quoted(text)),
-                )
+                ConfigError::range("run", format!("a run 0 to {last}"), qsd::fmt::quoted(text))
             })?,
         };
         qsd::inspect::check_run(checked, run)?;

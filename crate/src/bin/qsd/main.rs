@@ -222,7 +222,10 @@ fn load_q(path: &std::path::Path) -> Result<qsd::inspect::LoadedAgent, Failure> 
     let shown = qsd::fmt::excerpt(&path.display().to_string());
     match files::read_bounded(path, qsd::inspect::qfile::MAX_TEXT_BYTES) {
         Ok(Some(bytes)) => Ok(qsd::inspect::qfile::parse_bytes(&bytes)?),
-        Ok(None) => Err(qsd::inspect::qfile::too_large().into()),
+        Ok(None) => {
+            let past = qsd::inspect::qfile::MAX_TEXT_BYTES as u64 + 1;
+            Err(qsd::inspect::qfile::too_large(past).into())
+        }
         Err(e) => Err(Failure::Usage(format!("q: cannot read {shown}: {e}"))),
     }
 }
