@@ -6,8 +6,8 @@
 
 use criterion::measurement::WallTime;
 use criterion::{criterion_group, criterion_main, BenchmarkGroup, Criterion, Throughput};
-use qsd::presets::Preset;
-use qsd::sweep::Sweep;
+use qsd::config::presets::Preset;
+use qsd::study::sweep::Sweep;
 use qsd::{Checked, Experiment};
 use std::hint::black_box;
 use std::time::Duration;

@@ -53,7 +53,9 @@ impl ConfigError {
     pub fn allowed(&self) -> Option<&'static str> {
         match self {
             ConfigError::OutOfRange { allowed, .. } => Some(allowed),
-            ConfigError::Invalid { field, .. } => crate::schema::by_flag(field).map(|f| f.allowed),
+            ConfigError::Invalid { field, .. } => {
+                crate::config::schema::by_flag(field).map(|f| f.allowed)
+            }
         }
     }
 

@@ -6,7 +6,7 @@
 //! the wasm bindings (`web`, wasm32 only) are two thin front doors onto [`Experiment`].
 //!
 //! ```
-//! use qsd::{Experiment, presets::Preset};
+//! use qsd::{Experiment, config::presets::Preset};
 //! let mut config = Preset::Paper3x3.config();
 //! config.runs = 10;
 //! config.scale = 0.1;
@@ -14,55 +14,21 @@
 //! assert_eq!(report.curves.success_rate.len(), 100);
 //! ```
 
-pub mod agent;
-pub mod budget;
-pub mod captions;
-pub mod compare;
 pub mod config;
-pub mod distance;
-pub mod effect;
-pub mod env;
 pub mod error;
-pub mod evaluation;
-pub mod experiment;
-pub mod export;
 pub mod fmt;
 pub mod inspect;
-pub mod intervals;
-pub mod kinematics;
-pub mod layout;
-pub mod learner;
+pub mod learn;
 mod math;
-pub mod metrics;
-pub mod optimum;
-pub mod palette;
-pub mod paper;
-pub mod pick;
-// Threads: none on wasm32, where the page trains a slice at a time in a Web Worker instead.
-#[cfg(not(target_arch = "wasm32"))]
-pub mod parallel;
-pub mod policy;
-pub mod presets;
-pub mod report;
-pub mod reproduce;
-pub mod resolve;
-pub mod rng;
-pub mod rules;
-pub mod schema;
-pub mod start;
-pub mod success;
-pub mod sweep;
-pub mod tables;
-pub mod tradeoff;
-pub mod warnings;
+pub mod run;
+pub mod study;
+pub mod task;
 
-#[cfg(feature = "cli")]
-pub mod figures;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 
+pub use config::resolve::{resolve, Resolved};
 pub use config::{Checked, Config};
 pub use error::ConfigError;
-pub use experiment::{Experiment, Trainer};
-pub use report::{SweepReport, TrainReport};
-pub use resolve::{resolve, Resolved};
+pub use run::experiment::{Experiment, Trainer};
+pub use run::report::{SweepReport, TrainReport};

@@ -42,7 +42,7 @@ fn train_json_has_every_key_and_the_3x3_defaults() {
     // The JSON is exactly the library's report: it round-trips into `TrainReport` (whose
     // `Config` denies unknown fields) and its config is the preset's, runs overridden.
     let report: qsd::TrainReport = serde_json::from_value(v).expect("a TrainReport");
-    let mut want = qsd::presets::Preset::Paper3x3.config();
+    let mut want = qsd::config::presets::Preset::Paper3x3.config();
     want.runs = 20;
     assert_eq!(report.config, want);
 }

@@ -42,7 +42,7 @@ fn save_then_play_round_trips_the_run() {
     assert_eq!(report, ok(&plain));
     // The file is the core's for run 3, byte for byte (what the page saves).
     let text = std::fs::read_to_string(&path).unwrap();
-    let mut c = qsd::presets::Preset::Paper3x3.config();
+    let mut c = qsd::config::presets::Preset::Paper3x3.config();
     (c.scale, c.runs) = (0.1, 20);
     let mut insp = qsd::inspect::Inspector::new(c.check().unwrap(), 3).unwrap();
     insp.finish();

@@ -215,11 +215,11 @@ fn issue20_2_the_budget_bounds_the_measured_peak_and_output_is_streamed() {
     ];
     let (status, peak) = peak_memory(&args);
     assert!(status.success());
-    let mut c = qsd::presets::Preset::Paper3x3.config();
+    let mut c = qsd::config::presets::Preset::Paper3x3.config();
     (c.episodes, c.runs, c.max_steps) = (20_000, 16, 1);
     let base = c.check().unwrap();
-    let exps = qsd::sweep::experiments(&base, &[0.0, 0.1, 0.2, 0.3]).unwrap();
-    let estimate = qsd::budget::bytes_needed(&exps, 16);
+    let exps = qsd::study::sweep::experiments(&base, &[0.0, 0.1, 0.2, 0.3]).unwrap();
+    let estimate = qsd::run::budget::bytes_needed(&exps, 16);
     // The binary itself, its stacks and allocator slack: a few tens of MB.
     let slack = 48 << 20;
     assert!(

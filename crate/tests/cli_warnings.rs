@@ -1,7 +1,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 // The binary exists only with the `cli` feature (the default).
 #![cfg(feature = "cli")]
-//! Settings that train but cannot succeed (`qsd::warnings`): the command trains as asked, exits
+//! Settings that train but cannot succeed (`qsd::config::warnings`): the command trains as asked, exits
 //! 0, says why on stderr (`warning: FIELD: MESSAGE`, one line each) and carries the same
 //! warnings in its JSON, right after `config`.
 

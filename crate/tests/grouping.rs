@@ -6,9 +6,9 @@
 //! Case counts and sizes are modest so the file runs in seconds in debug.
 
 use proptest::prelude::*;
-use qsd::experiment::Partial;
-use qsd::presets::Preset;
-use qsd::rules::Algorithm;
+use qsd::config::presets::Preset;
+use qsd::learn::rules::Algorithm;
+use qsd::run::experiment::Partial;
 use qsd::{Experiment, Trainer};
 
 mod strategies;

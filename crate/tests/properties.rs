@@ -5,8 +5,8 @@
 //! Case counts and sizes are modest so the file runs in seconds in debug.
 
 use proptest::prelude::*;
-use qsd::env::{CleaningEnv, Outcome, Rewards};
-use qsd::layout::Layout;
+use qsd::task::env::{CleaningEnv, Outcome, Rewards};
+use qsd::task::layout::Layout;
 use qsd::Experiment;
 
 mod strategies;

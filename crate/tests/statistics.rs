@@ -1,6 +1,6 @@
 #![cfg(not(target_arch = "wasm32"))]
 //! Seeded statistical band tests: the calibrated presets reproduce the paper's headline numbers
-//! (Tables III/IV, read from `qsd::paper`) and Q-SD's qualitative effect (success falls and
+//! (Tables III/IV, read from `qsd::study::paper`) and Q-SD's qualitative effect (success falls and
 //! distance shrinks as `s` grows), and the curves' standard errors describe the real spread of
 //! a mean over runs (the 95% bands cover about 95% of the time).
 //!
@@ -26,8 +26,8 @@
 //! policy still explores, which caps the success rate at about 0.987 on 3x3 (≤ 2 wasted steps
 //! of 10) and 0.82 on 4x4 (≤ 1 of 13), by simulation.
 
-use qsd::metrics::Curves;
-use qsd::presets::Preset;
+use qsd::config::presets::Preset;
+use qsd::run::metrics::Curves;
 use qsd::{Experiment, TrainReport};
 use std::sync::OnceLock;
 

@@ -163,8 +163,8 @@ fn links_resolve_like_the_command_line() {
 fn the_schema_lists_every_field_and_preset() {
     let s = qsd::web::schema().unwrap();
     let length = |key: &str| js_sys::Array::from(&prop(&s, key)).length() as usize;
-    assert_eq!(length("fields"), qsd::schema::FIELDS.len());
-    assert_eq!(length("presets"), qsd::presets::Preset::ALL.len());
+    assert_eq!(length("fields"), qsd::config::schema::FIELDS.len());
+    assert_eq!(length("presets"), qsd::config::presets::Preset::ALL.len());
     assert_eq!(
         length("presets"),
         4,

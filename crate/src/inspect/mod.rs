@@ -20,8 +20,8 @@ mod tests;
 
 use crate::config::Checked;
 use crate::error::ConfigError;
-use crate::experiment::Experiment;
-use crate::learner::{Episode, Moved, Stepper, Undo, Update};
+use crate::run::experiment::Experiment;
+use crate::run::learner::{Episode, Moved, Stepper, Undo, Update};
 use serde::Serialize;
 use std::collections::VecDeque;
 

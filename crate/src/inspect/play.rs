@@ -3,11 +3,11 @@
 //! distance from the previous cell, the first move free unless the arm starts over a cell), so
 //! a student's tour can be set beside the shortest one and the learned greedy policy's.
 
-use crate::distance::DistanceTable;
-use crate::env::{CleaningEnv, Outcome, Rewards};
 use crate::error::ConfigError;
-use crate::experiment::Experiment;
 use crate::inspect::state_text;
+use crate::run::experiment::Experiment;
+use crate::task::distance::DistanceTable;
+use crate::task::env::{CleaningEnv, Outcome, Rewards};
 use serde::Serialize;
 
 /// One move of a played episode.
@@ -126,7 +126,7 @@ pub fn play(experiment: &Experiment, cells: &[usize]) -> Result<Played, ConfigEr
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::presets::Preset;
+    use crate::config::presets::Preset;
 
     fn experiment(name: &str) -> Experiment {
         let config = Preset::parse(name).expect("a preset").config();

@@ -19,9 +19,9 @@ use super::strict;
 use super::GreedyTour;
 use crate::config::{Checked, Config};
 use crate::error::ConfigError;
-use crate::learner::rivals::dense_row;
-use crate::learner::{greedy_table, Model};
-use crate::rng::RunRng;
+use crate::learn::rng::RunRng;
+use crate::run::learner::rivals::dense_row;
+use crate::run::learner::{greedy_table, Model};
 use serde::{Deserialize, Serialize};
 use std::fmt::Display;
 
@@ -109,7 +109,7 @@ impl QFile {
     /// The file's bytes: pretty JSON, as the reports are written, and a final newline. The CLI
     /// writes exactly this, and the page saves exactly this.
     pub fn to_text(&self) -> String {
-        crate::report::to_json(self) + "\n"
+        crate::run::report::to_json(self) + "\n"
     }
 }
 
@@ -144,7 +144,7 @@ pub fn not_json(reason: impl Display) -> ConfigError {
 }
 
 /// The most bytes a Q-table file may have, checked before any parsing. The largest table the
-/// lab allows ([`crate::layout::MAX_Q_TABLE_BYTES`]: 8 Mi values) is at most 25 bytes a value
+/// lab allows ([`crate::task::layout::MAX_Q_TABLE_BYTES`]: 8 Mi values) is at most 25 bytes a value
 /// as pretty JSON (8 spaces, up to 15 characters, `,` and a newline) plus under 2 bytes a value
 /// of row overhead: about 230 MB.
 pub const MAX_TEXT_BYTES: usize = 256 << 20;
@@ -153,7 +153,7 @@ pub const MAX_TEXT_BYTES: usize = 256 << 20;
 pub fn too_large() -> ConfigError {
     refuse(format!(
         "the file is larger than {}, more than the Q-table file of the largest table the lab allows can be",
-        crate::layout::human_bytes(MAX_TEXT_BYTES as u64)
+        crate::task::layout::human_bytes(MAX_TEXT_BYTES as u64)
     ))
 }
 
@@ -265,11 +265,13 @@ pub fn load<E: Display>(
     }
     let file = file().map_err(|e| refuse(format!("{e}")))?;
     if let Some(name) = &file.config.preset {
-        crate::presets::Preset::parse(name).map_err(|_| {
+        crate::config::presets::Preset::parse(name).map_err(|_| {
             refuse(format!(
                 "config.preset: {} is not a preset; allowed: {}, or null",
                 crate::fmt::quoted(name),
-                crate::presets::Preset::ALL.map(|p| p.name()).join(", ")
+                crate::config::presets::Preset::ALL
+                    .map(|p| p.name())
+                    .join(", ")
             ))
         })?;
     }
@@ -289,7 +291,7 @@ pub fn load<E: Display>(
     let model = Model::new(&checked);
     let layout = checked.layout();
     let n = layout.cells();
-    let positions = crate::learner::rivals::positions(&model);
+    let positions = crate::run::learner::rivals::positions(&model);
     let mut q = vec![0.0f32; layout.states() * positions * n];
     let mut seen = vec![false; layout.states() * positions];
     for (i, row) in file.rows.iter().enumerate() {
@@ -387,13 +389,13 @@ impl LoadedAgent {
     }
 
     /// What `qsd play` prints: [`Self::greedy_tour`] against the shortest tour.
-    pub fn play(&self) -> crate::report::PlayReport {
+    pub fn play(&self) -> crate::run::report::PlayReport {
         let c = self.checked.config();
         let optimal =
-            crate::optimum::shortest_tour(self.checked.layout(), c.distance, c.start.cell())
+            crate::task::optimum::shortest_tour(self.checked.layout(), c.distance, c.start.cell())
                 .optimal_tour_length;
         let tour = self.greedy_tour();
-        crate::report::PlayReport {
+        crate::run::report::PlayReport {
             config: c.clone(),
             run: self.file.run,
             episodes_trained: self.file.episodes_trained,

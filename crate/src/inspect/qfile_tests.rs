@@ -2,8 +2,8 @@
 
 use super::qfile::{parse, FORMAT};
 use super::*;
-use crate::presets::Preset;
-use crate::rules::Algorithm;
+use crate::config::presets::Preset;
+use crate::learn::rules::Algorithm;
 use serde_json::{json, Value};
 
 fn trained(algorithm: Algorithm) -> Inspector {

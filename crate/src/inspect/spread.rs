@@ -130,8 +130,8 @@ pub fn spread(checked: Checked, run: u64, k: usize) -> Result<Spread, ConfigErro
 mod tests {
     use super::super::tests::{bits, config};
     use super::*;
-    use crate::experiment::Experiment;
-    use crate::rules::Algorithm;
+    use crate::learn::rules::Algorithm;
+    use crate::run::experiment::Experiment;
 
     /// Run `run`'s whole table, greedy tour and moves after `k` episodes of normal training.
     fn batch_after(checked: &Checked, run: u64, k: usize) -> (Vec<u32>, Vec<usize>, u64) {

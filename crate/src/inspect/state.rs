@@ -4,7 +4,7 @@
 //! a 0-based cell, or "not moved yet" (`None`; `"start"` in a Q-table file).
 
 use crate::error::ConfigError;
-use crate::layout::Layout;
+use crate::task::layout::Layout;
 
 /// The text of the state `bits` (free cell `i` owns bit `i`, [`Layout::free`]).
 pub fn state_text(layout: &Layout, bits: u32) -> String {

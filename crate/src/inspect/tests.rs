@@ -1,9 +1,9 @@
 //! The inspector against batch training, by hand and against itself.
 
 use super::*;
+use crate::config::presets::Preset;
 use crate::config::Config;
-use crate::presets::Preset;
-use crate::rules::Algorithm;
+use crate::learn::rules::Algorithm;
 
 pub(super) fn config(edit: impl FnOnce(&mut Config)) -> Checked {
     let mut c = Preset::Paper3x3.config();
@@ -62,7 +62,7 @@ fn every_rule_steps_as_batch_training_bit_for_bit() {
         // The arm starting over a cell, a decaying ε and a large s (many falling maxima).
         let varied = config(|c| {
             c.algorithm = algorithm;
-            c.start = crate::start::Start::Cell(2);
+            c.start = crate::task::start::Start::Cell(2);
             c.epsilon = 0.6;
             c.epsilon_decay = 0.93;
             c.scale = 0.3;
@@ -71,7 +71,7 @@ fn every_rule_steps_as_batch_training_bit_for_bit() {
         // The arm staying where the last episode ended.
         let stay = config(|c| {
             c.algorithm = algorithm;
-            c.start = crate::start::Start::Stay;
+            c.start = crate::task::start::Start::Stay;
             c.scale = 0.2;
         });
         same_as_batch(&stay, 3);
@@ -105,7 +105,7 @@ fn run_zero_ends_on_the_reports_greedy_sequence() {
 fn the_first_updates_of_a_seeded_run_by_hand() {
     // Q-SD, α = 0.3, γ = 0.9, s = 0.1, the arm starting over G1 (so the first move costs its
     // distance), seed 1, run 0. Eq. 3 on a zero table: Q ← 0 + 0.3 [r + 0.9 · 0 − 0] − 0.1 d.
-    let checked = config(|c| c.start = crate::start::Start::Cell(0));
+    let checked = config(|c| c.start = crate::task::start::Start::Cell(0));
     let mut insp = Inspector::new(checked, 0).unwrap();
     let first = insp.step_move().unwrap();
     assert_eq!(

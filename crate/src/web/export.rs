@@ -1,13 +1,13 @@
-//! The exports' bindings ([`crate::export`]): the page's files are written by the same
+//! The exports' bindings ([`crate::study::export`]): the page's files are written by the same
 //! functions as `qsd train|sweep --format csv|tables-csv`, so a download is byte for byte the
-//! CLI's output, and named by the core ([`crate::export::names`]). Results arrive as
+//! CLI's output, and named by the core ([`crate::study::export::names`]). Results arrive as
 //! JavaScript's `JSON.parse` of the core's own JSON text (correctly rounded, so every number
 //! keeps its bits), as [`super::compare_effect`] takes them.
 
 use super::{config_error, js_error, parse_config};
-use crate::export::{self, names, Export};
-use crate::metrics::Curves;
-use crate::report::{SweepReport, TrainReport};
+use crate::run::metrics::Curves;
+use crate::run::report::{SweepReport, TrainReport};
+use crate::study::export::{self, names, Export};
 use serde::de::DeserializeOwned;
 use wasm_bindgen::prelude::*;
 
@@ -26,7 +26,7 @@ pub fn train_csv(result: JsValue) -> Result<String, JsValue> {
 }
 
 /// The curves of a run still training, as the page's Export CSV saves them
-/// ([`crate::export::csv::partial`]): `progress` is [`super::Lab::progress`]'s object,
+/// ([`crate::study::export::csv::partial`]): `progress` is [`super::Lab::progress`]'s object,
 /// `curves` and `stderr` [`super::Lab::curves`]' and [`super::Lab::curves_stderr`]'s (arrays
 /// by curve name; NaN where no run has reached an episode, an empty cell).
 #[wasm_bindgen]
@@ -66,18 +66,18 @@ pub fn sweep_file_name(config: JsValue, scales: Vec<f64>, format: &str) -> Resul
     Ok(names::sweep(&config, &scales, export))
 }
 
-/// The words of the figures ([`crate::captions::captions`]), the very ones `qsd figures`
+/// The words of the figures ([`crate::study::captions::captions`]), the very ones `qsd figures`
 /// prints: `{lines, figures: [{file, title, x_label, y_label}]}` for Figs. 5, 6, 7 and 8, for
 /// `config` swept over `scales` (a train result: its own `scale`). The page draws its
 /// exported PNG/SVG with them.
 #[wasm_bindgen]
 pub fn figure_words(config: JsValue, scales: Vec<f64>) -> Result<JsValue, JsValue> {
     let config = parse_config(config).map_err(config_error)?;
-    super::to_js(&crate::captions::captions(&config, &scales))
+    super::to_js(&crate::study::captions::captions(&config, &scales))
 }
 
 /// Fig. 8's curves and marked picks as `qsd figures` draws them, and the pick in context
-/// ([`crate::pick::context`]), colours as `#rrggbb`: `{metrics: [{key, label, colour}], marks: [{x, label, colour,
+/// ([`crate::study::pick::context`]), colours as `#rrggbb`: `{metrics: [{key, label, colour}], marks: [{x, label, colour,
 /// dashed}], context: {pick, baseline, saving, window, paper_picks, paper_pick_here,
 /// teaching}}`; `sweep` is the parsed sweep JSON.
 #[wasm_bindgen]
@@ -85,13 +85,13 @@ pub fn sweep_pick(sweep: JsValue) -> Result<JsValue, JsValue> {
     let r: SweepReport = read(sweep, "sweep", "a sweep result (qsd sweep --format json)")?;
     #[derive(serde::Serialize)]
     struct Pick {
-        metrics: [crate::captions::Metric; 3],
-        marks: Vec<crate::captions::Mark>,
-        context: crate::pick::PickContext,
+        metrics: [crate::study::captions::Metric; 3],
+        marks: Vec<crate::study::captions::Mark>,
+        context: crate::study::pick::PickContext,
     }
     super::to_js(&Pick {
-        metrics: crate::captions::FIG8,
-        marks: crate::captions::marks(&r),
-        context: crate::pick::context(&r),
+        metrics: crate::study::captions::FIG8,
+        marks: crate::study::captions::marks(&r),
+        context: crate::study::pick::context(&r),
     })
 }

@@ -4,11 +4,11 @@
 
 use proptest::prelude::*;
 use proptest::test_runner::Config as ProptestConfig;
-use qsd::distance::DistanceModel;
-use qsd::presets::Preset;
-use qsd::rules::Algorithm;
-use qsd::start::Start;
-use qsd::success::Success;
+use qsd::config::presets::Preset;
+use qsd::learn::rules::Algorithm;
+use qsd::task::distance::DistanceModel;
+use qsd::task::start::Start;
+use qsd::task::success::Success;
 use qsd::Config;
 
 /// `cases` cases, and no regression files written into the source tree.

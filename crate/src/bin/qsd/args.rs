@@ -3,8 +3,8 @@
 use clap::builder::TypedValueParser;
 use clap::error::{ContextKind, ErrorKind};
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use qsd::config::schema;
 use qsd::config::Config;
-use qsd::schema;
 use qsd::Checked;
 use qsd::ConfigError;
 
@@ -42,7 +42,7 @@ Table rules (the paper's wording is loose; these are exact):
 
 /// Q-SD Lab: Q-learning with a scaled distance metric, on the paper's table-cleaning task.
 #[derive(Debug, Parser)]
-#[command(name = "qsd", version, about, after_help = format!("{}\n\n{RULES}", qsd::resolve::RULE))]
+#[command(name = "qsd", version, about, after_help = format!("{}\n\n{RULES}", qsd::config::resolve::RULE))]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,
@@ -338,15 +338,15 @@ impl ConfigArgs {
 
     /// The sweep's scale factors: `--scales`, else the paper's for the preset of the rule.
     pub fn scales(&self, scales: &Scales) -> Result<Vec<f64>, ConfigError> {
-        qsd::sweep::scales_for(&self.resolve()?, scales.text.as_deref())
+        qsd::study::sweep::scales_for(&self.resolve()?, scales.text.as_deref())
     }
 }
 
 /// The thread count of `--threads`: validated (1 to 256), or every core when not given.
 pub fn threads(flag: Option<i64>) -> Result<usize, ConfigError> {
     flag.map_or_else(
-        || Ok(qsd::parallel::default_threads()),
-        qsd::parallel::check_threads,
+        || Ok(qsd::study::parallel::default_threads()),
+        qsd::study::parallel::check_threads,
     )
 }
 

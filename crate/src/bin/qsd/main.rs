@@ -15,8 +15,9 @@ mod sweep_table;
 use args::{Cli, Command, ConfigArgs, Format, Scales, Threads};
 use clap::Parser;
 use output::Report;
-use qsd::compare;
-use qsd::{parallel, ConfigError, Experiment};
+use qsd::study::compare;
+use qsd::study::parallel;
+use qsd::{ConfigError, Experiment};
 use std::io::Write;
 use std::process::ExitCode;
 use std::sync::Mutex;
@@ -66,9 +67,9 @@ fn say(msg: &str) {
     let _ = writeln!(std::io::stderr(), "qsd: {line}");
 }
 
-/// One `warning: FIELD: MESSAGE` line on stderr per warning ([`qsd::warnings`]): the work
+/// One `warning: FIELD: MESSAGE` line on stderr per warning ([`qsd::config::warnings`]): the work
 /// goes ahead and the exit code is unchanged.
-fn warn(warnings: &[qsd::warnings::Warning]) {
+fn warn(warnings: &[qsd::config::warnings::Warning]) {
     let mut err = std::io::stderr().lock();
     for w in warnings {
         let _ = writeln!(err, "warning: {w}");
@@ -77,9 +78,9 @@ fn warn(warnings: &[qsd::warnings::Warning]) {
 
 /// Says how long a run of `experiments` experiments of `c` may take, if that is long.
 fn estimate(c: &qsd::Config, experiments: usize, threads: usize) {
-    let steps = qsd::budget::steps_bound(c.runs, c.episodes, c.max_steps, experiments);
+    let steps = qsd::run::budget::steps_bound(c.runs, c.episodes, c.max_steps, experiments);
     let threads = threads.min(parallel::default_threads());
-    progress::announce(steps, qsd::budget::seconds(steps, threads));
+    progress::announce(steps, qsd::run::budget::seconds(steps, threads));
 }
 
 fn main() -> ExitCode {
@@ -125,7 +126,7 @@ fn sweep(
     let scales = args.scales(scales)?;
     let threads = args::threads(threads.count)?;
     ready()?;
-    warn(&qsd::warnings::for_sweep(&checked, &scales));
+    warn(&qsd::config::warnings::for_sweep(&checked, &scales));
     estimate(checked.config(), scales.len(), threads);
     let bar = Mutex::new(progress::Bar::new("sweep"));
     let report = parallel::sweep(&checked, &scales, threads, |done, total| {
@@ -141,8 +142,8 @@ fn sweep(
 fn reproduce(
     args: &ConfigArgs,
     threads: &Threads,
-) -> Result<qsd::reproduce::Reproduction, Failure> {
-    use qsd::presets::Preset;
+) -> Result<qsd::study::reproduce::Reproduction, Failure> {
+    use qsd::config::presets::Preset;
     let grids: Vec<ConfigArgs> = if args.gives("preset") || args.gives("grid") {
         vec![args.clone()]
     } else {
@@ -153,11 +154,11 @@ fn reproduce(
     let mut plans = Vec::new();
     for grid in &grids {
         let checked = grid.checked()?;
-        let published = qsd::paper::comparable(checked.config()).ok_or_else(|| {
+        let published = qsd::study::paper::comparable(checked.config()).ok_or_else(|| {
             let c = checked.config();
             // Blame what differs from the paper: the layout first, else the distance unit.
-            let paper = qsd::paper::comparable(&qsd::Config {
-                distance: qsd::distance::DistanceModel::Euclidean,
+            let paper = qsd::study::paper::comparable(&qsd::Config {
+                distance: qsd::task::distance::DistanceModel::Euclidean,
                 ..c.clone()
             });
             if paper.is_some() {
@@ -177,18 +178,21 @@ fn reproduce(
     let threads = args::threads(threads.count)?;
     let mut out = Vec::new();
     for (checked, published) in plans {
-        warn(&qsd::warnings::for_sweep(&checked, published.scales));
+        warn(&qsd::config::warnings::for_sweep(
+            &checked,
+            published.scales,
+        ));
         estimate(checked.config(), published.scales.len(), threads);
         let bar = Mutex::new(progress::Bar::new("reproduce"));
         let sweep = parallel::sweep(&checked, published.scales, threads, |done, total| {
             show(&bar, done, total)
         })?;
         finish(bar);
-        let grid = qsd::reproduce::reproduce(&sweep, &published)
+        let grid = qsd::study::reproduce::reproduce(&sweep, &published)
             .ok_or_else(|| Failure::Usage("reproduce: the sweep lacks the paper's rows".into()))?;
         out.push(grid);
     }
-    Ok(qsd::reproduce::Reproduction { grids: out })
+    Ok(qsd::study::reproduce::Reproduction { grids: out })
 }
 
 /// Updates the shared bar (workers report from their own threads).
@@ -239,20 +243,20 @@ fn save_q(checked: &qsd::Checked, pending: files::Pending, run: u64) -> Result<(
 }
 
 /// Writes the sweep's figures into `dir` as one set ([`files::write_set`]): every SVG marked
-/// with the set's id, the manifest [`qsd::figures::MANIFEST`] last.
+/// with the set's id, the manifest [`qsd::study::figures::MANIFEST`] last.
 fn write_figures(
     report: &qsd::SweepReport,
     dir: &std::path::Path,
 ) -> Result<Vec<std::path::PathBuf>, Box<dyn std::error::Error>> {
     let set = files::unique();
-    let figures = qsd::figures::render_all(report, &set)?;
+    let figures = qsd::study::figures::render_all(report, &set)?;
     let names: Vec<&str> = figures.iter().map(|(name, _)| *name).collect();
-    let manifest = qsd::figures::manifest(report, &set, &names);
+    let manifest = qsd::study::figures::manifest(report, &set, &names);
     let bytes: Vec<(&str, Vec<u8>)> = figures
         .into_iter()
         .map(|(name, svg)| (name, svg.into_bytes()))
         .collect();
-    let manifest = (qsd::figures::MANIFEST, manifest.into_bytes());
+    let manifest = (qsd::study::figures::MANIFEST, manifest.into_bytes());
     Ok(files::write_set(dir, &bytes, manifest)?)
 }
 
@@ -311,10 +315,10 @@ fn run(command: Command) -> Result<(), Failure> {
             let algorithms = compare::parse_algorithms(names)?;
             let threads = args::threads(threads.count)?;
             compare::experiments(&checked, &algorithms)?;
-            warn(&qsd::warnings::for_compare(&checked));
+            warn(&qsd::config::warnings::for_compare(&checked));
             estimate(checked.config(), algorithms.len(), threads);
             // Every rule's report is held until the table is printed: the budget leaves room.
-            let held = qsd::budget::reports_bytes(algorithms.len(), checked.config().episodes);
+            let held = qsd::run::budget::reports_bytes(algorithms.len(), checked.config().episodes);
             let report = compare::compare(&checked, &algorithms, |e| {
                 parallel::train_beside(e, threads, held, |_, _| {})
             })?;
@@ -323,7 +327,7 @@ fn run(command: Command) -> Result<(), Failure> {
         Command::Optimum { config, format } => {
             let exp = Experiment::new(config.checked()?);
             let c = exp.checked().config();
-            let report = qsd::report::OptimumReport {
+            let report = qsd::run::report::OptimumReport {
                 grid: c.grid.clone(),
                 objects: c.objects.clone(),
                 distance: c.distance,
@@ -337,9 +341,9 @@ fn run(command: Command) -> Result<(), Failure> {
             emit(Report::Play(&agent.play()), format)?;
         }
         Command::Effect { a, b, format } => {
-            use qsd::effect::{parse_result, Effect, Side};
+            use qsd::study::effect::{parse_result, Effect, Side};
             let read = |path: &std::path::Path, side: Side| {
-                let limit = qsd::effect::MAX_RESULT_BYTES;
+                let limit = qsd::study::effect::MAX_RESULT_BYTES;
                 let shown = qsd::fmt::excerpt(&path.display().to_string());
                 let cannot = |why: String| {
                     Failure::Usage(format!("{}: cannot read {shown}: {why}", side.name()))
@@ -347,7 +351,9 @@ fn run(command: Command) -> Result<(), Failure> {
                 let bytes = match files::read_bounded(path, limit) {
                     Ok(Some(bytes)) => bytes,
                     Ok(None) => {
-                        return Err(Failure::Usage(qsd::effect::too_large(side).to_string()))
+                        return Err(Failure::Usage(
+                            qsd::study::effect::too_large(side).to_string(),
+                        ))
                     }
                     Err(e) => return Err(cannot(e.to_string())),
                 };
@@ -369,7 +375,9 @@ fn run(command: Command) -> Result<(), Failure> {
             scales,
             out,
         } => {
-            let report = sweep(&config, &scales, &threads, || qsd::figures::prepare(&out))?;
+            let report = sweep(&config, &scales, &threads, || {
+                qsd::study::figures::prepare(&out)
+            })?;
             let written = write_figures(&report, &out).map_err(|e| {
                 Failure::Io(format!(
                     "out: cannot write figures to {}: {e}",

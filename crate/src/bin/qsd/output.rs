@@ -1,6 +1,6 @@
 //! The one output switch: every report a command prints goes through [`print`], which renders
-//! it in the chosen format (text tables; CSV and JSON as the core writes them, `qsd::export` and
-//! `qsd::report::to_json`, the same code as the page's exports) and
+//! it in the chosen format (text tables; CSV and JSON as the core writes them, `qsd::study::export` and
+//! `qsd::run::report::to_json`, the same code as the page's exports) and
 //! streams it to stdout, so a large CSV or JSON is never held in memory as text.
 //!
 //! A reader that goes away early (`qsd sweep --format csv | head`, a broken pipe) is not an
@@ -9,11 +9,11 @@
 
 use crate::args::Format;
 use crate::{reproduce_table, sweep_table};
-use qsd::compare::CompareReport;
-use qsd::export::csv;
-use qsd::report::{OptimumReport, PlayReport, SweepReport, TrainReport};
-use qsd::reproduce::Reproduction;
-use qsd::tables::TableRow;
+use qsd::run::report::{OptimumReport, PlayReport, SweepReport, TrainReport};
+use qsd::run::tables::TableRow;
+use qsd::study::compare::CompareReport;
+use qsd::study::export::csv;
+use qsd::study::reproduce::Reproduction;
 use std::fmt::Write as _;
 use std::io::{self, BufWriter, Write};
 use std::path::PathBuf;
@@ -33,7 +33,7 @@ pub enum Report<'a> {
     /// `qsd reproduce` (table, json or markdown).
     Reproduce(&'a Reproduction),
     /// `qsd effect` (table or json only).
-    Effect(&'a qsd::effect::Effect),
+    Effect(&'a qsd::study::effect::Effect),
     /// The files `qsd figures` wrote, one path a line (whatever the format).
     Written(&'a [PathBuf]),
 }
@@ -120,11 +120,11 @@ pub fn render(out: &mut impl Write, report: Report, format: Format) -> Result<()
         (Report::Sweep(r), Format::Table) => out.write_all(sweep_table::render(r).as_bytes())?,
         (Report::Compare(r), Format::Table) => out.write_all(compare_table(r).as_bytes())?,
         (Report::Optimum(r), Format::Table) => out.write_all(optimum_table(r).as_bytes())?,
-        // The core's writers ([`qsd::export`]), which the page's exports call too.
+        // The core's writers ([`qsd::study::export`]), which the page's exports call too.
         (Report::Train(r), Format::Csv) => csv::write_train(out, r)?,
         (Report::Sweep(r), Format::Csv) => csv::write_sweep(out, r)?,
         (Report::Compare(r), Format::Csv) => csv::write_compare(out, r)?,
-        (Report::Sweep(r), Format::TablesCsv) => qsd::export::tables::write(out, r)?,
+        (Report::Sweep(r), Format::TablesCsv) => qsd::study::export::tables::write(out, r)?,
         (_, Format::TablesCsv) => {
             return Err(Failure::Unsupported(
                 "format: tables-csv is sweep's; allowed here: table, json, csv",
@@ -138,7 +138,7 @@ pub fn render(out: &mut impl Write, report: Report, format: Format) -> Result<()
     Ok(())
 }
 
-/// The bytes of `qsd::report::to_json` and a newline, streamed.
+/// The bytes of `qsd::run::report::to_json` and a newline, streamed.
 fn json(out: &mut impl Write, report: &impl serde::Serialize) -> io::Result<()> {
     serde_json::to_writer_pretty(&mut *out, report)?;
     out.write_all(b"\n")
@@ -345,7 +345,7 @@ mod tests {
     }
 
     fn report() -> TrainReport {
-        let mut c = qsd::presets::Preset::Paper3x3.config();
+        let mut c = qsd::config::presets::Preset::Paper3x3.config();
         c.runs = 2;
         qsd::Experiment::new(c.check().unwrap()).train()
     }
@@ -374,6 +374,6 @@ mod tests {
         let r = report();
         let mut out = Vec::new();
         render(&mut out, Report::Train(&r), Format::Json).unwrap();
-        assert_eq!(out, (qsd::report::to_json(&r) + "\n").into_bytes());
+        assert_eq!(out, (qsd::run::report::to_json(&r) + "\n").into_bytes());
     }
 }

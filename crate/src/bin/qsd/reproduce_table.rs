@@ -3,9 +3,9 @@
 //! chosen `s`. Both formats come from one list of blocks (a line of prose, or a table of
 //! cells), so they always say the same; markdown is the README's reproduction section.
 
-use qsd::reproduce::{GridReproduction, Reproduction, RowPair};
-use qsd::start::Start;
-use qsd::tables::TableRow;
+use qsd::run::tables::TableRow;
+use qsd::study::reproduce::{GridReproduction, Reproduction, RowPair};
+use qsd::task::start::Start;
 
 /// A piece of the report: a heading, a line of prose, or a table (a header and rows).
 enum Block {
@@ -190,7 +190,7 @@ fn figure_line(g: &GridReproduction) -> String {
         c.runs,
         c.episodes,
         c.seed,
-        qsd::figures::REPRODUCTION
+        qsd::study::figures::REPRODUCTION
     )
 }
 

@@ -1,11 +1,11 @@
 //! `qsd sweep --format table`: Tables III–VI with the paper's published value beside ours and
-//! the difference (for the paper's layouts, [`qsd::paper`]), Fig. 8's normalised values, and both
+//! the difference (for the paper's layouts, [`qsd::study::paper`]), Fig. 8's normalised values, and both
 //! picks of `s` with a warning when a pick is at the edge of the swept list.
 //!
 //! Column names are those of `qsd sweep --help`'s rules, each with its unit.
 
-use qsd::report::{ScaleResult, SweepReport};
-use qsd::tables::TableRow;
+use qsd::run::report::{ScaleResult, SweepReport};
+use qsd::run::tables::TableRow;
 use std::fmt::Write as _;
 
 /// One column of Tables III–VI: its name, unit, decimals and how to read it from a row.
@@ -105,7 +105,7 @@ pub fn render(r: &SweepReport) -> String {
         "grid {} objects {:?}  alpha {} gamma {} epsilon {} max-steps {} episodes {} runs {} seed {}\n",
         c.grid, c.objects, c.alpha, c.gamma, c.epsilon, c.max_steps, c.episodes, c.runs, c.seed
     );
-    let published = qsd::paper::comparable(c);
+    let published = qsd::study::paper::comparable(c);
     let paper = published.is_some();
     if let Some(p) = &published {
         let _ = writeln!(
@@ -150,7 +150,7 @@ pub fn render(r: &SweepReport) -> String {
             n.total_distance,
             n.min_distance,
             n.episode_count,
-            qsd::tradeoff::fig8_score(n),
+            qsd::study::tradeoff::fig8_score(n),
             picks.join(", ")
         );
         let _ = writeln!(out, "{}", line.trim_end());

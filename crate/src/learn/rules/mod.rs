@@ -1,0 +1,230 @@
+//! Update rules: Q-learning (Eq. 1), Q-SD (Eq. 3) and its rivals (SARSA, Expected SARSA, a
+//! shaped-reward Q-SD and a position-aware Q-SD), one [`Rule`] per file. A rule owns its
+//! bootstrap, its target and its penalty; the loops of [`crate::run::learner`] own the table and the
+//! episode. Q and Q-SD ([`Fast`]) run on the optimised sparse loop, the rivals on the plain dense
+//! loop of [`crate::run::learner::rivals`] (which runs any rule, and is the fast loop's reference).
+
+use serde::{Deserialize, Serialize};
+
+mod aware;
+mod expected_sarsa;
+mod q;
+mod qsd;
+mod sarsa;
+mod shaped;
+
+pub use aware::Aware;
+pub use expected_sarsa::ExpectedSarsa;
+pub use q::QLearning;
+pub use qsd::Qsd;
+pub use sarsa::Sarsa;
+pub use shaped::Shaped;
+
+/// Which update the agent applies after each step (each variant is one [`Rule`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum Algorithm {
+    /// Q-learning, Eq. 1 ([`QLearning`]). Ignores the scale factor.
+    Q,
+    /// Q-SD, Eq. 3 exactly as printed ([`Qsd`]): the penalty stands *outside* the α bracket.
+    /// With `s = 0` it is bit-identical to [`Algorithm::Q`].
+    #[default]
+    Qsd,
+    /// SARSA with the Q-SD penalty ([`Sarsa`]).
+    Sarsa,
+    /// Expected SARSA with the Q-SD penalty ([`ExpectedSarsa`]).
+    ExpectedSarsa,
+    /// Shaped-reward Q-SD: the penalty inside the target, as a reward ([`Shaped`]).
+    Shaped,
+    /// Position-aware Q-SD: Eq. 3 on states that also hold the arm's cell ([`Aware`]).
+    Aware,
+}
+
+impl Algorithm {
+    /// The names accepted on the command line and in the URL.
+    pub const NAMES: &'static str = "q, qsd, sarsa, expected-sarsa, shaped, aware";
+
+    /// Every algorithm, in the order the names list them.
+    pub const ALL: [Algorithm; 6] = [
+        Algorithm::Q,
+        Algorithm::Qsd,
+        Algorithm::Sarsa,
+        Algorithm::ExpectedSarsa,
+        Algorithm::Shaped,
+        Algorithm::Aware,
+    ];
+
+    /// The algorithm's name (CLI, URL and JSON).
+    pub fn name(self) -> &'static str {
+        match self {
+            Algorithm::Q => "q",
+            Algorithm::Qsd => "qsd",
+            Algorithm::Sarsa => "sarsa",
+            Algorithm::ExpectedSarsa => "expected-sarsa",
+            Algorithm::Shaped => "shaped",
+            Algorithm::Aware => "aware",
+        }
+    }
+
+    /// `true` for the rules the optimised loop runs (the [`Fast`] ones: Q and Q-SD); the rivals
+    /// use a dense table.
+    pub fn fast(self) -> bool {
+        matches!(self, Algorithm::Q | Algorithm::Qsd)
+    }
+
+    /// Parses an algorithm name.
+    pub fn parse(name: &str) -> Option<Self> {
+        Algorithm::ALL.into_iter().find(|a| a.name() == name)
+    }
+}
+
+/// One update rule: how `Q(s, a)` changes after a step from `s` by `a` to `s'` with reward `r`,
+/// in the shape of Eq. 3, `Q ← Q + α[target − Q] − penalty` ([`learn`]). Each rule decides
+/// what the target bootstraps from, the target itself and the penalty outside the bracket; the
+/// loops call nothing else, so a rule's whole definition is its `impl`.
+///
+/// `scaled_distance` is the move's `s × dmetric` (the scale factor `scale` times the distance
+/// the arm moved): one name from the config to the loop.
+pub trait Rule {
+    /// The [`Algorithm`] this rule is.
+    const ALGORITHM: Algorithm;
+    /// On-policy: the next action is chosen (ε-greedily) *before* the update, and the bootstrap
+    /// reads it ([`Rule::bootstrap`]'s `next_action`); the agent then takes that action.
+    const ON_POLICY: bool = false;
+    /// The rule's states also hold the arm's cell (or "not moved yet"), so that a move's distance
+    /// depends only on the state and the action.
+    const POSITIONED: bool = false;
+
+    /// The value of `s'` the target bootstraps from: `next` is the row `Q(s', ·)`,
+    /// `next_action` the action already chosen in `s'` (on-policy rules only, `None` otherwise)
+    /// and `epsilon` the episode's ε. Never called for the terminal state `S_T`, whose value
+    /// is 0 (the loops bootstrap nothing from it). By default Eq. 1's `max_a' Q(s', a')`.
+    #[inline(always)]
+    fn bootstrap(next: &[f32], _next_action: Option<usize>, _epsilon: f32) -> f32 {
+        crate::learn::policy::max_value(next)
+    }
+
+    /// The target inside the α bracket from the step's reward `r`, the discount `γ`, the
+    /// bootstrapped value and the move's `scaled_distance`. By default Eq. 1's `r + γ · bootstrap`: the
+    /// distance stays out of the target.
+    #[inline(always)]
+    fn target(reward: f32, gamma: f32, bootstrap: f32, _scaled_distance: f32) -> f32 {
+        reward + gamma * bootstrap
+    }
+
+    /// What the update subtracts outside the α bracket for a move of `scaled_distance`. By
+    /// default Eq. 3's `s × dmetric`, all of it.
+    #[inline(always)]
+    fn penalty(scaled_distance: f32) -> f32 {
+        scaled_distance
+    }
+
+    /// The new `Q(s, a)` from its old value `q`: [`learn`] with this rule's target and penalty.
+    #[inline(always)]
+    fn update(
+        q: f32,
+        alpha: f32,
+        reward: f32,
+        gamma: f32,
+        bootstrap: f32,
+        scaled_distance: f32,
+    ) -> f32 {
+        learn(
+            q,
+            Self::target(reward, gamma, bootstrap, scaled_distance),
+            alpha,
+            Self::penalty(scaled_distance),
+        )
+    }
+}
+
+/// The rules the optimised loop of [`crate::run::learner`] runs: their bootstrap is
+/// `max_a Q(s', ·)` (Eq. 1), which that loop reads from its cached row summaries instead of the
+/// row, and they are off-policy on plain states. Bit-identical to the dense loop's results with
+/// the same rule (tested there).
+pub trait Fast: Rule {}
+
+/// Eq. 3 with a precomputed `penalty` ([`Rule::penalty`]): `q + α(target − q) − penalty`.
+///
+/// `x − (+0.0) == x` bit for bit for every `x` (`−0.0 − 0.0` is `−0.0`), so a zero penalty, which
+/// is what [`QLearning`] and Q-SD with `s = 0` both use, reproduces Eq. 1 exactly.
+#[inline(always)]
+pub fn learn(q: f32, target: f32, alpha: f32, penalty: f32) -> f32 {
+    q + alpha * (target - q) - penalty
+}
+
+/// Evaluates `$body` with the type `$R` standing for the [`Rule`] of the algorithm `$alg`: one
+/// `match`, then code specialised to the rule (the loops call it once per episode).
+macro_rules! with_rule {
+    ($alg:expr, $R:ident => $body:expr) => {
+        match $alg {
+            $crate::learn::rules::Algorithm::Q => {
+                type $R = $crate::learn::rules::QLearning;
+                $body
+            }
+            $crate::learn::rules::Algorithm::Qsd => {
+                type $R = $crate::learn::rules::Qsd;
+                $body
+            }
+            $crate::learn::rules::Algorithm::Sarsa => {
+                type $R = $crate::learn::rules::Sarsa;
+                $body
+            }
+            $crate::learn::rules::Algorithm::ExpectedSarsa => {
+                type $R = $crate::learn::rules::ExpectedSarsa;
+                $body
+            }
+            $crate::learn::rules::Algorithm::Shaped => {
+                type $R = $crate::learn::rules::Shaped;
+                $body
+            }
+            $crate::learn::rules::Algorithm::Aware => {
+                type $R = $crate::learn::rules::Aware;
+                $body
+            }
+        }
+    };
+}
+pub(crate) use with_rule;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_algorithm_is_its_rule() {
+        for alg in Algorithm::ALL {
+            assert_eq!(with_rule!(alg, R => R::ALGORITHM), alg);
+            assert_eq!(Algorithm::parse(alg.name()), Some(alg));
+        }
+    }
+
+    #[test]
+    fn qsd_step_by_hand() {
+        // Q = 0.5, r = 1, max Q' = 0.2, γ = 0.9, α = 0.3, s × d = 0.1 × √2.
+        let got = Qsd::update(0.5, 0.3, 1.0, 0.9, 0.2, 0.1 * 2f32.sqrt());
+        let want = 0.5 + 0.3 * (1.18 - 0.5) - 0.141_421_36;
+        assert!((got - want).abs() < 1e-6, "{got} vs {want}");
+    }
+
+    #[test]
+    fn zero_cost_is_q_learning_bit_for_bit() {
+        for &(q, r, b) in &[
+            (0.0f32, 1.0f32, 0.0f32),
+            (-0.0, -0.01, -0.0),
+            (0.3, -1.0, 0.7),
+            (-2.5, 0.7, -1.3),
+        ] {
+            let a = QLearning::update(q, 0.3, r, 0.9, b, 0.0);
+            let b = Qsd::update(q, 0.3, r, 0.9, b, 0.0);
+            assert_eq!(a.to_bits(), b.to_bits());
+        }
+    }
+
+    #[test]
+    fn q_learning_ignores_the_cost() {
+        let a = QLearning::update(0.3, 0.3, 1.0, 0.9, 0.5, 0.0);
+        let b = QLearning::update(0.3, 0.3, 1.0, 0.9, 0.5, 7.0);
+        assert_eq!(a.to_bits(), b.to_bits());
+    }
+}
