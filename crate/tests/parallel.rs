@@ -105,7 +105,7 @@ fn progress_is_monotonic_and_ends_at_the_total() {
 #[test]
 fn bad_scales_are_refused_as_the_sequential_sweep_refuses_them() {
     let base = checked(Preset::Paper3x3, 3, DistanceModel::Euclidean);
-    let too_many = vec![0.1; qsd::study::sweep::MAX_SCALES + 1];
+    let too_many = vec![0.1; qsd::config::schema::MAX_SCALES + 1];
     for scales in [&[][..], &[0.1, -1.0][..], &[f64::NAN][..], &too_many[..]] {
         let want = Sweep::new(&base, scales).unwrap_err();
         let got = parallel::sweep(&base, scales, 2, |_, _| {}).unwrap_err();

@@ -157,7 +157,9 @@ mod tests {
 
     #[test]
     fn the_largest_sweep_fits_one_worker() {
-        assert!(bytes_needed(&exps(100_000, crate::study::sweep::MAX_SCALES), 1) <= MEMORY_BUDGET);
+        assert!(
+            bytes_needed(&exps(100_000, crate::config::schema::MAX_SCALES), 1) <= MEMORY_BUDGET
+        );
     }
 
     #[test]

@@ -1,15 +1,13 @@
 //! Sweeps over the scale factor `s` (Tables III–VI, Fig. 8), computable all at once or a slice
 //! at a time.
 
+use crate::config::schema::MAX_SCALES;
 use crate::config::Checked;
 use crate::error::ConfigError;
 use crate::run::experiment::{Experiment, Partial};
 use crate::run::report::{ScaleResult, SweepReport, TrainReport};
 use crate::run::tables::normalise_rows;
 use crate::study::tradeoff;
-
-/// Most scale factors one sweep takes.
-pub const MAX_SCALES: usize = 64;
 
 /// A sweep's scale factors: `text` (read by [`crate::config::schema::parse_scales`]) when given, else
 /// the paper's for the configuration's preset (paper-3x3's when it names none), as `qsd sweep`

@@ -218,7 +218,7 @@ mod fields;
 mod parse;
 
 pub use fields::{FIELDS, MAX_SEED};
-pub use parse::parse_scales;
+pub use parse::{parse_scales, MAX_SCALES};
 
 #[cfg(test)]
 mod tests;

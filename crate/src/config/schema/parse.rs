@@ -5,6 +5,9 @@ use super::{field, Field};
 use crate::error::ConfigError;
 use crate::task::start::Start;
 
+/// Most scale factors one sweep takes.
+pub const MAX_SCALES: usize = 64;
+
 impl Field {
     fn out_of_range(&self, got: impl Into<String>) -> ConfigError {
         ConfigError::OutOfRange {
@@ -80,11 +83,11 @@ impl Field {
         }
     }
 
-    /// Reads a sweep's scale factors: 1 to [`crate::study::sweep::MAX_SCALES`], each in `scale`'s
+    /// Reads a sweep's scale factors: 1 to [`MAX_SCALES`], each in `scale`'s
     /// range (the messages are [`crate::study::sweep::experiments`]'s, which checks them again).
     pub fn parse_scales(&self, text: &str) -> Result<Vec<f64>, ConfigError> {
         let parts: Vec<&str> = text.split(',').collect();
-        let max = crate::study::sweep::MAX_SCALES;
+        let max = MAX_SCALES;
         if parts.len() > max || text.trim().is_empty() {
             let n = if text.trim().is_empty() {
                 0
