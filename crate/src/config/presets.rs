@@ -95,25 +95,12 @@ impl Preset {
         }
     }
 
-    /// The paper's published Tables III–VI for this grid ([`crate::study::paper`]).
-    pub fn published(self) -> crate::study::paper::Published {
-        match self {
-            Preset::Paper3x3 | Preset::Replica3x3 => crate::study::paper::PAPER_3X3,
-            Preset::Paper4x4 | Preset::Replica4x4 => crate::study::paper::PAPER_4X4,
-        }
-    }
-
     /// The replica preset of this preset's grid (itself for a replica).
     pub fn replica(self) -> Preset {
         match self {
             Preset::Paper3x3 | Preset::Replica3x3 => Preset::Replica3x3,
             Preset::Paper4x4 | Preset::Replica4x4 => Preset::Replica4x4,
         }
-    }
-
-    /// The paper's scale factors for this grid (Tables III–VI).
-    pub fn paper_scales(self) -> &'static [f64] {
-        self.published().scales
     }
 
     /// The full configuration.

@@ -9,6 +9,7 @@
 //! distances in cell units of the paper's `dmetric`, Algorithm 2). Our episode counts follow the
 //! exact rules of [`crate::run::tables`], which the paper describes only in words.
 
+use crate::config::presets::Preset;
 use crate::config::Config;
 use crate::run::tables::TableRow;
 use crate::task::layout::Layout;
@@ -108,6 +109,23 @@ impl Published {
     }
 }
 
+// The presets' share of the paper lives here, with the paper, so that `config` needs nothing of
+// `study`.
+impl Preset {
+    /// The paper's published Tables III–VI for this grid.
+    pub fn published(self) -> Published {
+        match self {
+            Preset::Paper3x3 | Preset::Replica3x3 => PAPER_3X3,
+            Preset::Paper4x4 | Preset::Replica4x4 => PAPER_4X4,
+        }
+    }
+
+    /// The paper's scale factors for this grid (Tables III–VI).
+    pub fn paper_scales(self) -> &'static [f64] {
+        self.published().scales
+    }
+}
+
 /// The published tables that `config`'s results can be set beside: those of the paper's grid
 /// when the layout is the paper's (its grid and objects) and distances are in cell units (the
 /// paper's `dmetric`; not metres, radians or seconds). Any α, ε, rule or step limit: the point is
@@ -124,7 +142,6 @@ pub fn comparable(config: &Config) -> Option<Published> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::config::presets::Preset;
     use crate::task::distance::DistanceModel;
 
     #[test]
