@@ -361,6 +361,24 @@ fn reason(e: &ConfigError) -> String {
         .to_string()
 }
 
+/// The result of `qsd play`: a loaded Q-table's greedy tour.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PlayReport {
+    /// The configuration the table was trained under.
+    pub config: Config,
+    /// The run (0-based).
+    pub run: u64,
+    /// Episodes the table had learned from.
+    pub episodes_trained: usize,
+    /// The greedy tour (ε = 0) of the table.
+    pub tour: GreedyTour,
+    /// The shortest cleaning tour's length ([`crate::task::optimum`]).
+    pub optimal_tour_length: f64,
+    /// How much further the tour moves than the shortest (0.31: 31% further); `null` when it
+    /// did not clean every free cell.
+    pub gap: Option<f64>,
+}
+
 impl LoadedAgent {
     /// The file as read.
     pub fn file(&self) -> &QFile {
@@ -389,13 +407,13 @@ impl LoadedAgent {
     }
 
     /// What `qsd play` prints: [`Self::greedy_tour`] against the shortest tour.
-    pub fn play(&self) -> crate::run::report::PlayReport {
+    pub fn play(&self) -> PlayReport {
         let c = self.checked.config();
         let optimal =
             crate::task::optimum::shortest_tour(self.checked.layout(), c.distance, c.start.cell())
                 .optimal_tour_length;
         let tour = self.greedy_tour();
-        crate::run::report::PlayReport {
+        PlayReport {
             config: c.clone(),
             run: self.file.run,
             episodes_trained: self.file.episodes_trained,

@@ -131,24 +131,6 @@ pub struct OptimumReport {
     pub optimum: crate::task::optimum::Optimum,
 }
 
-/// The result of `qsd play`: a loaded Q-table's greedy tour.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct PlayReport {
-    /// The configuration the table was trained under.
-    pub config: Config,
-    /// The run (0-based).
-    pub run: u64,
-    /// Episodes the table had learned from.
-    pub episodes_trained: usize,
-    /// The greedy tour (ε = 0) of the table.
-    pub tour: crate::inspect::GreedyTour,
-    /// The shortest cleaning tour's length ([`crate::task::optimum`]).
-    pub optimal_tour_length: f64,
-    /// How much further the tour moves than the shortest (0.31: 31% further); `null` when it
-    /// did not clean every free cell.
-    pub gap: Option<f64>,
-}
-
 /// The JSON text `qsd train|sweep --format json` prints and the page exports, byte for byte.
 /// NaN (an episode no run reached) is written as `null`.
 pub fn to_json<T: Serialize>(report: &T) -> String {

@@ -9,7 +9,8 @@
 
 use crate::args::Format;
 use crate::{reproduce_table, sweep_table};
-use qsd::run::report::{OptimumReport, PlayReport, SweepReport, TrainReport};
+use qsd::inspect::qfile::PlayReport;
+use qsd::run::report::{OptimumReport, SweepReport, TrainReport};
 use qsd::run::tables::TableRow;
 use qsd::study::compare::CompareReport;
 use qsd::study::export::csv;
