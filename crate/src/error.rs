@@ -49,16 +49,6 @@ impl ConfigError {
         }
     }
 
-    /// What the field allows, as the schema states it (`None` for a field outside the schema).
-    pub fn allowed(&self) -> Option<&'static str> {
-        match self {
-            ConfigError::OutOfRange { allowed, .. } => Some(allowed),
-            ConfigError::Invalid { field, .. } => {
-                crate::config::schema::by_flag(field).map(|f| f.allowed)
-            }
-        }
-    }
-
     /// The value refused, when the error is about one number.
     pub fn got(&self) -> Option<&str> {
         match self {

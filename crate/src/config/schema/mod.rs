@@ -8,6 +8,7 @@
 //! [`crate::resolve()`] turns a preset plus the fields given into a [`crate::Config`].
 
 use crate::config::presets::Preset;
+use crate::error::ConfigError;
 use crate::learn::rules::Algorithm;
 use crate::task::distance::DistanceModel;
 use crate::task::success::Success;
@@ -201,6 +202,18 @@ pub fn by_flag(flag: &str) -> Option<&'static Field> {
 /// The field with this CLI flag; for names the core itself uses, so a miss is a bug.
 pub(crate) fn field(flag: &str) -> &'static Field {
     by_flag(flag).unwrap_or_else(|| panic!("schema: no field {flag}"))
+}
+
+// An error's `allowed` text is the schema's, so it is read here: `error` is a leaf that knows no
+// schema.
+impl ConfigError {
+    /// What the field allows, as the schema states it (`None` for a field outside the schema).
+    pub fn allowed(&self) -> Option<&'static str> {
+        match self {
+            ConfigError::OutOfRange { allowed, .. } => Some(allowed),
+            ConfigError::Invalid { field, .. } => by_flag(field).map(|f| f.allowed),
+        }
+    }
 }
 
 /// One line of `--help` for a field: its help, unit and what it allows.
