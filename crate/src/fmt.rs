@@ -28,7 +28,7 @@ fn unsafe_to_show(c: char) -> bool {
         || matches!(c, '\u{200B}'..='\u{200F}' | '\u{202A}'..='\u{202E}' | '\u{2066}'..='\u{2069}' | '\u{FEFF}')
 }
 
-/// `text` with every character [`unsafe_to_show`] written as a Rust escape (`\u{1b}`), so a
+/// `text` with every character `unsafe_to_show` written as a Rust escape (`\u{1b}`), so a
 /// message that quotes a file's key or a flag's value cannot set a terminal's title, clear the
 /// screen or reorder the line. A backslash stays a backslash.
 pub fn printable(text: &str) -> String {

@@ -3,7 +3,7 @@
 //! average reward (Fig. 5), the success rate (Fig. 6) and the average distance per step (Fig. 7):
 //! A's mean, B's, the difference B − A and its 95% confidence interval; for the distance also
 //! the difference relative to A. One sentence says it, with labels naming the settings that
-//! differ ([`labels`]), e.g. "s = 0.20 vs s = 0.00, episodes 51–100: distance per step −3.1%
+//! differ (`labels`), e.g. "s = 0.20 vs s = 0.00, episodes 51–100: distance per step −3.1%
 //! (95% CI −4.0 to −2.2%), success −2.4 points (95% CI −4.1 to −0.7)".
 //!
 //! # What the interval is, exactly

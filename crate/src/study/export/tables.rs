@@ -77,7 +77,7 @@ pub fn write(out: &mut impl Write, r: &SweepReport) -> io::Result<()> {
     Ok(())
 }
 
-/// [`write`] as text.
+/// [`write()`] as text.
 pub fn text(r: &SweepReport) -> String {
     to_text(|out| write(out, r))
 }

@@ -3,7 +3,7 @@
 //! shaded (±1.96 standard errors, `curves_stderr`); the normalised metrics against `s` (Fig. 8)
 //! with a marker at every swept `s` and the picks marked (ours by the Fig. 8 rule, ours
 //! balanced, [`crate::study::tradeoff`], and the paper's own, Section V); and, for the paper's layouts,
-//! the reproduction figure ([`reproduction`]): Tables III–VI's maximum success, total and
+//! the reproduction figure (`reproduction`): Tables III–VI's maximum success, total and
 //! minimum distance against `s`, ours with 95% intervals beside the published points.
 //! Every title names the configuration. Native only: plotters' text measuring needs a DOM on
 //! wasm, so the page draws its own charts (with the same palette, [`crate::study::palette`]).
