@@ -16,7 +16,7 @@ Needs target/release/qsd (cargo build --release). Prints every candidate's score
   the worst of the three first (<= 1 meets every bar), and whether the total distance dips and
   then rises with s (Table V's shape) as a tie-break.
 
-The paper's values come from the core (crate/src/paper.rs), as each sweep result's `paper` row.
+The paper's values come from the core (crate/src/study/paper.rs), as each sweep result's `paper` row.
 """
 import itertools, json, subprocess, sys
 from pathlib import Path

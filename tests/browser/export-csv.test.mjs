@@ -1,5 +1,5 @@
 // The page's data files are the CLI's, byte for byte, because the core writes them for both
-// (crate/src/export): Export CSV is `qsd train --format csv` and the sweep panel's Export
+// (crate/src/study/export): Export CSV is `qsd train --format csv` and the sweep panel's Export
 // tables CSV is `qsd sweep --format tables-csv` for the same settings (QSD_BIN is the release
 // `qsd` binary), on 3×3 and 4×4 and under several update rules. File names say what they hold.
 

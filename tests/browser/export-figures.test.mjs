@@ -1,4 +1,4 @@
-// Export figures draws what there is, under the core's words (crate/src/captions.rs: the
+// Export figures draws what there is, under the core's words (crate/src/study/captions.rs: the
 // titles `qsd figures` prints): after a sweep alone only the sweep's figures, after a Train
 // alone only the training ones, both when both. An SVG names its configuration and its
 // curves; a PNG is drawn at 2× (1920×1200); the export says it is working while it runs and

@@ -1,5 +1,5 @@
 // The Fig. 8 pick in context, under the sweep's tables: what the pick saves against s = 0 with
-// its 95% interval (the core's numbers, crate/src/pick.rs, never the page's own), the paper's
+// its 95% interval (the core's numbers, crate/src/study/pick.rs, never the page's own), the paper's
 // own picks (0.10 on 3×3, 0.08 on 4×4), and, for a teaching preset only, why its "paper"
 // columns are not meant to match.
 
