@@ -103,15 +103,15 @@ impl ConfigError {
         }
     }
 
-    /// An [`ConfigError::UnknownName`]: `got` is quoted here.
+    /// An [`ConfigError::UnknownName`]; `got` as the message shows it (quoted by the caller).
     pub fn unknown_name(
         field: &'static str,
-        got: &str,
+        got: String,
         allowed: impl Into<Cow<'static, str>>,
     ) -> Self {
         ConfigError::UnknownName {
             field,
-            got: crate::fmt::quoted(got),
+            got,
             allowed: allowed.into(),
         }
     }
@@ -139,17 +139,6 @@ impl ConfigError {
             | ConfigError::Repeated { field, .. }
             | ConfigError::TooLarge { field, .. }
             | ConfigError::Invalid { field, .. } => field,
-        }
-    }
-
-    /// What the field allows: the error's own range or names, else the schema's words for the
-    /// field (`None` for a field outside the schema).
-    pub fn allowed(&self) -> Option<&str> {
-        match self {
-            ConfigError::OutOfRange { allowed, .. } | ConfigError::UnknownName { allowed, .. } => {
-                Some(allowed)
-            }
-            _ => crate::schema::by_flag(self.field()).map(|f| f.allowed),
         }
     }
 
@@ -242,7 +231,7 @@ impl std::error::Error for ConfigError {}
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::presets::Preset;
+    use crate::config::presets::Preset;
 
     /// One real refusal of each kind, from the code that makes it, taken apart as the page
     /// receives it: the kind, the field, what is allowed, the value and the reason, and a
@@ -251,7 +240,7 @@ mod tests {
     fn every_kind_is_made_somewhere_and_taken_apart_whole() {
         let problems = |pairs: &[(&str, &str)]| crate::resolve(pairs.iter().copied()).problems;
         let mut aware = Preset::Paper3x3.config();
-        aware.algorithm = crate::rules::Algorithm::Aware;
+        aware.algorithm = crate::learn::rules::Algorithm::Aware;
         aware.grid = "4x5".into();
         aware.objects = vec![0, 1, 2, 3, 4];
         // (the error, its kind, field, allowed and got)
@@ -281,7 +270,7 @@ mod tests {
                 problems(&[("algorithm", "greedy")]).remove(0),
                 "unknown-name",
                 "algorithm",
-                Some(crate::rules::Algorithm::NAMES),
+                Some(crate::learn::rules::Algorithm::NAMES),
                 Some("\"greedy\""),
             ),
             (
@@ -299,7 +288,7 @@ mod tests {
                 Some("\"2\""),
             ),
             (
-                crate::layout::Layout::new(5, 5, &[]).unwrap_err(),
+                crate::task::layout::Layout::new(5, 5, &[]).unwrap_err(),
                 "too-large",
                 "grid",
                 Some("ROWSxCOLS, each 1 to 8 (e.g. 3x3)"),
@@ -309,11 +298,11 @@ mod tests {
                 aware.check().unwrap_err(),
                 "too-large",
                 "algorithm",
-                Some(crate::rules::Algorithm::NAMES),
+                Some(crate::learn::rules::Algorithm::NAMES),
                 None,
             ),
             (
-                crate::layout::Layout::new(3, 3, &[9]).unwrap_err(),
+                crate::task::layout::Layout::new(3, 3, &[9]).unwrap_err(),
                 "invalid",
                 "objects",
                 Some("cells of the grid, 0-based, comma-separated, or none"),
