@@ -1,5 +1,5 @@
 // One owner per fact (issue 21): each update rule's words — its menu label and what its target
-// bootstraps from — are constants of its Rust file (crate/src/rules/*.rs), and the page reads
+// bootstraps from — are constants of its Rust file (crate/src/learn/rules/*.rs), and the page reads
 // them through the core's schema (`RULES`, state.js). This holds the page to that: no page
 // module repeats a rule's words, and none branches on a rule's name.
 
@@ -10,7 +10,7 @@ import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
-const RULES = join(ROOT, 'crate/src/rules');
+const RULES = join(ROOT, 'crate/src/learn/rules');
 const JS = join(ROOT, 'web/js');
 
 /** Every `const LABEL` / `const BOOTSTRAP_WORDS` string of the rules, with its file. */

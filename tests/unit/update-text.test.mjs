@@ -7,7 +7,7 @@ import assert from 'node:assert/strict';
 import { q3, short, updateText, choiceText } from '../../web/js/views/update-text.js';
 
 const config = { algorithm: 'qsd', alpha: 0.3, gamma: 0.9, scale: 0.1, epsilon: 0.14 };
-// The rules' words as the core's schema gives them (crate/src/rules/: Rule::BOOTSTRAP_WORDS, PENALTY_PLACE).
+// The rules' words as the core's schema gives them (crate/src/learn/rules/: Rule::BOOTSTRAP_WORDS, PENALTY_PLACE).
 const QSD = { bootstrap: 'max Q(S′,·)', penalty: 'outside' };
 const Q = { bootstrap: 'max Q(S′,·)', penalty: 'none' };
 const SHAPED = { bootstrap: 'max Q(S′,·)', penalty: 'inside' };

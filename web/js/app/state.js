@@ -95,14 +95,14 @@ export const DISTANCE_MODELS = Object.create(null);
 export const SUCCESS_DEFINITIONS = Object.create(null);
 
 /**
- * The figures' colour-blind-safe palette (Okabe–Ito, crate/src/palette.rs), `[{ name, hex }]`
+ * The figures' colour-blind-safe palette (Okabe–Ito, crate/src/study/palette.rs), `[{ name, hex }]`
  * in the order series take it: the CLI's figures and the page's charts draw with the same list.
  */
 export const PALETTE = [];
 
 /**
  * The core's update rules in words, by name: `{ label, short, bootstrap, penalty, positioned }`
- * (crate/src/rules/, each rule's own constants; `penalty`: 'none', 'outside' or 'inside').
+ * (crate/src/learn/rules/, each rule's own constants; `penalty`: 'none', 'outside' or 'inside').
  */
 export const RULES = Object.create(null);
 

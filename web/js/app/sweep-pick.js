@@ -1,5 +1,5 @@
 // The Fig. 8 pick in context under the sweep's tables: asked of the core (the worker's
-// figure-words message: crate/src/pick.rs) once a sweep is shown, after it finishes or is
+// figure-words message: crate/src/study/pick.rs) once a sweep is shown, after it finishes or is
 // restored after a reload. The tables stand without it.
 
 /**

@@ -1,4 +1,4 @@
-// The exported files, written by the core (crate/src/export through crate/src/web/export.rs):
+// The exported files, written by the core (crate/src/study/export through crate/src/web/export.rs):
 // the same functions as `qsd train|sweep --format csv|tables-csv`, so a download is byte for
 // byte the CLI's output, and named by the core (`qsd-train-3x3-qsd-s0.10-seed1.csv`).
 //
@@ -8,7 +8,7 @@
 //   { type: 'export-file', id, of: 'sweep', format: 'json'|'tables-csv', json }  json: the sweep's text
 //   → { type: 'export-file', id, name, text }   (a JSON export's text is `json` itself, verbatim)
 //
-// The figures' words (crate/src/captions.rs: what `qsd figures` prints), for the page's exported PNG/SVG:
+// The figures' words (crate/src/study/captions.rs: what `qsd figures` prints), for the page's exported PNG/SVG:
 //   { type: 'figure-words', id, of: 'train', config }   config: the run's
 //   { type: 'figure-words', id, of: 'sweep', json }     json: the sweep's text
 //   → { type: 'figure-words', id, words, pick, stem }   pick: a sweep's Fig. 8 curves, marked picks and

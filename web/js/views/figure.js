@@ -1,8 +1,8 @@
 // An exported figure: one chart (plot.js) under the core's words — its title naming the
-// configuration and the two lines under it (crate/src/captions.rs, the very words `qsd figures`
+// configuration and the two lines under it (crate/src/study/captions.rs, the very words `qsd figures`
 // prints) — with marked picks of s and a legend in the first corner of the plot that covers no
 // data (upper right, upper left, lower right, lower left), else beside the plot, as the CLI's
-// crate/src/figures/legend.rs places it. Drawn by either painter: the SVG export, and the PNG
+// crate/src/study/figures/legend.rs places it. Drawn by either painter: the SVG export, and the PNG
 // at 2× on a canvas. It knows nothing of the page.
 
 import { COLORS } from './canvas-util.js';

@@ -134,7 +134,7 @@ export class SweepView {
   /**
    * The Fig. 8 pick in context (or nothing, with null): what it saves against the smallest s,
    * with its 95% interval, the paper's own picks, and why a teaching preset's "paper" columns
-   * differ. `pick` is the core's (the binding `sweep_pick`: crate/src/pick.rs); nothing is
+   * differ. `pick` is the core's (the binding `sweep_pick`: crate/src/study/pick.rs); nothing is
    * computed here.
    */
   showPick(pick) {

@@ -1,7 +1,7 @@
 // One inspected move written out as its rule's update with the numbers in it
 // (Eq. 1, Eq. 3 or a rival's), and how the cell was chosen. Pure: a record of
 // the core's inspector (crate/src/inspect/mod.rs, MoveRecord), the config and
-// the rule's own words (crate/src/rules/, through the schema: what its target
+// the rule's own words (crate/src/learn/rules/, through the schema: what its target
 // bootstraps from, where its penalty stands) in, text out, so it is unit-tested
 // in Node (tests/unit/update-text.test.mjs). It knows no rule by name.
 
