@@ -9,7 +9,7 @@ import { q3, short, updateText, choiceText } from '../../web/js/views/update-tex
 const config = { algorithm: 'qsd', alpha: 0.3, gamma: 0.9, scale: 0.1, epsilon: 0.14 };
 // The rules' words as the core's schema gives them (crate/src/learn/rules/: Rule::BOOTSTRAP_WORDS, PENALTY_PLACE).
 const QSD = { bootstrap: 'max Q(S′,·)', penalty: 'outside' };
-const Q = { bootstrap: 'max Q(S′,·)', penalty: 'none' };
+const Q = { short: 'Q-learning', bootstrap: 'max Q(S′,·)', penalty: 'none' };
 const SHAPED = { bootstrap: 'max Q(S′,·)', penalty: 'inside' };
 // Move 2: from G5 to G7, 1.414 cells, reward 1, Q(S,a) 0 → 0.3 × 1 − 0.1 × 1.414 = 0.159.
 const move2 = {
@@ -39,7 +39,7 @@ test('Eq. 3 is written with the record’s numbers, the penalty outside the brac
 
 test('Eq. 1 has no penalty; shaped puts it inside the target', () => {
   assert.doesNotMatch(updateText(move2, { ...config, algorithm: 'q' }, Q).equation, /0\.1 × 1\.414/);
-  assert.match(updateText(move2, { ...config, algorithm: 'q' }, Q).penalty, /none/);
+  assert.equal(updateText(move2, { ...config, algorithm: 'q' }, Q).penalty, 'distance penalty: none (Q-learning ignores s)');
   assert.equal(updateText(move2, { ...config, algorithm: 'shaped' }, SHAPED).equation,
     'Q(S,a) ← 0.000 + 0.3 × [1 − 0.1 × 1.414 + 0.9 × 0.000 − 0.000] = 0.159');
 });

@@ -40,7 +40,7 @@ export function choiceText(record) {
  * @param {object} r a MoveRecord (q_before, reward, bootstrap, target, learning_step, penalty,
  *   distance, scaled_distance, q_after, terminated, truncated, explored, ties, action, arm, …)
  * @param {{alpha: number, gamma: number, scale: number}} config
- * @param {{bootstrap: string, penalty: 'none'|'outside'|'inside'}} rule the rule's words (the core's schema)
+ * @param {{short?: string, bootstrap: string, penalty: 'none'|'outside'|'inside'}} rule the rule's words (the core's schema)
  * @returns {{ equation: string, learning: string, penalty: string, bootstrap: string,
  *   choice: string, move: string, outcome: string }}
  */
@@ -59,7 +59,7 @@ export function updateText(r, config, rule) {
   const equation = `Q(S,a) ← ${qb} + ${a} × [${reward}${inside} + ${g} × ${boot} ${MINUS} ${qb}]${outside} = ${q3(r.q_after)}`;
   const learning = `learning step α × [target ${MINUS} Q(S,a)] = ${a} × [${q3(r.target)} ${MINUS} ${qb}] = ${q3(r.learning_step)}`;
   let penalty;
-  if (rule.penalty === 'none') penalty = 'distance penalty: none (this rule ignores s)';
+  if (rule.penalty === 'none') penalty = `distance penalty: none (${rule.short ?? 'this rule'} ignores s)`;
   else if (rule.penalty === 'inside') penalty = `distance penalty s × d = ${s} × ${d} = ${q3(r.scaled_distance)}, inside the target`;
   else penalty = `distance penalty s × d = ${s} × ${d} = ${q3(r.penalty)}`;
   const bootstrap = r.terminated
