@@ -3,8 +3,7 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { downloaded, launch, openLab, waitForStatus } from './harness.mjs';
+import { downloaded, launch, openLab, qsd, waitForStatus } from './harness.mjs';
 
 let env;
 before(async () => { env = await launch(); });
@@ -14,10 +13,8 @@ const SETTINGS = { grid: '3x3', runs: '20', episodes: '40', scale: '0.1', seed: 
 
 for (const algorithm of ['sarsa', 'aware']) {
   test(`${algorithm}: the page's result equals the CLI's`, async () => {
-    const bin = process.env.QSD_BIN;
-    assert.ok(bin, 'QSD_BIN is not set: point it at the release qsd binary');
     const args = ['train', ...Object.entries(SETTINGS).flatMap(([k, v]) => [`--${k}`, v]), '--algorithm', algorithm, '--format', 'json'];
-    const cli = execFileSync(bin, args, { encoding: 'utf8', maxBuffer: 64 << 20 });
+    const cli = qsd(args);
 
     const { page, errors } = await openLab(env, new URLSearchParams(SETTINGS).toString());
     await page.getByText('More settings').click(); // the select sits in the collapsed details

@@ -5,9 +5,7 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { existsSync } from 'node:fs';
-import { downloaded, launch, openLab, statusText, waitForStatus } from './harness.mjs';
+import { downloaded, launch, openLab, qsd, statusText, waitForStatus } from './harness.mjs';
 
 let env;
 before(async () => { env = await launch(); });
@@ -15,14 +13,6 @@ after(async () => { await env?.close(); });
 
 const STDERR_HEADER = 'success_rate_stderr,clean_success_rate_stderr,mean_reward_stderr,mean_steps_stderr,mean_episode_distance_stderr,mean_step_distance_stderr';
 const CSV_HEADER = `episode,success_rate,clean_success_rate,mean_reward,mean_steps,mean_episode_distance,mean_step_distance,${STDERR_HEADER}`;
-
-function qsd(args) {
-  const bin = process.env.QSD_BIN;
-  // Never skip silently: without the CLI there is nothing to compare with.
-  assert.ok(bin, 'QSD_BIN is not set: point it at the release qsd binary (e.g. QSD_BIN=target/release/qsd)');
-  assert.ok(existsSync(bin), `QSD_BIN=${bin} does not exist`);
-  return execFileSync(bin, args, { encoding: 'utf8', maxBuffer: 64 << 20 });
-}
 
 const flags = (settings) => Object.entries(settings).flatMap(([k, v]) => [`--${k}`, v]);
 

@@ -4,23 +4,13 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { existsSync } from 'node:fs';
-import { downloaded, launch, openLab, waitForStatus } from './harness.mjs';
+import { downloaded, launch, openLab, qsd, waitForStatus } from './harness.mjs';
 
 let env;
 before(async () => { env = await launch(); });
 after(async () => { await env?.close(); });
 
 const SETTINGS = { grid: '3x3', alpha: '0.3', gamma: '0.9', epsilon: '0.1', 'max-steps': '10', episodes: '100', runs: '50', scale: '0.1', seed: '1' };
-
-function qsdBin() {
-  const bin = process.env.QSD_BIN;
-  // Never skip silently: without the CLI there is nothing to compare with.
-  assert.ok(bin, 'QSD_BIN is not set: point it at the release qsd binary (e.g. QSD_BIN=target/release/qsd)');
-  assert.ok(existsSync(bin), `QSD_BIN=${bin} does not exist`);
-  return bin;
-}
 
 const trimNewline = (s) => s.replace(/\r?\n$/, '');
 
@@ -35,9 +25,8 @@ function firstDifference(a, b) {
 /** Trains on the page with `settings` in the URL hash; asserts Export JSON is byte for byte
  * what `qsd train` prints for the same flags. Returns the open page and the CLI's output. */
 async function exportEqualsCli(settings) {
-  const bin = qsdBin();
   const args = ['train', ...Object.entries(settings).flatMap(([k, v]) => [`--${k}`, v]), '--format', 'json'];
-  const cli = execFileSync(bin, args, { encoding: 'utf8', maxBuffer: 64 << 20 });
+  const cli = qsd(args);
 
   const hash = new URLSearchParams(settings).toString();
   const { page, errors } = await openLab(env, hash);

@@ -112,6 +112,19 @@ export async function downloaded(page, buttonName) {
   return { name: download.suggestedFilename(), text: await readFile(await download.path(), 'utf8') };
 }
 
+/**
+ * The native `qsd` (QSD_BIN, the release binary the page is compared with) run with `args`:
+ * its standard output. Never skips: without the CLI there is nothing to compare with.
+ * @param {string[]} args
+ * @param {{ maxBuffer?: number }} [options]
+ */
+export function qsd(args, { maxBuffer = 64 << 20 } = {}) {
+  const bin = process.env.QSD_BIN;
+  if (!bin) throw new Error('QSD_BIN is not set: point it at the release qsd binary (e.g. QSD_BIN=target/release/qsd)');
+  if (!existsSync(bin)) throw new Error(`QSD_BIN=${bin} does not exist`);
+  return execFileSync(bin, args, { encoding: 'utf8', maxBuffer });
+}
+
 /** Wait until the status live region contains `text`. */
 export async function waitForStatus(page, text, timeout = 30_000) {
   await page.waitForFunction((t) => document.querySelector('[role="status"]')?.textContent.includes(t), text, { timeout });

@@ -5,12 +5,10 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { existsSync } from 'node:fs';
 import { mkdir, mkdtemp, readFile, writeFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { launch, openLab, waitForStatus } from './harness.mjs';
+import { launch, openLab, qsd, waitForStatus } from './harness.mjs';
 import { loadCore } from './core-node.mjs';
 import { updateText } from '../../web/js/views/update-text.js';
 
@@ -143,12 +141,10 @@ test('the run picker inspects another run; the greedy summary covers all runs', 
 });
 
 test('Save is byte for byte qsd train --save-q --run R; it loads back; a bad file is refused with the core’s message', async () => {
-  const bin = process.env.QSD_BIN;
-  assert.ok(bin && existsSync(bin), 'QSD_BIN must point at the release qsd binary');
   const dir = await mkdtemp(join(tmpdir(), 'qsd-q-'));
   const cliFile = join(dir, 'cli.json');
   const args = ['train', ...Object.entries(SETTINGS).flatMap(([k, v]) => [`--${k}`, v]), '--save-q', cliFile, '--run', '1'];
-  execFileSync(bin, args, { encoding: 'utf8', maxBuffer: 64 << 20 });
+  qsd(args);
   const cli = await readFile(cliFile, 'utf8');
 
   const { page, errors } = await openLab(env, HASH);
@@ -163,7 +159,7 @@ test('Save is byte for byte qsd train --save-q --run R; it loads back; a bad fil
   await page.waitForFunction(() => window.qsdLab.loadedQ);
   const loaded = await page.evaluate(() => window.qsdLab.loadedQ);
   assert.equal(loaded.text, cli, 'the loaded table writes back the same text');
-  const play = JSON.parse(execFileSync(bin, ['play', '--q', cliFile, '--format', 'json'], { encoding: 'utf8' }));
+  const play = JSON.parse(qsd(['play', '--q', cliFile, '--format', 'json']));
   assert.deepEqual(loaded.play.tour, play.tour, 'its greedy tour is qsd play’s');
   assert.match(await page.locator('#q-file-text').textContent(), /run 2 \(--run 1\)/);
   await page.locator('.inspector').screenshot({ path: `${SHOTS}/loaded-q-1280.png` });

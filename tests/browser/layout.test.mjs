@@ -3,7 +3,7 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openLab, waitForStatus } from './harness.mjs';
+import { launch, openLab, qsd, waitForStatus } from './harness.mjs';
 
 let env;
 before(async () => { env = await launch(); });
@@ -75,8 +75,6 @@ test('a 5x5 all-free layout shows the core’s size message by the editor and Tr
 });
 
 test('a custom table trains and exports exactly what `qsd train` prints for it', async () => {
-  const bin = process.env.QSD_BIN;
-  assert.ok(bin, 'QSD_BIN is not set: point it at the release qsd binary');
   const { page, errors } = await openLab(env, 'grid=2x4&objects=1&runs=30&episodes=40&scale=0.1');
   await page.waitForFunction(() => window.qsdLab.armPoseCount === 8);
   await page.getByRole('button', { name: 'Train', exact: true }).click();
@@ -86,9 +84,8 @@ test('a custom table trains and exports exactly what `qsd train` prints for it',
     page.getByRole('button', { name: 'Export JSON' }).click(),
   ]);
   const { readFile } = await import('node:fs/promises');
-  const { execFileSync } = await import('node:child_process');
   const text = await readFile(await download.path(), 'utf8');
-  const cli = execFileSync(bin, ['train', '--grid', '2x4', '--objects', '1', '--runs', '30', '--episodes', '40', '--scale', '0.1', '--format', 'json'], { encoding: 'utf8', maxBuffer: 64 << 20 });
+  const cli = qsd(['train', '--grid', '2x4', '--objects', '1', '--runs', '30', '--episodes', '40', '--scale', '0.1', '--format', 'json']);
   assert.ok(text.trimEnd() === cli.trimEnd(), 'the custom-table JSON equals the CLI output');
   assert.deepEqual(errors, []);
   await page.close();

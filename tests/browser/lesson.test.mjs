@@ -8,10 +8,9 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { existsSync, readdirSync, readFileSync } from 'node:fs';
+import { readdirSync, readFileSync } from 'node:fs';
 import { readFile } from 'node:fs/promises';
-import { launch, openLab, waitForStatus } from './harness.mjs';
+import { launch, openLab, qsd, waitForStatus } from './harness.mjs';
 import { holds } from '../../web/js/panels/lesson-facts.js';
 
 const LESSONS = new URL('../../web/lessons/', import.meta.url);
@@ -21,14 +20,6 @@ const lessonOf = (name) => JSON.parse(readFileSync(new URL(`${name}.json`, LESSO
 let env;
 before(async () => { env = await launch(); });
 after(async () => { await env?.close(); });
-
-function qsdBin() {
-  const bin = process.env.QSD_BIN;
-  // Never skip silently: without the CLI there is nothing to check the facts against.
-  assert.ok(bin, 'QSD_BIN is not set: point it at the release qsd binary (e.g. QSD_BIN=target/release/qsd)');
-  assert.ok(existsSync(bin), `QSD_BIN=${bin} does not exist`);
-  return bin;
-}
 
 /** The CLI's flags for a core config (the JSON's snake_case keys are its flags' names). */
 function flagsOf(config) {
@@ -49,7 +40,7 @@ function cli(args) {
   const key = args.join(' ');
   // Training is spread over one thread: four engineers share two cores (the output is the same for any count).
   const threads = args[0] === 'optimum' ? [] : ['--threads', '1'];
-  if (!cliCache.has(key)) cliCache.set(key, execFileSync(qsdBin(), [...args, ...threads, '--format', 'json'], { encoding: 'utf8', maxBuffer: 256 << 20 }));
+  if (!cliCache.has(key)) cliCache.set(key, qsd([...args, ...threads, '--format', 'json'], { maxBuffer: 256 << 20 }));
   return cliCache.get(key);
 }
 

@@ -8,7 +8,7 @@ import { execFileSync } from 'node:child_process';
 import { cp, mkdtemp, readFile, rm, writeFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { downloaded, launch, waitEngineReady, waitForStatus } from './harness.mjs';
+import { downloaded, launch, qsd, waitEngineReady, waitForStatus } from './harness.mjs';
 import { startServer, WEB_ROOT } from './server.mjs';
 
 const MANIFEST = join(WEB_ROOT, '..', 'scripts', 'lib', 'build_manifest.py');
@@ -24,8 +24,6 @@ async function openControlled(page, url) {
 }
 
 test('offline after the first visit: it loads, trains, opens a lesson and exports the CLI’s JSON', async () => {
-  const bin = process.env.QSD_BIN;
-  assert.ok(bin, 'QSD_BIN is not set: point it at the release qsd binary');
   const page = await env.context.newPage();
   const errors = [];
   page.on('pageerror', (e) => errors.push(e.message));
@@ -38,7 +36,7 @@ test('offline after the first visit: it loads, trains, opens a lesson and export
     await page.getByRole('button', { name: 'Train', exact: true }).click();
     await waitForStatus(page, 'Finished');
     const { text } = await downloaded(page, 'Export JSON');
-    const cli = execFileSync(bin, ['train', '--runs', '30', '--scale', '0.1', '--format', 'json'], { encoding: 'utf8' });
+    const cli = qsd(['train', '--runs', '30', '--scale', '0.1', '--format', 'json']);
     assert.equal(text.trimEnd(), cli.trimEnd());
     // A sweep's pool workers load the core from the copy too.
     await page.getByLabel('Scales', { exact: true }).fill('0,0.2');

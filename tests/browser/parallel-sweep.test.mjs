@@ -3,8 +3,7 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { downloaded, launch, openLab, waitForStatus } from './harness.mjs';
+import { downloaded, launch, openLab, qsd, waitForStatus } from './harness.mjs';
 
 let env;
 before(async () => {
@@ -15,8 +14,6 @@ before(async () => {
 after(async () => { await env?.close(); });
 
 test('a sweep on 2 workers exports the CLI’s sweep JSON byte for byte', async () => {
-  const bin = process.env.QSD_BIN;
-  assert.ok(bin, 'QSD_BIN is not set: point it at the release qsd binary');
   const { page, errors } = await openLab(env, 'runs=20&episodes=40&objects=4,7');
   await page.getByLabel('Scales', { exact: true }).fill('0,0.1,0.2');
   await page.getByRole('button', { name: 'Run sweep', exact: true }).click();
@@ -24,7 +21,7 @@ test('a sweep on 2 workers exports the CLI’s sweep JSON byte for byte', async 
   assert.equal(await page.evaluate(() => window.qsdLab.sweepWorkers), 2);
   assert.equal(await page.locator('#sweep-success tr').count(), 3);
   const { text } = await downloaded(page, 'Export sweep JSON');
-  const cli = execFileSync(bin, ['sweep', '--preset', 'paper-3x3', '--objects', '4,7', '--runs', '20', '--episodes', '40', '--scales', '0,0.1,0.2', '--format', 'json'], { encoding: 'utf8', maxBuffer: 64 << 20 });
+  const cli = qsd(['sweep', '--preset', 'paper-3x3', '--objects', '4,7', '--runs', '20', '--episodes', '40', '--scales', '0,0.1,0.2', '--format', 'json']);
   assert.ok(text.trimEnd() === cli.trimEnd(), 'the parallel sweep JSON equals the CLI output');
   assert.deepEqual(errors, []);
   await page.close();

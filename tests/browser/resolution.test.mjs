@@ -3,8 +3,7 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { launch, openLab, waitEngineReady } from './harness.mjs';
+import { launch, openLab, qsd, waitEngineReady } from './harness.mjs';
 
 let env;
 before(async () => { env = await launch(); });
@@ -38,8 +37,6 @@ const CASES = [
 ];
 
 test('a link and the same qsd flags resolve to identical configs', async () => {
-  const bin = process.env.QSD_BIN;
-  assert.ok(bin, 'QSD_BIN is not set: point it at the release qsd binary');
   const { page, errors } = await openLab(env);
   for (const keys of CASES) {
     const common = [['runs', '1'], ['episodes', '1']];
@@ -50,7 +47,7 @@ test('a link and the same qsd flags resolve to identical configs', async () => {
     await waitEngineReady(page, 30_000);
     const shown = await page.evaluate(() => window.qsdLab.config);
     const flags = all.flatMap(([k, v]) => [`--${k}`, v]);
-    const cli = JSON.parse(execFileSync(bin, ['train', ...flags, '--format', 'json'], { encoding: 'utf8' }));
+    const cli = JSON.parse(qsd(['train', ...flags, '--format', 'json']));
     assert.deepEqual(shown, cli.config, `#${hash} vs qsd train ${flags.join(' ')}`);
   }
   assert.deepEqual(errors, []);

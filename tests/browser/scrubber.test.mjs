@@ -7,11 +7,10 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
 import { mkdtemp, readFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { launch, openLab } from './harness.mjs';
+import { launch, openLab, qsd } from './harness.mjs';
 
 let env;
 let dir;
@@ -25,11 +24,9 @@ const settled = (page) => page.evaluate(() => window.qsdLab.settled());
 
 /** Q(start state, ·) of run `run` after `episodes` episodes, from the native CLI's Q-table file. */
 function nativeStartRow(settings, run, episodes) {
-  const bin = process.env.QSD_BIN;
-  assert.ok(bin, 'QSD_BIN is not set: point it at the release qsd binary');
   const file = join(dir, `q-${run}-${episodes}.json`);
   const args = ['train', ...Object.entries({ ...settings, episodes: String(episodes) }).flatMap(([k, v]) => [`--${k}`, v]), '--run', String(run), '--save-q', file, '--format', 'json'];
-  execFileSync(bin, args, { encoding: 'utf8', maxBuffer: 64 << 20 });
+  qsd(args);
   return readFile(file, 'utf8').then((text) => {
     const q = JSON.parse(text);
     const start = q.rows.find((r) => /^[0-]+$/.test(r.state) && r.arm === undefined);

@@ -3,8 +3,7 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { launch, openLab, waitForStatus } from './harness.mjs';
+import { launch, openLab, qsd, waitForStatus } from './harness.mjs';
 
 let env;
 before(async () => { env = await launch(); });
@@ -13,10 +12,8 @@ after(async () => { await env?.close(); });
 const FLAGS = { preset: 'replica-3x3', runs: '50', scale: '0.1', seed: '3' };
 
 function cli(extra = {}) {
-  const bin = process.env.QSD_BIN;
-  assert.ok(bin, 'QSD_BIN is not set: point it at the release qsd binary');
   const args = ['train', ...Object.entries({ ...FLAGS, ...extra }).flatMap(([k, v]) => [`--${k}`, v]), '--format', 'json'];
-  return JSON.parse(execFileSync(bin, args, { encoding: 'utf8', maxBuffer: 64 << 20 }));
+  return JSON.parse(qsd(args));
 }
 
 /** The success chart's value for the current run at the last episode, as its label states it. */

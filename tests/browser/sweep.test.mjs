@@ -3,16 +3,13 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { downloaded, launch, openLab, waitEngineReady, waitForStatus } from './harness.mjs';
+import { downloaded, launch, openLab, qsd, waitEngineReady, waitForStatus } from './harness.mjs';
 
 let env;
 before(async () => { env = await launch(); });
 after(async () => { await env?.close(); });
 
 test('a sweep fills the tables, marks the optimum and exports the CLI’s JSON', async () => {
-  const bin = process.env.QSD_BIN;
-  assert.ok(bin, 'QSD_BIN is not set: point it at the release qsd binary');
   const { page, errors } = await openLab(env, 'runs=20&episodes=40');
   await page.getByLabel('Scales', { exact: true }).fill('0,0.1,0.2');
   await page.getByRole('button', { name: 'Run sweep', exact: true }).click();
@@ -23,7 +20,7 @@ test('a sweep fills the tables, marks the optimum and exports the CLI’s JSON',
   assert.equal(await page.evaluate(() => document.querySelector('progress').value), 1);
 
   const { text } = await downloaded(page, 'Export sweep JSON');
-  const cli = execFileSync(bin, ['sweep', '--grid', '3x3', '--runs', '20', '--episodes', '40', '--scales', '0,0.1,0.2', '--format', 'json'], { encoding: 'utf8', maxBuffer: 64 << 20 });
+  const cli = qsd(['sweep', '--grid', '3x3', '--runs', '20', '--episodes', '40', '--scales', '0,0.1,0.2', '--format', 'json']);
   assert.ok(text.trimEnd() === cli.trimEnd(), 'the sweep JSON equals the CLI output');
   const { optimum_scale: optimum, balanced_scale: balanced } = JSON.parse(cli);
   const summary = await page.locator('#sweep-summary').textContent();

@@ -5,9 +5,7 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { existsSync } from 'node:fs';
-import { launch, openLab, waitForStatus } from './harness.mjs';
+import { launch, openLab, qsd, waitForStatus } from './harness.mjs';
 
 let env;
 before(async () => { env = await launch(); });
@@ -16,10 +14,8 @@ after(async () => { await env?.close(); });
 const SETTINGS = { preset: 'paper-4x4', runs: '200', scale: '0.06' };
 
 function cliTrain() {
-  const bin = process.env.QSD_BIN;
-  assert.ok(bin && existsSync(bin), 'QSD_BIN must point at the release qsd binary');
   const args = ['train', ...Object.entries(SETTINGS).flatMap(([k, v]) => [`--${k}`, v]), '--format', 'json'];
-  return execFileSync(bin, args, { encoding: 'utf8', maxBuffer: 64 << 20 }).replace(/\n$/, '');
+  return qsd(args).replace(/\n$/, '');
 }
 
 async function trainedJson(page) {
