@@ -85,7 +85,7 @@ impl Checked {
 
     /// What the shortest cleaning tour depends on, as one text: the layout (grid and objects),
     /// the distance model and the start rule, not `s`, α or the rule. Two configurations with
-    /// the same key have the same [`crate::optimum::shortest_tour`]; a sweep shares one solve,
+    /// the same key have the same [`crate::task::optimum::shortest_tour`]; a sweep shares one solve,
     /// and the page keeps one until the key changes.
     pub fn optimum_key(&self) -> String {
         let c = &self.config;

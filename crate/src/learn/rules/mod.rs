@@ -3,69 +3,78 @@
 //! bootstrap, its target and its penalty; the loops of [`crate::run::learner`] own the table and the
 //! episode. Q and Q-SD ([`Fast`]) run on the optimised sparse loop, the rivals on the plain dense
 //! loop of [`crate::run::learner::rivals`] (which runs any rule, and is the fast loop's reference).
+//!
+//! Adding a rule: a new file with its `impl Rule` (its update and its words for the page) and one
+//! entry in the `rules!` list below; the CLI, the schema, the page's menus and its update text
+//! follow from them.
 
 use serde::{Deserialize, Serialize};
 
-mod aware;
-mod expected_sarsa;
-mod q;
-mod qsd;
-mod sarsa;
-mod shaped;
+/// Declares the rules from one list: each entry is a variant of [`Algorithm`] with its docs, its
+/// name (CLI, URL, JSON), its file and its [`Rule`] type. It writes the enum, `NAMES`, `ALL`,
+/// `name()` and the `with_rule!` dispatch, so adding a rule is a new file and one entry. (`$d`
+/// is a literal `$`, for the macro this one writes.)
+macro_rules! rules {
+    ($d:tt $( $(#[$meta:meta])* $variant:ident = $name:literal in $file:ident :: $Rule:ident ),+ $(,)?) => {
+        $( mod $file; pub use $file::$Rule; )+
 
-pub use aware::Aware;
-pub use expected_sarsa::ExpectedSarsa;
-pub use q::QLearning;
-pub use qsd::Qsd;
-pub use sarsa::Sarsa;
-pub use shaped::Shaped;
+        /// Which update the agent applies after each step (each variant is one [`Rule`]).
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+        pub enum Algorithm {
+            $( $(#[$meta])* #[serde(rename = $name)] $variant, )+
+        }
 
-/// Which update the agent applies after each step (each variant is one [`Rule`]).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "kebab-case")]
-pub enum Algorithm {
+        impl Algorithm {
+            /// The names accepted on the command line and in the URL.
+            pub const NAMES: &'static str = rules!(@join $($name),+);
+
+            /// Every algorithm, in the order the names list them.
+            pub const ALL: [Algorithm; [$(stringify!($variant)),+].len()] = [$(Algorithm::$variant),+];
+
+            /// The algorithm's name (CLI, URL and JSON).
+            pub fn name(self) -> &'static str {
+                match self {
+                    $( Algorithm::$variant => $name, )+
+                }
+            }
+        }
+
+        /// Evaluates `$body` with the type `$R` standing for the [`Rule`] of the algorithm
+        /// `$alg`: one `match`, then code specialised to the rule (the loops call it once per
+        /// episode).
+        macro_rules! with_rule {
+            ($d alg:expr, $d R:ident => $d body:expr) => {
+                match $d alg {
+                    $( $crate::learn::rules::Algorithm::$variant => {
+                        type $d R = $crate::learn::rules::$Rule;
+                        $d body
+                    } )+
+                }
+            };
+        }
+        pub(crate) use with_rule;
+    };
+    (@join $first:literal $(, $rest:literal)*) => { concat!($first $(, ", ", $rest)*) };
+}
+
+rules! { $
     /// Q-learning, Eq. 1 ([`QLearning`]). Ignores the scale factor.
-    Q,
+    Q = "q" in q::QLearning,
     /// Q-SD, Eq. 3 exactly as printed ([`Qsd`]): the penalty stands *outside* the α bracket.
     /// With `s = 0` it is bit-identical to [`Algorithm::Q`].
     #[default]
-    Qsd,
+    Qsd = "qsd" in qsd::Qsd,
     /// SARSA with the Q-SD penalty ([`Sarsa`]).
-    Sarsa,
+    Sarsa = "sarsa" in sarsa::Sarsa,
     /// Expected SARSA with the Q-SD penalty ([`ExpectedSarsa`]).
-    ExpectedSarsa,
+    ExpectedSarsa = "expected-sarsa" in expected_sarsa::ExpectedSarsa,
     /// Shaped-reward Q-SD: the penalty inside the target, as a reward ([`Shaped`]).
-    Shaped,
+    Shaped = "shaped" in shaped::Shaped,
     /// Position-aware Q-SD: Eq. 3 on states that also hold the arm's cell ([`Aware`]).
-    Aware,
+    Aware = "aware" in aware::Aware,
 }
 
 impl Algorithm {
-    /// The names accepted on the command line and in the URL.
-    pub const NAMES: &'static str = "q, qsd, sarsa, expected-sarsa, shaped, aware";
-
-    /// Every algorithm, in the order the names list them.
-    pub const ALL: [Algorithm; 6] = [
-        Algorithm::Q,
-        Algorithm::Qsd,
-        Algorithm::Sarsa,
-        Algorithm::ExpectedSarsa,
-        Algorithm::Shaped,
-        Algorithm::Aware,
-    ];
-
-    /// The algorithm's name (CLI, URL and JSON).
-    pub fn name(self) -> &'static str {
-        match self {
-            Algorithm::Q => "q",
-            Algorithm::Qsd => "qsd",
-            Algorithm::Sarsa => "sarsa",
-            Algorithm::ExpectedSarsa => "expected-sarsa",
-            Algorithm::Shaped => "shaped",
-            Algorithm::Aware => "aware",
-        }
-    }
-
     /// `true` for the rules the optimised loop runs (the [`Fast`] ones: Q and Q-SD); the rivals
     /// use a dense table.
     pub fn fast(self) -> bool {
@@ -192,40 +201,6 @@ pub fn learn(q: f32, target: f32, alpha: f32, penalty: f32) -> f32 {
     q + alpha * (target - q) - penalty
 }
 
-/// Evaluates `$body` with the type `$R` standing for the [`Rule`] of the algorithm `$alg`: one
-/// `match`, then code specialised to the rule (the loops call it once per episode).
-macro_rules! with_rule {
-    ($alg:expr, $R:ident => $body:expr) => {
-        match $alg {
-            $crate::learn::rules::Algorithm::Q => {
-                type $R = $crate::learn::rules::QLearning;
-                $body
-            }
-            $crate::learn::rules::Algorithm::Qsd => {
-                type $R = $crate::learn::rules::Qsd;
-                $body
-            }
-            $crate::learn::rules::Algorithm::Sarsa => {
-                type $R = $crate::learn::rules::Sarsa;
-                $body
-            }
-            $crate::learn::rules::Algorithm::ExpectedSarsa => {
-                type $R = $crate::learn::rules::ExpectedSarsa;
-                $body
-            }
-            $crate::learn::rules::Algorithm::Shaped => {
-                type $R = $crate::learn::rules::Shaped;
-                $body
-            }
-            $crate::learn::rules::Algorithm::Aware => {
-                type $R = $crate::learn::rules::Aware;
-                $body
-            }
-        }
-    };
-}
-pub(crate) use with_rule;
-
 impl Algorithm {
     /// The rule's [`Words`], from its [`Rule`] constants.
     pub fn words(self) -> Words {
@@ -249,7 +224,18 @@ mod tests {
         for alg in Algorithm::ALL {
             assert_eq!(with_rule!(alg, R => R::ALGORITHM), alg);
             assert_eq!(Algorithm::parse(alg.name()), Some(alg));
+            let json = serde_json::to_string(&alg).unwrap();
+            assert_eq!(
+                json,
+                format!("\"{}\"", alg.name()),
+                "JSON writes the rule's name"
+            );
         }
+        assert_eq!(
+            Algorithm::NAMES,
+            "q, qsd, sarsa, expected-sarsa, shaped, aware"
+        );
+        assert_eq!(Algorithm::default(), Algorithm::Qsd);
     }
 
     /// Each rule's words say what its code does: where `s × dmetric` enters the update, and
