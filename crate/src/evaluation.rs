@@ -96,6 +96,67 @@ impl GreedyTotals {
         }
     }
 
+    /// These sums as words for [`crate::split`].
+    pub(crate) fn write(&self, w: &mut crate::split::Writer) {
+        for v in [self.runs, self.successes, self.steps] {
+            w.u64(v);
+        }
+        w.i128(self.distance);
+        w.i128(self.tour_distance);
+        let (lo, hi) = self.tour_range.unwrap_or((f64::NAN, f64::NAN));
+        w.u64(u64::from(self.tour_range.is_some()));
+        w.f64(lo);
+        w.f64(hi);
+        w.u64(self.gap_histogram.len() as u64);
+        self.gap_histogram.iter().for_each(|&n| w.u64(n));
+        w.u64(u64::from(self.first.is_some()));
+        if let Some((run, ep, seq)) = &self.first {
+            w.u64(*run);
+            w.u64(u64::from(ep.terminated) | u64::from(ep.touched_object) << 1);
+            w.u64(u64::from(ep.steps));
+            w.f64(ep.reward);
+            w.f64(ep.distance);
+            w.bytes(seq);
+        }
+    }
+
+    /// Reads back what [`GreedyTotals::write`] wrote.
+    pub(crate) fn read(r: &mut crate::split::Reader<'_>) -> Option<GreedyTotals> {
+        let (runs, successes, steps) = (r.u64()?, r.u64()?, r.u64()?);
+        let (distance, tour_distance) = (r.i128()?, r.i128()?);
+        let has_range = r.u64()? == 1;
+        let range = (r.f64()?, r.f64()?);
+        let bins = r.u64()?;
+        if bins > GAP_BINS as u64 {
+            return None;
+        }
+        let gap_histogram = (0..bins).map(|_| r.u64()).collect::<Option<Vec<u64>>>()?;
+        let first = if r.u64()? == 1 {
+            let run = r.u64()?;
+            let flags = r.u64()?;
+            let ep = Episode {
+                terminated: flags & 1 == 1,
+                touched_object: flags & 2 == 2,
+                steps: u32::try_from(r.u64()?).ok()?,
+                reward: r.f64()?,
+                distance: r.f64()?,
+            };
+            Some((run, ep, r.bytes()?))
+        } else {
+            None
+        };
+        Some(GreedyTotals {
+            runs,
+            successes,
+            steps,
+            distance,
+            tour_distance,
+            tour_range: has_range.then_some(range),
+            gap_histogram,
+            first,
+        })
+    }
+
     /// The summary, with run 0's gap to the shortest tour `optimal`.
     pub fn summary(&self, optimal: f64) -> Greedy {
         let n = self.runs as f64;

@@ -162,6 +162,8 @@ impl Experiment {
 #[derive(Debug, Clone)]
 pub struct Trainer {
     exp: Experiment,
+    /// The runs this trainer trains: all of them, or one block of a split ([`crate::split`]).
+    runs: Range<u64>,
     block_runs: u64,
     block_start: u64,
     /// The block's runs: `None` before their first pass (a run's table is made just before it
@@ -214,13 +216,24 @@ impl Progress {
 impl Trainer {
     /// A trainer for `exp`, before its first episode.
     pub fn new(exp: Experiment) -> Self {
+        let runs = u64::from(exp.checked.config().runs);
+        Self::for_runs(exp, 0..runs)
+    }
+
+    /// A trainer of runs `runs` of `exp` only (clamped to its runs): one block of a training
+    /// split over workers, merged with the others by [`crate::split`].
+    pub fn for_runs(exp: Experiment, runs: Range<u64>) -> Self {
+        let all = u64::from(exp.checked.config().runs);
+        let runs = runs.start.min(all)..runs.end.min(all);
         let per_run = Agent::max_bytes(&exp.model, exp.checked.layout().states());
         let block_runs = (BLOCK_BYTES / per_run).max(1);
         let episodes = exp.model.episodes();
+        let first = runs.start;
         let mut t = Trainer {
             exp,
+            runs,
             block_runs,
-            block_start: 0,
+            block_start: first,
             block: Vec::new(),
             episode: 0,
             done: Partial::new(episodes),
@@ -229,12 +242,18 @@ impl Trainer {
             round_steps: 0,
             steps: 0,
         };
-        t.start_block(0);
+        t.start_block(first);
         t
     }
 
+    /// One past the last run this trainer trains.
     fn runs(&self) -> u64 {
-        u64::from(self.exp.checked.config().runs)
+        self.runs.end
+    }
+
+    /// The runs this trainer trains ([`Self::for_runs`]).
+    pub fn run_range(&self) -> Range<u64> {
+        self.runs.clone()
     }
 
     fn start_block(&mut self, start: u64) {
@@ -359,6 +378,15 @@ impl Trainer {
     /// The standard errors of [`Self::curves`] (the 95% band is ±1.96 of them).
     pub fn curves_stderr(&self) -> crate::metrics::Curves {
         self.totals_so_far().stderr()
+    }
+
+    /// The sums so far: every finished run's, and the current block's episodes (what
+    /// [`Self::curves`] averages), with the finished runs' greedy sums.
+    pub fn partial(&self) -> Partial {
+        Partial {
+            totals: self.totals_so_far(),
+            greedy: self.done.greedy.clone(),
+        }
     }
 
     fn totals_so_far(&self) -> Totals {

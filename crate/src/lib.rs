@@ -49,6 +49,7 @@ pub mod resolve;
 pub mod rng;
 pub mod rules;
 pub mod schema;
+pub mod split;
 pub mod start;
 pub mod success;
 pub mod sweep;

@@ -277,6 +277,42 @@ impl Totals {
         }
     }
 
+    /// These sums as words for [`crate::split`]: every episode's, the 64-bit ones added in.
+    pub(crate) fn write(&self, w: &mut crate::split::Writer) {
+        for e in 0..self.sums.len() {
+            let s = self.at(e);
+            for v in [s.runs, s.successes, s.clean_successes, s.steps, s.steps_sq] {
+                w.u64(v);
+            }
+            for v in [s.reward, s.reward_sq, s.distance, s.distance_sq] {
+                w.i128(v);
+            }
+            w.i128(s.step_distance);
+            w.i128(s.step_distance_sq);
+        }
+    }
+
+    /// Reads back what [`Totals::write`] wrote for `episodes` episodes.
+    pub(crate) fn read(r: &mut crate::split::Reader<'_>, episodes: usize) -> Option<Totals> {
+        let mut t = Totals::new(episodes);
+        for s in &mut t.sums {
+            *s = Sums {
+                runs: r.u64()?,
+                successes: r.u64()?,
+                clean_successes: r.u64()?,
+                steps: r.u64()?,
+                steps_sq: r.u64()?,
+                reward: r.i128()?,
+                reward_sq: r.i128()?,
+                distance: r.i128()?,
+                distance_sq: r.i128()?,
+                step_distance: r.i128()?,
+                step_distance_sq: r.i128()?,
+            };
+        }
+        Some(t)
+    }
+
     /// Every environment step taken, over all runs and episodes.
     pub fn total_steps(&self) -> u64 {
         self.sums.iter().map(|s| s.steps).sum()
