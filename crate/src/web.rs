@@ -17,10 +17,12 @@ use wasm_bindgen::prelude::*;
 
 mod export;
 mod inspect;
+mod pool;
 pub use export::{partial_csv, sweep_file_name, sweep_tables_csv, train_csv, train_file_name};
 pub use inspect::{
     learning_spread, load_q, load_q_bytes, play_moves, q_file_max_bytes, Inspector, LoadedQ,
 };
+pub use pool::{train_blocks, Merge};
 
 /// Installs the panic hook, so a panic reaches the console with its message.
 #[wasm_bindgen(start)]

@@ -6,7 +6,7 @@
 use js_sys::Reflect;
 use qsd::web::{
     arm_poses, compare_effect, config_warnings, learning_spread, load_q, load_q_bytes, plan_sweep,
-    play_moves, resolve_config, validate_config, Inspector, Lab,
+    play_moves, resolve_config, train_blocks, validate_config, Inspector, Lab, Merge,
 };
 use wasm_bindgen::prelude::*;
 use wasm_bindgen_test::*;
@@ -97,6 +97,55 @@ fn training_in_one_call_equals_the_lab_and_native() {
         qsd::web::train(config("paper-3x3")).unwrap(),
         native.trim_end()
     );
+}
+
+/// `config` trained in `workers` blocks (one Lab each, its sums handed over as bytes), merged.
+fn train_split(config: JsValue, workers: u32, budget: f64) -> String {
+    let runs = prop(&config, "runs").as_f64().unwrap() as u32;
+    let parts = js_sys::Array::new();
+    for pair in train_blocks(runs, workers).chunks(2) {
+        let mut lab = Lab::block(config.clone(), pair[0], pair[1]).unwrap();
+        while !lab.advance(budget) {}
+        parts.push(&lab.part());
+    }
+    // The blocks merge in any order.
+    let merge = Merge::new(config).unwrap();
+    merge.result_json(parts.reverse()).unwrap()
+}
+
+#[wasm_bindgen_test]
+fn a_train_split_over_workers_merges_into_the_native_result() {
+    for (file, c) in [
+        ("train-3x3.json", config("paper-3x3")),
+        ("train-4x4.json", config("paper-4x4")),
+    ] {
+        let native = native_reference(file);
+        for workers in [1, 2, 3, 7] {
+            let json = train_split(c.clone(), workers, 20_000.0);
+            assert_eq!(json, native.trim_end(), "{file}, {workers} workers");
+        }
+    }
+}
+
+#[wasm_bindgen_test]
+fn a_split_merged_mid_training_reports_progress_and_refuses_a_result() {
+    let c = config("paper-3x3");
+    let merge = Merge::new(c.clone()).unwrap();
+    let parts = js_sys::Array::new();
+    for pair in train_blocks(50, 2).chunks(2) {
+        let mut lab = Lab::block(c.clone(), pair[0], pair[1]).unwrap();
+        lab.advance(1.0);
+        parts.push(&lab.part());
+    }
+    let so_far = merge.so_far(parts.clone()).unwrap();
+    let progress = prop(&so_far, "progress");
+    assert_eq!(prop(&progress, "episode").as_f64(), Some(1.0));
+    assert_eq!(prop(&progress, "runs").as_f64(), Some(50.0));
+    assert!(prop(&so_far, "curves").is_object());
+    assert!(merge.result_json(parts.clone()).is_err(), "not finished");
+    parts.pop();
+    assert!(merge.result_json(parts).is_err(), "a block missing");
+    assert!(Lab::block(c, 10, 60).is_err(), "runs outside the training");
 }
 
 #[wasm_bindgen_test]
