@@ -23,7 +23,8 @@ import { registerDerivedViews } from './app/derived-views.js';
 import { PAGE_DEFAULTS } from './app/state.js';
 import { createButtons } from './app/buttons.js';
 import { createCoreFields } from './app/core-fields.js';
-import { engineEvents } from './app/engine-events.js';
+import { engineEvents, trainPoolEvents } from './app/engine-events.js';
+import { TrainPool } from './app/train-pool.js';
 import { createExports } from './panels/exports.js';
 import { createHashSync } from './app/hash-sync.js';
 import { createKeptCurves } from './app/kept-curves.js';
@@ -124,6 +125,10 @@ Object.assign(app, {
   spread: createSpread(app),
 });
 app.engine = new Engine(WORKER_URL, engineEvents(app));
+// Train's workers (train-pool.js), started now so that they are warm by the first Train; the
+// engine answers their plan and merges their sums.
+app.engine.pool = new TrainPool(WORKER_URL, app.engine, trainPoolEvents(app));
+app.engine.pool.resize(session.state.workers);
 
 // Every view that describes the settings or the run is drawn again from the session after
 // anything that can change it: a user's event, an engine message, an answer to a request.

@@ -99,3 +99,20 @@ export function engineEvents(app) {
 
   return { onMessage, onCrash, onRestart };
 }
+
+/**
+ * The TrainPool's events (train-pool.js): its merged messages go where one worker's went.
+ * @param {object} app the page (main.js)
+ * @returns {import('./train-pool.js').TrainPoolEvents}
+ */
+export function trainPoolEvents(app) {
+  return {
+    onProgress: (msg) => app.actions.progress(msg),
+    onFinished: (msg) => app.actions.finished(msg),
+    onConfigError: (msg) => app.actions.configError(msg),
+    onFailed(message) {
+      showEngineError(`The training stopped: ${message}. Your settings, kept curves and last results are safe; press Train to start it again.`);
+      app.actions.engineLost();
+    },
+  };
+}

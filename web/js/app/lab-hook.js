@@ -9,6 +9,17 @@ export function installLabHook(app) {
   window.qsdLab = {
     state: session.state,
     crashWorker: () => app.engine.post({ type: 'crash' }),
+    /** Train's pool (train-pool.js): kill block `job`'s worker (terminated, or a wasm panic with `panic`). */
+    killTrainWorker: (job = 0, panic = false) => {
+      const slot = app.engine.pool.slots[job];
+      if (panic) slot?.worker.postMessage({ type: 'crash' });
+      else app.engine.pool.kill(job);
+    },
+    /** Train's workers alive, the blocks of the current training, the crashes recovered and blocks trained again so far. */
+    get trainPool() {
+      const { pool } = app.engine;
+      return { size: pool.size, blocks: pool.training?.blocks?.length ?? 0, crashes: pool.crashes, retrained: pool.retrained, started: pool.started };
+    },
     get run() { return { ...session.run }; },
     get lastResultJson() { return session.result?.json ?? null; },
     /** The engine's steps a second in the last finished training (the meter's figure), or 0. */

@@ -50,7 +50,9 @@ export function createSettings(app) {
       applyPreset(state, state.preset);
       showControls();
     }
-    if (name === 'pace') app.engine.post({ type: 'pace', pace: state.pace });
+    if (name === 'pace') app.engine.pool.pace(state.pace);
+    // More or fewer workers warm for the next Train (a training under way keeps its split).
+    if (name === 'workers' && !app.engine.pool.busy) app.engine.pool.resize(state.workers);
     if (['speed', 'classroom', 'presenter', 'bands', 'distance_view', 'distance', 'success', 'preset'].includes(name)) applyPageSettings(app);
   }
 

@@ -22,6 +22,9 @@
  */
 export const PAGE_LIMITS = { max_steps: 10_000, episodes: 10_000, runs: 100_000 };
 
+/** Most workers a Train is split over (the `workers` link key): 1 to this. */
+export const MAX_WORKERS = 32;
+
 /** Smallest and largest rows/columns the page's editor offers (the arm's poses cover 2..6). */
 export const GRID_MIN = 2;
 export const GRID_MAX = 6;
@@ -75,9 +78,17 @@ const PAGE_FIELDS = {
   step: { type: 'number', url: 'step', label: 'Lesson step', min: 1, max: 50, integer: true },
   // The lesson's teacher notes shown (a teacher's own link; Copy link leaves it out, share-link.js).
   teacher: { type: 'bool', url: 'teacher', label: 'Teacher notes' },
+  // How many workers Train splits its runs over (train-pool.js); the result is the same for any.
+  workers: { type: 'number', url: 'workers', label: 'Training workers', min: 1, max: MAX_WORKERS, integer: true },
 };
 
-export const PAGE_DEFAULTS = { pace: 'max', speed: 4, classroom: false, presenter: false, distance_view: 'step', auto: true, bands: true, lesson: '', step: 1, teacher: false };
+/** The training pool's default size: every core but the one the page and its engine share, at least 1. */
+export function defaultWorkers(cores = globalThis.navigator?.hardwareConcurrency) {
+  const c = Number.isFinite(cores) ? Math.floor(cores) : 2;
+  return Math.max(1, Math.min(MAX_WORKERS, c - 1));
+}
+
+export const PAGE_DEFAULTS = { pace: 'max', speed: 4, classroom: false, presenter: false, distance_view: 'step', auto: true, bands: true, lesson: '', step: 1, teacher: false, workers: defaultWorkers() };
 
 /**
  * Every field by state key. A null-prototype object, so a link key such as

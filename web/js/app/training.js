@@ -37,7 +37,9 @@ export function createTraining(app) {
     const key = JSON.stringify(config);
     // Train after Pause (same settings) resumes; anything else starts afresh, with the
     // last finished run drawn behind it as the "before" ghost.
-    if (!(run.key === key && run.status === 'paused')) {
+    const pool = app.engine.pool;
+    const resumes = run.key === key && run.status === 'paused' && pool.holds(run.id);
+    if (!resumes) {
       newRun(config);
       views.charts.setEpisodes(config.episodes);
       showGhost(key);
@@ -47,7 +49,9 @@ export function createTraining(app) {
     run.status = 'running';
     run.stepping = false;
     session.trainConfig = config;
-    app.engine.post({ type: 'train', config, pace: session.state.pace, run: run.id });
+    // Split over the pool's workers (train-pool.js): the same result for any number of them.
+    if (resumes) pool.resume(session.state.pace);
+    else pool.start(config, run.id, session.state.pace, session.state.workers);
     say('Training…', true);
   }
 
@@ -91,7 +95,7 @@ export function createTraining(app) {
       }
       if (!app.validation.confirmLongRun(toConfig(session.state), 1, 1, { ask: false })) {
         if (run.status === 'running') {
-          app.engine.post({ type: 'pause' });
+          app.engine.pool.pause();
           run.status = 'paused';
         }
         markStale();
@@ -119,7 +123,7 @@ export function createTraining(app) {
 
   function pause() {
     if (run.status !== 'running') return say('Nothing is training.', true);
-    app.engine.post({ type: 'pause' });
+    app.engine.pool.pause();
     run.status = 'paused';
   }
 
@@ -129,16 +133,19 @@ export function createTraining(app) {
     if (!app.validation.canStart()) return;
     const config = toConfig(session.state);
     const key = JSON.stringify(config);
-    if (!(run.key === key && (run.status === 'paused' || run.status === 'running'))) newRun(config);
+    const pool = app.engine.pool;
+    const goesOn = run.key === key && (run.status === 'paused' || run.status === 'running') && pool.holds(run.id);
+    if (!goesOn) newRun(config);
     run.status = 'paused';
     run.stepping = true;
     session.trainConfig = config;
-    app.engine.post({ type: 'step-episode', config, run: run.id });
+    if (goesOn) pool.step();
+    else pool.start(config, run.id, session.state.pace, session.state.workers, 'step');
   }
 
   /** Reset: no run and no result (the sweep is the action's to cancel). */
   function reset() {
-    app.engine.post({ type: 'reset' });
+    app.engine.pool.reset();
     newRun(null);
     session.result = null;
     session.ghostBase = null;
@@ -169,7 +176,9 @@ export function createTraining(app) {
     if (msg.live && msg.live.length && !session.play) {
       // Named as a training episode, not "live": the animation may still be playing it after
       // the training has finished.
-      const meta = { kind: run.stepping ? 'step' : 'live', label: `Training episode ${p.episode} of run ${p.block_start + 1} (ε-greedy)` };
+      // A split Train's episode is its block's (msg.liveBlock: where that block's Lab is).
+      const b = msg.liveBlock ?? p;
+      const meta = { kind: run.stepping ? 'step' : 'live', label: `Training episode ${b.episode} of run ${b.block_start + 1} (ε-greedy)` };
       if (run.stepping) views.animator.play(msg.live, meta);
       else views.animator.offer(msg.live, meta);
     }
@@ -203,6 +212,8 @@ export function createTraining(app) {
 
   /** The worker crashed: whatever was training is gone with it (the shown curves stay). */
   function onEngineLost() {
+    // The merge of a split Train lives in the engine: the training goes with it.
+    app.engine?.pool?.reset();
     if (run.status === 'running' || run.status === 'paused') run.status = 'lost';
     meter.hide();
   }

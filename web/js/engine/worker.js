@@ -19,16 +19,24 @@
 //   { type: 'play', id, config, cells }      → { type: 'played', id, played, error }  Be the arm: cells scored (error typed)
 //   { type: 'spread', id, config, run, episode } → { type: 'spread', id, spread, error }  Learning spreads:
 //                                            run `run` after `episode` episodes (learning_spread; error typed)
-//   { type: 'train', config, pace, run }     start (or resume, if the same config is paused);
-//                                            `run` is the page's id, echoed in progress/finished
+//   { type: 'train', config, pace, run, block?, job? } start (or resume, if the same config is paused);
+//                                            `run` is the page's id, echoed in progress/finished; a pool
+//                                            worker of a split Train (train-pool.js) gets `block`
+//                                            [start, end] (Lab.block) and `job`, echoed with its `part`
 //   { type: 'pause' } / { type: 'resume' }
-//   { type: 'step-episode', config, run }    exactly one episode round (advance(1)), then paused
+//   { type: 'step-episode', config, run, block?, job? } exactly one episode round (advance(1)), then paused
 //   { type: 'pace', pace }                   'max' or episode rounds per second ('20', '5', '1')
 //   { type: 'reset' }                        → { type: 'reset-done' }
 //   { type: 'optimum', id, config }          → { type: 'optimum', id, optimum }  (or error: string)
 //   { type: 'assemble', id, config, reports: result_json texts } → { type: 'assembled', id, json }  (assemble_sweep, on the parsed texts)
+//   { type: 'blocks', id, runs, workers }   → { type: 'blocks', id, blocks: [[start, end], …] }  a split Train's
+//                                            blocks (train_blocks)
+//   { type: 'merge', id, config, parts, final } → { type: 'merged', id, progress, curves, stderr, json }  the
+//                                            blocks' parts merged (Merge.so_far; json: Merge.result_json
+//                                            when `final`, else null)
 //   { type: 'scale-job', config, job }       train one whole config in a pool worker (parallel sweep):
 //                                            → { type: 'job-progress', job, fraction } … { type: 'job-done', job, json }
+//   { type: 'cancel-job' }                   the scale job stops (its Lab freed); a training stays as it was
 //   { type: 'export', id }                   → { type: 'export-result', id, json } or { type: 'error', id, message }
 //   { type: 'export-file', id, of, format, … } → { type: 'export-file', id, name, text }  a file the core writes
 //                                            and names (worker-export.js); a refusal is { type: 'error', id, message }
@@ -57,11 +65,13 @@
 //   { type: 'load-error', message }          the wasm failed to load
 //   { type: 'warm-up', ms, finished, error } the idle warm-up of the training loops ended (warm-up.js):
 //                                            finished, or stopped early by real work or an error
-//   { type: 'progress', run, progress, curves, stderr, live, running, finished, steps_per_second }
+//   { type: 'progress', run, progress, curves, stderr, live, running, finished, steps_per_second, job?, part? }
+//                                            part: a block's sums so far (Lab.part), for the merge
 //                                            steps_per_second: environment steps per second of the
 //                                            engine's own time (inside advance()) in this training, 0
 //                                            before its first timed slice
-//   { type: 'finished', run, json, progress }     result_json() of the finished training
+//   { type: 'finished', run, json, progress, job?, part? } result_json() of the finished training (a
+//                                            block's: json null, part its final sums)
 //   { type: 'config-error', message, error, source, job? } the core refused a config ('train',
 //                                            'step-episode', or 'sweep' with `job` for a scale-job)
 // A typed error is `{ field, allowed, got, message }`: the page finds the control from `field`.
@@ -83,7 +93,9 @@ let inspectMessage = null;
 /** Current training: one at a time. */
 const train = {
   lab: null,
-  key: '',          // JSON of the config the lab was built from
+  key: '',          // JSON of the config (and block) the lab was built from
+  block: null,      // [start, end] of a split Train's block (train-pool.js), or null: every run
+  job: null,        // the page's index of that block, echoed
   run: 0,           // the page's id for this run, echoed in progress messages
   running: false,
   pace: 'max',
@@ -208,7 +220,9 @@ function postProgress() {
   }
   const live = own(lab.live_episode(), Uint8Array);
   transfer.push(live.buffer);
+  const part = blockPart(transfer);
   self.postMessage({
+    ...part,
     type: 'progress',
     run: train.run,
     progress: plain(lab.progress()),
@@ -222,8 +236,46 @@ function postProgress() {
   train.lastReport = performance.now();
 }
 
+/** A block's `{job, part}` for a message (its sums as bytes, added to `transfer`), or nothing. */
+function blockPart(transfer) {
+  if (!train.block) return {};
+  const part = own(train.lab.part(), Uint8Array);
+  transfer.push(part.buffer);
+  return { job: train.job, part };
+}
+
 function postFinished() {
-  self.postMessage({ type: 'finished', run: train.run, json: train.lab.result_json(), progress: plain(train.lab.progress()) });
+  const transfer = [];
+  const part = blockPart(transfer);
+  const json = train.block ? null : train.lab.result_json();
+  self.postMessage({ type: 'finished', run: train.run, json, progress: plain(train.lab.progress()), ...part }, transfer);
+}
+
+/** The merge of the current split Train (one Merge per config, kept while the config is). */
+const merge = { key: '', merge: null };
+
+function merged(msg) {
+  const key = JSON.stringify(msg.config);
+  if (merge.key !== key) {
+    merge.merge?.free();
+    merge.merge = null;
+    merge.merge = new qsd.Merge(msg.config);
+    merge.key = key;
+  }
+  const parts = msg.parts;
+  const sofar = merge.merge.so_far(parts);
+  const json = msg.final ? merge.merge.result_json(parts) : null;
+  const curves = {};
+  const stderr = {};
+  const transfer = [];
+  for (const [name, into] of [['curves', curves], ['stderr', stderr]]) {
+    const raw = sofar[name];
+    for (const k of raw instanceof Map ? raw.keys() : Object.keys(raw)) {
+      into[k] = own(raw instanceof Map ? raw.get(k) : raw[k], Float64Array);
+      transfer.push(into[k].buffer);
+    }
+  }
+  self.postMessage({ type: 'merged', id: msg.id, progress: plain(sofar.progress), curves, stderr, json }, transfer);
 }
 
 function stopPaceTimer() {
@@ -282,6 +334,7 @@ function runJobSlice() {
     job.lab.free();
     job.lab = null;
     self.postMessage({ type: 'job-done', job: job.id, json });
+    continueTraining(); // a training running in this worker goes on
     return;
   }
   if (performance.now() - job.lastReport >= REPORT_MS) {
@@ -296,6 +349,8 @@ function freeLab() {
   if (train.lab) train.lab.free();
   train.lab = null;
   train.key = '';
+  train.block = null;
+  train.job = null;
   train.running = false;
 }
 
@@ -304,18 +359,20 @@ function freeLab() {
  * same config (so Train after Pause resumes), otherwise build a new one.
  * @returns {boolean} false when the core refused the config (already reported)
  */
-function ensureLab(config, source) {
-  const key = JSON.stringify(config);
+function ensureLab(config, source, block = null, job = null) {
+  const key = JSON.stringify([config, block]);
   if (train.lab && train.key === key && !train.lab.finished) return true;
   freeLab();
   try {
-    train.lab = new qsd.Lab(config);
+    train.lab = block ? qsd.Lab.block(config, block[0], block[1]) : new qsd.Lab(config);
   } catch (e) {
     if (isFatal(e)) throw e;
-    self.postMessage({ type: 'config-error', message: errorMessage(e), error: typedError(e), source });
+    self.postMessage({ type: 'config-error', message: errorMessage(e), error: typedError(e), source, job });
     return false;
   }
   train.key = key;
+  train.block = block;
+  train.job = job;
   train.busySteps = 0;
   train.busyMs = 0;
   return true;
@@ -357,7 +414,7 @@ function handle(msg) {
       break;
     case 'train':
       if (msg.pace) train.pace = msg.pace;
-      if (!ensureLab(msg.config, 'train')) break;
+      if (!ensureLab(msg.config, 'train', msg.block, msg.job)) break;
       train.run = msg.run ?? 0;
       train.running = true;
       postProgress();
@@ -379,7 +436,7 @@ function handle(msg) {
     case 'step-episode': {
       train.running = false;
       stopPaceTimer();
-      if (!ensureLab(msg.config, 'step-episode')) break;
+      if (!ensureLab(msg.config, 'step-episode', msg.block, msg.job)) break;
       train.run = msg.run ?? 0;
       const done = train.lab.advance(1);
       postProgress();
@@ -398,6 +455,16 @@ function handle(msg) {
     case 'optimum':
       answer(msg, 'optimum', 'optimum', () => plain(qsd.optimum(msg.config)));
       break;
+    case 'blocks': {
+      const flat = qsd.train_blocks(msg.runs, msg.workers);
+      const blocks = [];
+      for (let i = 0; i < flat.length; i += 2) blocks.push([flat[i], flat[i + 1]]);
+      self.postMessage({ type: 'blocks', id: msg.id, blocks });
+      break;
+    }
+    case 'merge':
+      merged(msg);
+      break;
     case 'assemble':
       self.postMessage({ type: 'assembled', id: msg.id, json: qsd.assemble_sweep(msg.config, msg.reports.map((r) => JSON.parse(r))) });
       break;
@@ -414,6 +481,12 @@ function handle(msg) {
       job.id = msg.job;
       job.lastReport = performance.now();
       queueSlice();
+      break;
+    case 'cancel-job':
+      if (job.lab) job.lab.free();
+      job.lab = null;
+      // A training paused in this worker stays paused; a running one goes on.
+      if (train.running) continueTraining();
       break;
     case 'export':
       if (train.lab && train.lab.finished) self.postMessage({ type: 'export-result', id: msg.id, json: train.lab.result_json() });
