@@ -1,5 +1,6 @@
 // The parallel sweep: several module workers (each with its own wasm
-// instance) train whole scale factors, one Lab per scale, and hand back their
+// instance; Train's pool lends them, train-pool.js, so they are started once
+// and warm) train whole scale factors, one Lab per scale, and hand back their
 // `result_json()` texts. The core's runs are seeded per (seed, run), so a
 // scale trained alone gives exactly the result it has inside a sequential
 // sweep; `assemble_sweep` then builds the sweep JSON the CLI prints.
@@ -28,13 +29,13 @@ export function sweepWorkerCount(scaleCount, cores = navigator.hardwareConcurren
 export class SweepPool {
   /**
    * Start training `scales` with `config` (its `scale` is replaced per job).
-   * @param {URL} workerUrl the engine's worker module
+   * @param {{ lend: (n: number) => Worker[], giveBack: () => void }} lender Train's pool
    * @param {object} config base config
    * @param {number[]} scales
    * @param {number} workerCount
    * @param {PoolEvents} events
    */
-  constructor(workerUrl, config, scales, workerCount, events) {
+  constructor(lender, config, scales, workerCount, events) {
     this.config = config;
     this.scales = scales;
     this.events = events;
@@ -42,14 +43,19 @@ export class SweepPool {
     this.fractions = new Array(scales.length).fill(0);
     this.next = 0;
     this.stopped = false;
+    this.lender = lender;
     this.workers = [];
-    for (let i = 0; i < workerCount; i++) {
-      const worker = new Worker(workerUrl, { type: 'module', name: `qsd-sweep-${i}` });
-      worker.addEventListener('message', (e) => this.receive(worker, e.data));
-      worker.addEventListener('error', (e) => {
+    /** Each worker's listeners, removed when the sweep gives it back. */
+    this.listeners = [];
+    for (const worker of lender.lend(workerCount)) {
+      const onMessage = (e) => this.receive(worker, e.data);
+      const onError = (e) => {
         e.preventDefault();
         this.fail(e.message || 'a sweep worker stopped unexpectedly');
-      });
+      };
+      worker.addEventListener('message', onMessage);
+      worker.addEventListener('error', onError);
+      this.listeners.push([worker, onMessage, onError]);
       this.workers.push(worker);
       this.dispatch(worker);
     }
@@ -81,6 +87,8 @@ export class SweepPool {
         }
         break;
       case 'config-error':
+        if (msg.source === 'sweep') this.fail(msg.message);
+        break;
       case 'load-error':
       case 'crashed':
       case 'error':
@@ -103,10 +111,17 @@ export class SweepPool {
     this.events.onError(message);
   }
 
-  /** Stop every worker at once (Cancel, or the end of the sweep). */
+  /** Stop every worker's job at once (Cancel, or the end of the sweep) and give the workers back, warm. */
   stop() {
+    if (this.stopped) return;
     this.stopped = true;
-    for (const w of this.workers) w.terminate();
+    for (const [worker, onMessage, onError] of this.listeners) {
+      worker.removeEventListener('message', onMessage);
+      worker.removeEventListener('error', onError);
+      worker.postMessage({ type: 'cancel-job' });
+    }
+    this.listeners = [];
     this.workers = [];
+    this.lender.giveBack();
   }
 }

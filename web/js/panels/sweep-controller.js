@@ -13,7 +13,7 @@ const $ = (id) => document.getElementById(id);
 /** Tries at assembling one finished sweep (a crash each time is the assembly's own fault). */
 const MAX_ASSEMBLIES = 3;
 
-/** @param {object} app the page (main.js); app.workerUrl is the worker module the pool starts */
+/** @param {object} app the page (main.js); app.engine.pool lends the sweep its workers */
 export function createSweepController(app) {
   const { session, views } = app;
   const { sweep } = session;
@@ -31,7 +31,7 @@ export function createSweepController(app) {
     if (!app.validation.confirmLongRun(toConfig(session.state), plan.scales.length, sweepWorkerCount(plan.scales.length))) return;
     // A sweep pauses the training, as before: the pool wants the cores.
     if (session.run.status === 'running') {
-      app.engine.post({ type: 'pause' });
+      app.engine.pool.pause();
       session.run.status = 'paused';
     }
     const { scales } = plan;
@@ -40,7 +40,7 @@ export function createSweepController(app) {
     sweep.workers = workers;
     const active = { scales, config, workers, pool: null };
     sweep.active = active;
-    active.pool = new SweepPool(app.workerUrl, config, scales, workers, {
+    active.pool = new SweepPool(app.engine.pool, config, scales, workers, {
       onProgress(fraction, done) {
         if (sweep.active !== active) return;
         $('sweep-progress').value = fraction;
