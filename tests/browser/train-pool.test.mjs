@@ -172,3 +172,31 @@ test('the sweep borrows Train’s warm workers, and a Train paused for it goes o
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('dragging s trains a preview of 100 runs, drawn and labelled as one, never kept or exported; the release trains them all', async () => {
+  const settings = { ...BASE, preset: 'paper-3x3', algorithm: 'qsd', episodes: '60', runs: '400', scale: '0.1' };
+  const { page, errors } = await openLab(env, new URLSearchParams({ ...settings, workers: '2' }).toString());
+  const box = await page.locator('#f-scale').boundingBox();
+  const y = box.y + box.height / 2;
+  await page.mouse.move(box.x + box.width * (0.1 / 0.3), y);
+  await page.mouse.down();
+  for (let i = 1; i <= 5; i++) await page.mouse.move(box.x + box.width * ((0.1 + 0.01 * i) / 0.3), y);
+  await page.waitForFunction(() => window.qsdLab.run.preview && window.qsdLab.run.status === 'finished');
+  const held = await page.evaluate(() => ({ run: window.qsdLab.run, label: window.qsdLab.views.currentLabel, result: window.qsdLab.lastResultJson }));
+  assert.equal(held.run.config.runs, 100);
+  assert.match(held.label, /^preview: .*100 of 400 runs/);
+  assert.equal(held.result, null, 'a preview is no result');
+  // Neither kept nor exported (the buttons clicked from script: the mouse is still down).
+  await page.evaluate(() => document.getElementById('keep').click());
+  assert.equal(await page.evaluate(() => window.qsdLab.keptCount), 0);
+  await page.evaluate(() => document.getElementById('export-csv').click());
+  await page.waitForFunction(() => document.querySelector('[role="status"]').textContent.includes('A preview is not exported'));
+  await page.mouse.up();
+  await page.waitForFunction(() => !window.qsdLab.run.preview && window.qsdLab.run.status === 'finished', null, { timeout: 60_000 });
+  const scale = await page.evaluate(() => window.qsdLab.state.scale);
+  assert.ok(scale > 0.1, `the slider moved s to ${scale}`);
+  assert.equal(await page.evaluate(() => window.qsdLab.run.config.runs), 400);
+  assert.equal(await page.evaluate(() => window.qsdLab.lastResultJson), cli({ ...settings, scale: String(scale) }));
+  assert.deepEqual(errors, []);
+  await page.close();
+});

@@ -59,6 +59,12 @@ export function createActions(app) {
       return done();
     },
 
+    /** The s slider was released after a drag: the full run replaces the drag's preview. */
+    dragEnded() {
+      app.training.settingsChanged();
+      return done();
+    },
+
     /** The config the settings describe changed: the core checks it, the inspector and the run follow. */
     configChanged() {
       showRunError(null);

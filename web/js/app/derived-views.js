@@ -25,6 +25,7 @@ export function runCaption(session) {
   if (!run.config) return { text: 'current run', title: '' };
   const finished = run.status === 'finished';
   const { label, plain } = runNames(run.config, finished);
+  if (run.preview) return { text: `preview: ${state.classroom ? plain : label}, ${run.config.runs} of ${state.runs} runs (all of them when the slider is released)`, title: label };
   if (run.key === settingsKey(session)) return { text: `current run: ${state.classroom ? plain : label}`, title: label };
   return { text: `last run: ${runLabel(run.config, finished)} (not the settings shown now; press Train)`, title: label };
 }
@@ -58,12 +59,13 @@ export function registerDerivedViews(app) {
   store.view('curves', () => {
     const { run } = session;
     const finished = run.status === 'finished';
-    const from = [run.curves, run.stderr, run.config, finished];
+    const from = [run.curves, run.stderr, run.config, finished, run.preview];
     if (from.every((v, i) => v === drawnCurves[i])) return;
     drawnCurves = from;
     if (!run.curves || !run.config) return app.views.charts.setCurrent(null, '', '', null);
     const { label, plain } = runNames(run.config, finished);
-    app.views.charts.setCurrent(run.curves, `${label} (current)`, `${plain} (current)`, run.stderr);
+    const what = run.preview ? `preview, ${run.config.runs} runs` : 'current';
+    app.views.charts.setCurrent(run.curves, `${label} (${what})`, `${plain} (${what})`, run.stderr);
   });
 
   store.view('run-caption', () => {

@@ -15,6 +15,7 @@ export function createKeptCurves(app) {
   function keep() {
     const { run } = session;
     if (!run.curves) return say('Nothing to keep yet: train first.', true);
+    if (run.preview) return say('A preview is not kept: release the slider, and Keep the full run.', true);
     const finished = run.status === 'finished';
     const key = run.key;
     if (session.kept.some((k) => k.key === key && k.finished === finished)) return say('That curve is kept already.', true);

@@ -13,6 +13,7 @@
  * @property {Record<string, Float64Array>|null} curves  the curves so far
  * @property {object|null} progress  the core's `{episode, episodes, runs, runs_done, block_start, block_end, fraction}`
  * @property {boolean} stepping   the next progress answers Step episode
+ * @property {boolean} preview    a dragged slider's preview of fewer runs (training.js): drawn, never kept, exported or saved
  */
 
 /**
@@ -40,7 +41,7 @@ export function createSession(state) {
     /** Every control's value (state.js); loading a link replaces its fields in place. */
     state,
     /** @type {Run} */
-    run: { id: 0, key: '', config: null, status: 'idle', curves: null, stderr: null, progress: null, stepping: false },
+    run: { id: 0, key: '', config: null, status: 'idle', curves: null, stderr: null, progress: null, stepping: false, preview: false },
     /** @type {object|null} the config last sent to training (Train or Step episode) */
     trainConfig: null,
     /** @type {Result|null} the last finished training (kept through worker restarts, cleared by Reset) */

@@ -35,7 +35,14 @@ export function createSettings(app) {
     session.lastEdit = { field: 'scale', at: performance.now() };
     session.dragging = true;
   });
-  for (const type of ['pointerup', 'pointercancel']) window.addEventListener(type, () => { session.dragging = false; });
+  // The slider released: the full run replaces the drag's preview (training.js).
+  for (const type of ['pointerup', 'pointercancel']) {
+    window.addEventListener(type, () => {
+      const was = session.dragging;
+      session.dragging = false;
+      if (was && session.run.preview) app.actions.dragEnded();
+    });
+  }
 
   /**
    * A control (or the layout editor, or a sweep's pick) put a new valid value in the state:

@@ -14,15 +14,23 @@ const $ = (id) => document.getElementById(id);
 /** How long a control must be still before the page retrains by itself (a slider sends many inputs). */
 const RETRAIN_DELAY_MS = 80;
 
+/**
+ * Runs of the preview trained at once on each move of a dragged s slider: its curves are drawn
+ * (labelled a preview), never kept, exported or saved, and the full run replaces it when the
+ * slider is released.
+ */
+export const PREVIEW_RUNS = 100;
+
 /** @param {object} app the page (main.js) */
 export function createTraining(app) {
   const { session, views } = app;
   const { run } = session;
   const meter = createMeter($('meter'));
 
-  /** Forget the shown run and start a new one for `config` (null: none). */
-  function newRun(config) {
+  /** Forget the shown run and start a new one for `config` (null: none); `preview`: a drag's preview. */
+  function newRun(config, preview = false) {
     run.id += 1;
+    run.preview = preview;
     run.key = config ? JSON.stringify(config) : '';
     run.config = config;
     run.curves = null;
@@ -32,27 +40,28 @@ export function createTraining(app) {
     meter.hide();
   }
 
-  function startTraining() {
-    const config = toConfig(session.state);
+  function startTraining({ preview = false } = {}) {
+    const full = toConfig(session.state);
+    const config = preview ? { ...full, runs: Math.min(full.runs, PREVIEW_RUNS) } : full;
     const key = JSON.stringify(config);
     // Train after Pause (same settings) resumes; anything else starts afresh, with the
     // last finished run drawn behind it as the "before" ghost.
     const pool = app.engine.pool;
-    const resumes = run.key === key && run.status === 'paused' && pool.holds(run.id);
+    const resumes = !preview && run.key === key && run.status === 'paused' && pool.holds(run.id);
     if (!resumes) {
-      newRun(config);
+      newRun(config, preview);
       views.charts.setEpisodes(config.episodes);
-      showGhost(key);
+      showGhost(JSON.stringify(full));
     }
     session.retrainBlocked = false;
     session.statusAbout = null;
     run.status = 'running';
     run.stepping = false;
-    session.trainConfig = config;
+    if (!preview) session.trainConfig = config;
     // Split over the pool's workers (train-pool.js): the same result for any number of them.
     if (resumes) pool.resume(session.state.pace);
-    else pool.start(config, run.id, session.state.pace, session.state.workers);
-    say('Training…', true);
+    else pool.start(config, run.id, preview ? 'max' : session.state.pace, session.state.workers);
+    say(preview ? `Preview of ${config.runs} runs…` : 'Training…', true);
   }
 
   /**
@@ -86,6 +95,9 @@ export function createTraining(app) {
       if (run.status === 'paused') say('Settings changed: Train starts a new run with them.', true);
       return;
     }
+    // A dragged s slider: a preview of fewer runs at once, on every move; the full run follows
+    // its release (actions.dragEnded calls this again).
+    const preview = session.dragging && config.runs > PREVIEW_RUNS;
     session.retrainTimer = setTimeout(() => {
       session.retrainTimer = 0;
       if (JSON.stringify(toConfig(session.state)) === run.key) return;
@@ -101,9 +113,9 @@ export function createTraining(app) {
         markStale();
         return app.store.changed();
       }
-      startTraining();
+      startTraining({ preview: preview && session.dragging });
       app.store.changed();
-    }, RETRAIN_DELAY_MS);
+    }, preview ? 0 : RETRAIN_DELAY_MS);
   }
 
   /** The settings changed and no run follows by itself: the status says the numbers are the last run's. */
@@ -192,6 +204,11 @@ export function createTraining(app) {
   function onFinished(msg) {
     if (msg.run !== run.id) return null;
     run.status = 'finished';
+    if (run.preview) {
+      // Drawn, and nothing more: the result stays the last full run's.
+      say(`Preview: ${run.config.runs} of ${toConfig(session.state).runs} runs. Release the slider for all of them.`, true);
+      return null;
+    }
     const parsed = JSON.parse(msg.json);
     session.result = { json: msg.json, config: run.config, parsed, runId: run.id };
     const g = parsed.greedy;

@@ -63,6 +63,7 @@ export function createExports(app) {
 
   $('export-csv').addEventListener('click', () => {
     const { run, result } = session;
+    if (run.preview) return say('A preview is not exported: release the slider for the full run.', true);
     if (run.curves && run.status !== 'finished') {
       // Curves of a run still training (or paused, or lost in a crash): each
       // episode averages only the runs that have reached it.
@@ -102,6 +103,7 @@ export function createExports(app) {
   const figuresButton = $('export-figures');
   const working = $('figures-working');
   figuresButton.addEventListener('click', async () => {
+    if (session.run.preview) return say('A preview is not exported: release the slider for the full run.', true);
     const format = $('figure-format').value;
     // A slow export says so, and the button waits for it (nothing of the session changes).
     figuresButton.disabled = true;
