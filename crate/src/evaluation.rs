@@ -120,28 +120,29 @@ impl GreedyTotals {
         }
     }
 
-    /// Reads back what [`GreedyTotals::write`] wrote.
+    /// Reads back what [`GreedyTotals::write`] wrote; `None` for counts out of range (zeros
+    /// past the end of the bytes, which the reader notes).
     pub(crate) fn read(r: &mut crate::split::Reader<'_>) -> Option<GreedyTotals> {
-        let (runs, successes, steps) = (r.u64()?, r.u64()?, r.u64()?);
-        let (distance, tour_distance) = (r.i128()?, r.i128()?);
-        let has_range = r.u64()? == 1;
-        let range = (r.f64()?, r.f64()?);
-        let bins = r.u64()?;
+        let (runs, successes, steps) = (r.u64(), r.u64(), r.u64());
+        let (distance, tour_distance) = (r.i128(), r.i128());
+        let has_range = r.u64() == 1;
+        let range = (r.f64(), r.f64());
+        let bins = r.u64();
         if bins > GAP_BINS as u64 {
             return None;
         }
-        let gap_histogram = (0..bins).map(|_| r.u64()).collect::<Option<Vec<u64>>>()?;
-        let first = if r.u64()? == 1 {
-            let run = r.u64()?;
-            let flags = r.u64()?;
+        let gap_histogram = (0..bins).map(|_| r.u64()).collect();
+        let first = if r.u64() == 1 {
+            let run = r.u64();
+            let flags = r.u64();
             let ep = Episode {
                 terminated: flags & 1 == 1,
                 touched_object: flags & 2 == 2,
-                steps: u32::try_from(r.u64()?).ok()?,
-                reward: r.f64()?,
-                distance: r.f64()?,
+                steps: u32::try_from(r.u64()).ok()?,
+                reward: r.f64(),
+                distance: r.f64(),
             };
-            Some((run, ep, r.bytes()?))
+            Some((run, ep, r.bytes()))
         } else {
             None
         };

@@ -292,25 +292,26 @@ impl Totals {
         }
     }
 
-    /// Reads back what [`Totals::write`] wrote for `episodes` episodes.
-    pub(crate) fn read(r: &mut crate::split::Reader<'_>, episodes: usize) -> Option<Totals> {
+    /// Reads back what [`Totals::write`] wrote for `episodes` episodes (zeros past the end of
+    /// the bytes, which the reader notes).
+    pub(crate) fn read(r: &mut crate::split::Reader<'_>, episodes: usize) -> Totals {
         let mut t = Totals::new(episodes);
         for s in &mut t.sums {
             *s = Sums {
-                runs: r.u64()?,
-                successes: r.u64()?,
-                clean_successes: r.u64()?,
-                steps: r.u64()?,
-                steps_sq: r.u64()?,
-                reward: r.i128()?,
-                reward_sq: r.i128()?,
-                distance: r.i128()?,
-                distance_sq: r.i128()?,
-                step_distance: r.i128()?,
-                step_distance_sq: r.i128()?,
+                runs: r.u64(),
+                successes: r.u64(),
+                clean_successes: r.u64(),
+                steps: r.u64(),
+                steps_sq: r.u64(),
+                reward: r.i128(),
+                reward_sq: r.i128(),
+                distance: r.i128(),
+                distance_sq: r.i128(),
+                step_distance: r.i128(),
+                step_distance_sq: r.i128(),
             };
         }
-        Some(t)
+        t
     }
 
     /// Every environment step taken, over all runs and episodes.

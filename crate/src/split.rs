@@ -37,16 +37,19 @@ impl fmt::Display for SplitError {
 
 impl std::error::Error for SplitError {}
 
-/// Little-endian words appended to a byte vector.
+/// Little-endian words appended to a byte vector. (The word functions are never inlined: a
+/// copy at each of the hundred call sites made the wasm file kilobytes larger.)
 #[derive(Debug, Default)]
 pub(crate) struct Writer(Vec<u8>);
 
 impl Writer {
+    #[inline(never)]
     pub(crate) fn u64(&mut self, v: u64) {
         self.0.extend_from_slice(&v.to_le_bytes());
     }
     pub(crate) fn i128(&mut self, v: i128) {
-        self.0.extend_from_slice(&v.to_le_bytes());
+        self.u64(v as u64);
+        self.u64((v >> 64) as u64);
     }
     pub(crate) fn f64(&mut self, v: f64) {
         self.u64(v.to_bits());
@@ -57,31 +60,49 @@ impl Writer {
     }
 }
 
-/// Reads what [`Writer`] wrote; `None` once the bytes run out.
+/// Reads what [`Writer`] wrote. Past the end every word reads as 0 and [`Reader::short`]
+/// says so, checked once at the end (a branch out at every word made the wasm larger).
 #[derive(Debug)]
-pub(crate) struct Reader<'a>(&'a [u8]);
+pub(crate) struct Reader<'a> {
+    bytes: &'a [u8],
+    short: bool,
+}
 
 impl<'a> Reader<'a> {
-    fn take(&mut self, n: usize) -> Option<&'a [u8]> {
-        if self.0.len() < n {
-            return None;
+    fn new(bytes: &'a [u8]) -> Self {
+        Reader {
+            bytes,
+            short: false,
         }
-        let (head, rest) = self.0.split_at(n);
-        self.0 = rest;
-        Some(head)
     }
-    pub(crate) fn u64(&mut self) -> Option<u64> {
-        Some(u64::from_le_bytes(self.take(8)?.try_into().ok()?))
+    fn take(&mut self, n: usize) -> &'a [u8] {
+        if self.bytes.len() < n {
+            self.short = true;
+            self.bytes = &[];
+            return &[];
+        }
+        let (head, rest) = self.bytes.split_at(n);
+        self.bytes = rest;
+        head
     }
-    pub(crate) fn i128(&mut self) -> Option<i128> {
-        Some(i128::from_le_bytes(self.take(16)?.try_into().ok()?))
+    #[inline(never)]
+    pub(crate) fn u64(&mut self) -> u64 {
+        self.take(8).try_into().map_or(0, u64::from_le_bytes)
     }
-    pub(crate) fn f64(&mut self) -> Option<f64> {
-        Some(f64::from_bits(self.u64()?))
+    pub(crate) fn i128(&mut self) -> i128 {
+        let (lo, hi) = (self.u64(), self.u64());
+        i128::from(lo) | (i128::from(hi as i64) << 64)
     }
-    pub(crate) fn bytes(&mut self) -> Option<Vec<u8>> {
-        let n = usize::try_from(self.u64()?).ok()?;
-        Some(self.take(n)?.to_vec())
+    pub(crate) fn f64(&mut self) -> f64 {
+        f64::from_bits(self.u64())
+    }
+    pub(crate) fn bytes(&mut self) -> Vec<u8> {
+        let n = usize::try_from(self.u64()).unwrap_or(usize::MAX);
+        self.take(n).to_vec()
+    }
+    /// Whether the bytes ran out before a word.
+    pub(crate) fn short(&self) -> bool {
+        self.short
     }
 }
 
@@ -130,21 +151,20 @@ impl Part {
     /// Reads a part of `exp` from [`Part::to_bytes`]'s bytes.
     pub fn read(exp: &Experiment, bytes: &[u8]) -> Result<Part, SplitError> {
         let bad = |why: &str| SplitError::NotAPart(why.to_string());
-        let mut r = Reader(bytes);
-        let mut word = || r.u64().ok_or_else(|| bad("too short"));
-        if word()? != FORMAT {
+        let mut r = Reader::new(bytes);
+        if r.u64() != FORMAT {
             return Err(bad("not this format"));
         }
         let episodes = exp.model().episodes();
-        if word()? != episodes as u64 {
+        if r.u64() != episodes as u64 {
             return Err(bad("another number of episodes"));
         }
         let runs_all = u64::from(exp.checked().config().runs);
-        let (start, end) = (word()?, word()?);
+        let (start, end) = (r.u64(), r.u64());
         if start >= end || end > runs_all {
             return Err(bad("runs outside the training"));
         }
-        let (runs_done, episode, block_start, block_end) = (word()?, word()?, word()?, word()?);
+        let (runs_done, episode, block_start, block_end) = (r.u64(), r.u64(), r.u64(), r.u64());
         let episode = usize::try_from(episode).map_err(|_| bad("episode"))?;
         let progress = Progress {
             episode,
@@ -161,10 +181,13 @@ impl Part {
         if !inside || episode > episodes {
             return Err(bad("progress outside its runs"));
         }
-        let totals = crate::metrics::Totals::read(&mut r, episodes).ok_or_else(|| bad("sums"))?;
+        let totals = crate::metrics::Totals::read(&mut r, episodes);
         let greedy =
             crate::evaluation::GreedyTotals::read(&mut r).ok_or_else(|| bad("greedy sums"))?;
-        if !r.0.is_empty() {
+        if r.short() {
+            return Err(bad("too short"));
+        }
+        if !r.bytes.is_empty() {
             return Err(bad("bytes after the end"));
         }
         Ok(Part {
@@ -226,23 +249,22 @@ pub fn merge(exp: &Experiment, parts: &[Part]) -> (Progress, Partial) {
 /// lost or trained twice would change the sums).
 pub fn report(exp: &Experiment, parts: &[Part]) -> Result<TrainReport, SplitError> {
     let runs = u64::from(exp.checked().config().runs);
-    let mut ranges: Vec<Range<u64>> = parts.iter().map(|p| p.runs.clone()).collect();
-    ranges.sort_by_key(|r| r.start);
-    let mut next = 0;
-    for r in &ranges {
-        if r.start != next {
-            let why = if r.start < next { "twice" } else { "by none" };
+    // The chain of blocks from run 0, each starting where the last ended (no sort: it would
+    // add kilobytes to the wasm file); a part left out of it overlaps another.
+    let (mut next, mut chained) = (0, 0);
+    while next < runs {
+        let Some(p) = parts.iter().find(|p| p.runs.start == next) else {
             return Err(SplitError::Incomplete(format!(
-                "runs from {} are covered {why}",
-                r.start.min(next)
+                "run {next} is covered by none"
             )));
-        }
-        next = r.end;
+        };
+        next = p.runs.end;
+        chained += 1;
     }
-    if next != runs {
-        return Err(SplitError::Incomplete(format!(
-            "runs {next} to {runs} are covered by none"
-        )));
+    if chained != parts.len() {
+        return Err(SplitError::Incomplete(
+            "some runs are covered twice".to_string(),
+        ));
     }
     if let Some(p) = parts.iter().find(|p| !p.finished()) {
         return Err(SplitError::Incomplete(format!(
