@@ -53,7 +53,10 @@ try {
       times.push(await timed(page, "() => document.getElementById('train').click()"));
       results.set(n, await page.evaluate(() => window.qsdLab.lastResultJson));
     }
-    console.log(`${opts.preset}, ${opts.runs} runs, ${n} worker(s): Train → Finished ${times.join(', ')} ms`);
+    // The workers' own throughput summed (steps over each one's time inside advance()): twice
+    // one worker's when two really run side by side.
+    const rate = await page.evaluate(() => window.qsdLab.stepsPerSecond);
+    console.log(`${opts.preset}, ${opts.runs} runs, ${n} worker(s): Train → Finished ${times.join(', ')} ms; workers' own ${(rate / 1e6).toFixed(1)} million steps/s in all`);
     if (errors.length) console.log(`errors: ${errors.join('; ')}`);
     await page.close();
   }

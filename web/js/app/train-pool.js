@@ -14,6 +14,12 @@
 const MAX_RETRIES = 3;
 
 /**
+ * Least time between two merges (each worker reports about every 100 ms): the page draws the
+ * curves once per merge, and its main thread shares the cores with the workers.
+ */
+const MERGE_MS = 100;
+
+/**
  * @typedef {object} TrainPoolEvents
  * @property {(msg: object) => void} onProgress  the merged `progress` message, as one worker's
  * @property {(msg: object) => void} onFinished  `{ run, json, progress }` of the merged result
@@ -99,7 +105,7 @@ export class TrainPool {
     const size = Math.min(workers, this.slots.length);
     const training = {
       run, config, pace, running: mode === 'train', blocks: null, parts: [], done: [], live: [],
-      speeds: [], retries: [], merging: false, dirty: false, finished: false,
+      speeds: [], retries: [], merging: false, dirty: false, finished: false, lastMerge: -Infinity, mergeTimer: 0,
     };
     this.training = training;
     let blocks;
@@ -247,7 +253,7 @@ export class TrainPool {
     if (t.running) this.dispatch(job, 'train');
   }
 
-  /** Merge the parts so far (one merge in flight at a time; the latest parts win). */
+  /** Merge the parts so far (one merge in flight at a time, MERGE_MS apart; the latest parts win). */
   merge() {
     const t = this.training;
     if (t.merging) {
@@ -257,6 +263,17 @@ export class TrainPool {
     const parts = t.parts.filter((p) => p !== null);
     if (parts.length === 0) return;
     const final = t.done.every(Boolean);
+    const wait = t.lastMerge + MERGE_MS - performance.now();
+    if (!final && wait > 0) {
+      t.mergeTimer ||= setTimeout(() => {
+        t.mergeTimer = 0;
+        if (this.training === t && !t.finished) this.merge();
+      }, wait);
+      return;
+    }
+    clearTimeout(t.mergeTimer);
+    t.mergeTimer = 0;
+    t.lastMerge = performance.now();
     t.merging = true;
     t.dirty = false;
     this.merger.request({ type: 'merge', config: t.config, parts, final }).then(
