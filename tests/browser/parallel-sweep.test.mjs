@@ -41,7 +41,7 @@ test('the main thread stays responsive during a sweep and Cancel stops every wor
   assert.equal(await page.evaluate(() => window.qsdLab.sweepRunningWorkers), 2);
   await page.getByRole('button', { name: 'Cancel', exact: true }).click();
   await waitForStatus(page, 'Sweep cancelled');
-  assert.equal(await page.evaluate(() => window.qsdLab.sweepRunningWorkers), 0, 'every sweep worker was terminated');
+  assert.equal(await page.evaluate(() => window.qsdLab.sweepRunningWorkers), 0, 'every sweep worker stopped its job and was given back');
   // Nothing arrives from the stopped workers afterwards.
   await new Promise((r) => setTimeout(r, 500));
   assert.match(await page.getByRole('status').textContent(), /Sweep cancelled/);

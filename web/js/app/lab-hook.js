@@ -44,7 +44,7 @@ export function installLabHook(app) {
     get lessonSources() { return app.lessons.sources(); },
     /** The last finished sweep's JSON, or null. */
     get sweepJson() { return session.sweep.last?.json ?? null; },
-    /** Sweep workers alive now (0 after Cancel or the end of a sweep). */
+    /** Workers the sweep holds now (0 after Cancel or the end of a sweep: given back to the pool). */
     get sweepRunningWorkers() { return session.sweep.pool?.workers.length ?? 0; },
     /** The inspector's latest answer (record, rows, position, greedy tour), or null. */
     get inspect() { return session.inspect.answer; },
