@@ -159,6 +159,8 @@ impl Experiment {
 #[derive(Debug, Clone)]
 pub struct Trainer {
     exp: Experiment,
+    /// The runs this trainer trains: all of them, or one block of a split ([`crate::run::split`]).
+    runs: Range<u64>,
     block_runs: u64,
     block_start: u64,
     /// The block's runs: `None` before their first pass (a run's table is made just before it
@@ -211,13 +213,24 @@ impl Progress {
 impl Trainer {
     /// A trainer for `exp`, before its first episode.
     pub fn new(exp: Experiment) -> Self {
+        let runs = u64::from(exp.checked.config().runs);
+        Self::for_runs(exp, 0..runs)
+    }
+
+    /// A trainer of runs `runs` of `exp` only (clamped to its runs): one block of a training
+    /// split over workers, merged with the others by [`crate::run::split`].
+    pub fn for_runs(exp: Experiment, runs: Range<u64>) -> Self {
+        let all = u64::from(exp.checked.config().runs);
+        let runs = runs.start.min(all)..runs.end.min(all);
         let per_run = Agent::max_bytes(&exp.model, exp.checked.layout().states());
         let block_runs = (BLOCK_BYTES / per_run).max(1);
         let episodes = exp.model.episodes();
+        let first = runs.start;
         let mut t = Trainer {
             exp,
+            runs,
             block_runs,
-            block_start: 0,
+            block_start: first,
             block: Vec::new(),
             episode: 0,
             done: Partial::new(episodes),
@@ -226,12 +239,18 @@ impl Trainer {
             round_steps: 0,
             steps: 0,
         };
-        t.start_block(0);
+        t.start_block(first);
         t
     }
 
+    /// One past the last run this trainer trains.
     fn runs(&self) -> u64 {
-        u64::from(self.exp.checked.config().runs)
+        self.runs.end
+    }
+
+    /// The runs this trainer trains ([`Self::for_runs`]).
+    pub fn run_range(&self) -> Range<u64> {
+        self.runs.clone()
     }
 
     fn start_block(&mut self, start: u64) {
@@ -356,6 +375,15 @@ impl Trainer {
     /// The standard errors of [`Self::curves`] (the 95% band is ±1.96 of them).
     pub fn curves_stderr(&self) -> crate::run::metrics::Curves {
         self.totals_so_far().stderr()
+    }
+
+    /// The sums so far: every finished run's, and the current block's episodes (what
+    /// [`Self::curves`] averages), with the finished runs' greedy sums.
+    pub fn partial(&self) -> Partial {
+        Partial {
+            totals: self.totals_so_far(),
+            greedy: self.done.greedy.clone(),
+        }
     }
 
     fn totals_so_far(&self) -> Totals {

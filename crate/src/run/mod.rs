@@ -13,4 +13,5 @@ pub mod experiment;
 pub mod learner;
 pub mod metrics;
 pub mod report;
+pub mod split;
 pub mod tables;

@@ -8,7 +8,7 @@ use crate::{Experiment, Trainer};
 use js_sys::{Float64Array, Object, Reflect, Uint8Array};
 use wasm_bindgen::prelude::*;
 
-fn curves_object(c: &crate::run::metrics::Curves) -> Result<Object, JsValue> {
+pub(super) fn curves_object(c: &crate::run::metrics::Curves) -> Result<Object, JsValue> {
     let out = Object::new();
     for (name, values) in c.named() {
         Reflect::set(&out, &name.into(), &Float64Array::from(values.as_slice()))?;
@@ -82,7 +82,7 @@ pub fn compare_effect(a: JsValue, b: JsValue) -> Result<JsValue, JsValue> {
 /// One training experiment, trained a slice at a time (see [`Trainer`]).
 #[wasm_bindgen]
 pub struct Lab {
-    trainer: Trainer,
+    pub(super) trainer: Trainer,
 }
 
 #[wasm_bindgen]

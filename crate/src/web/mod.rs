@@ -20,6 +20,7 @@ mod export;
 mod geometry;
 mod inspect;
 mod lab;
+mod pool;
 mod schema;
 pub use config::{config_warnings, plan_sweep, resolve_config, sweep_warnings, validate_config};
 pub use export::{partial_csv, sweep_file_name, sweep_tables_csv, train_csv, train_file_name};
@@ -28,6 +29,7 @@ pub use inspect::{
     learning_spread, load_q, load_q_bytes, play_moves, q_file_max_bytes, Inspector, LoadedQ,
 };
 pub use lab::{assemble_sweep, compare_effect, optimum, optimum_key, train, Lab};
+pub use pool::{train_blocks, Merge};
 pub use schema::{paper_tables, schema};
 
 /// Installs the panic hook, so a panic reaches the console with its message.

@@ -11,6 +11,17 @@ export function installLabHook(app) {
     crashWorker: () => app.engine.post({ type: 'crash' }),
     /** A request of the worker's protocol (web/js/engine/worker.js), answered as the page receives it. */
     ask: (msg) => app.engine.request(msg),
+    /** Train's pool (train-pool.js): kill block `job`'s worker (terminated, or a wasm panic with `panic`). */
+    killTrainWorker: (job = 0, panic = false) => {
+      const slot = app.engine.pool.slots[job];
+      if (panic) slot?.worker.postMessage({ type: 'crash' });
+      else app.engine.pool.kill(job);
+    },
+    /** Train's workers alive, the blocks of the current training, the crashes recovered and blocks trained again so far. */
+    get trainPool() {
+      const { pool } = app.engine;
+      return { size: pool.size, blocks: pool.training?.blocks?.length ?? 0, crashes: pool.crashes, retrained: pool.retrained, started: pool.started };
+    },
     get run() { return { ...session.run }; },
     get lastResultJson() { return session.result?.json ?? null; },
     /** The engine's steps a second in the last finished training (the meter's figure), or 0. */
@@ -35,7 +46,7 @@ export function installLabHook(app) {
     get lessonSources() { return app.lessons.sources(); },
     /** The last finished sweep's JSON, or null. */
     get sweepJson() { return session.sweep.last?.json ?? null; },
-    /** Sweep workers alive now (0 after Cancel or the end of a sweep). */
+    /** Workers the sweep holds now (0 after Cancel or the end of a sweep: given back to the pool). */
     get sweepRunningWorkers() { return session.sweep.pool?.workers.length ?? 0; },
     /** The inspector's latest answer (record, rows, position, greedy tour), or null. */
     get inspect() { return session.inspect.answer; },

@@ -35,7 +35,14 @@ export function createSettings(app) {
     session.lastEdit = { field: 'scale', at: performance.now() };
     session.dragging = true;
   });
-  for (const type of ['pointerup', 'pointercancel']) window.addEventListener(type, () => { session.dragging = false; });
+  // The slider released: the full run replaces the drag's preview (training.js).
+  for (const type of ['pointerup', 'pointercancel']) {
+    window.addEventListener(type, () => {
+      const was = session.dragging;
+      session.dragging = false;
+      if (was && session.run.preview) app.actions.dragEnded();
+    });
+  }
 
   /**
    * A control (or the layout editor, or a sweep's pick) put a new valid value in the state:
@@ -50,7 +57,9 @@ export function createSettings(app) {
       applyPreset(state, state.preset);
       showControls();
     }
-    if (name === 'pace') app.engine.post({ type: 'pace', pace: state.pace });
+    if (name === 'pace') app.engine.pool.pace(state.pace);
+    // More or fewer workers warm for the next Train (a training under way keeps its split).
+    if (name === 'workers' && !app.engine.pool.busy) app.engine.pool.resize(state.workers);
     if (['speed', 'classroom', 'presenter', 'bands', 'distance_view', 'distance', 'success', 'preset'].includes(name)) applyPageSettings(app);
   }
 

@@ -14,15 +14,23 @@ const $ = (id) => document.getElementById(id);
 /** How long a control must be still before the page retrains by itself (a slider sends many inputs). */
 const RETRAIN_DELAY_MS = 80;
 
+/**
+ * Runs of the preview trained at once on each move of a dragged s slider: its curves are drawn
+ * (labelled a preview), never kept, exported or saved, and the full run replaces it when the
+ * slider is released.
+ */
+export const PREVIEW_RUNS = 100;
+
 /** @param {object} app the page (main.js) */
 export function createTraining(app) {
   const { session, views } = app;
   const { run } = session;
   const meter = createMeter($('meter'));
 
-  /** Forget the shown run and start a new one for `config` (null: none). */
-  function newRun(config) {
+  /** Forget the shown run and start a new one for `config` (null: none); `preview`: a drag's preview. */
+  function newRun(config, preview = false) {
     run.id += 1;
+    run.preview = preview;
     run.key = config ? JSON.stringify(config) : '';
     run.config = config;
     run.curves = null;
@@ -32,23 +40,28 @@ export function createTraining(app) {
     meter.hide();
   }
 
-  function startTraining() {
-    const config = toConfig(session.state);
+  function startTraining({ preview = false } = {}) {
+    const full = toConfig(session.state);
+    const config = preview ? { ...full, runs: Math.min(full.runs, PREVIEW_RUNS) } : full;
     const key = JSON.stringify(config);
     // Train after Pause (same settings) resumes; anything else starts afresh, with the
     // last finished run drawn behind it as the "before" ghost.
-    if (!(run.key === key && run.status === 'paused')) {
-      newRun(config);
+    const pool = app.engine.pool;
+    const resumes = !preview && run.key === key && run.status === 'paused' && pool.holds(run.id);
+    if (!resumes) {
+      newRun(config, preview);
       views.charts.setEpisodes(config.episodes);
-      showGhost(key);
+      showGhost(JSON.stringify(full));
     }
     session.retrainBlocked = false;
     session.statusAbout = null;
     run.status = 'running';
     run.stepping = false;
-    session.trainConfig = config;
-    app.engine.post({ type: 'train', config, pace: session.state.pace, run: run.id });
-    say('Training…', true);
+    if (!preview) session.trainConfig = config;
+    // Split over the pool's workers (train-pool.js): the same result for any number of them.
+    if (resumes) pool.resume(session.state.pace);
+    else pool.start(config, run.id, preview ? 'max' : session.state.pace, session.state.workers);
+    say(preview ? `Preview of ${config.runs} runs…` : 'Training…', true);
   }
 
   /**
@@ -82,6 +95,9 @@ export function createTraining(app) {
       if (run.status === 'paused') say('Settings changed: Train starts a new run with them.', true);
       return;
     }
+    // A dragged s slider: a preview of fewer runs at once, on every move; the full run follows
+    // its release (actions.dragEnded calls this again).
+    const preview = session.dragging && config.runs > PREVIEW_RUNS;
     session.retrainTimer = setTimeout(() => {
       session.retrainTimer = 0;
       if (JSON.stringify(toConfig(session.state)) === run.key) return;
@@ -91,15 +107,15 @@ export function createTraining(app) {
       }
       if (!app.validation.confirmLongRun(toConfig(session.state), 1, 1, { ask: false })) {
         if (run.status === 'running') {
-          app.engine.post({ type: 'pause' });
+          app.engine.pool.pause();
           run.status = 'paused';
         }
         markStale();
         return app.store.changed();
       }
-      startTraining();
+      startTraining({ preview: preview && session.dragging });
       app.store.changed();
-    }, RETRAIN_DELAY_MS);
+    }, preview ? 0 : RETRAIN_DELAY_MS);
   }
 
   /** The settings changed and no run follows by itself: the status says the numbers are the last run's. */
@@ -119,7 +135,7 @@ export function createTraining(app) {
 
   function pause() {
     if (run.status !== 'running') return say('Nothing is training.', true);
-    app.engine.post({ type: 'pause' });
+    app.engine.pool.pause();
     run.status = 'paused';
   }
 
@@ -129,16 +145,19 @@ export function createTraining(app) {
     if (!app.validation.canStart()) return;
     const config = toConfig(session.state);
     const key = JSON.stringify(config);
-    if (!(run.key === key && (run.status === 'paused' || run.status === 'running'))) newRun(config);
+    const pool = app.engine.pool;
+    const goesOn = run.key === key && (run.status === 'paused' || run.status === 'running') && pool.holds(run.id);
+    if (!goesOn) newRun(config);
     run.status = 'paused';
     run.stepping = true;
     session.trainConfig = config;
-    app.engine.post({ type: 'step-episode', config, run: run.id });
+    if (goesOn) pool.step();
+    else pool.start(config, run.id, session.state.pace, session.state.workers, 'step');
   }
 
   /** Reset: no run and no result (the sweep is the action's to cancel). */
   function reset() {
-    app.engine.post({ type: 'reset' });
+    app.engine.pool.reset();
     newRun(null);
     session.result = null;
     session.ghostBase = null;
@@ -169,7 +188,9 @@ export function createTraining(app) {
     if (msg.live && msg.live.length && !session.play) {
       // Named as a training episode, not "live": the animation may still be playing it after
       // the training has finished.
-      const meta = { kind: run.stepping ? 'step' : 'live', label: `Training episode ${p.episode} of run ${p.block_start + 1} (ε-greedy)` };
+      // A split Train's episode is its block's (msg.liveBlock: where that block's Lab is).
+      const b = msg.liveBlock ?? p;
+      const meta = { kind: run.stepping ? 'step' : 'live', label: `Training episode ${b.episode} of run ${b.block_start + 1} (ε-greedy)` };
       if (run.stepping) views.animator.play(msg.live, meta);
       else views.animator.offer(msg.live, meta);
     }
@@ -183,6 +204,11 @@ export function createTraining(app) {
   function onFinished(msg) {
     if (msg.run !== run.id) return null;
     run.status = 'finished';
+    if (run.preview) {
+      // Drawn, and nothing more: the result stays the last full run's.
+      say(`Preview: ${run.config.runs} of ${toConfig(session.state).runs} runs. Release the slider for all of them.`, true);
+      return null;
+    }
     const parsed = JSON.parse(msg.json);
     session.result = { json: msg.json, config: run.config, parsed, runId: run.id };
     const g = parsed.greedy;
@@ -203,6 +229,8 @@ export function createTraining(app) {
 
   /** The worker crashed: whatever was training is gone with it (the shown curves stay). */
   function onEngineLost() {
+    // The merge of a split Train lives in the engine: the training goes with it.
+    app.engine?.pool?.reset();
     if (run.status === 'running' || run.status === 'paused') run.status = 'lost';
     meter.hide();
   }
