@@ -3,7 +3,7 @@
 
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
-import { applyPreset, parseHash, serialiseHash, toConfig } from '../../web/js/app/state.js';
+import { parseHash, serialiseHash, toConfig } from '../../web/js/app/state.js';
 import { loadCore } from './core-node.mjs';
 
 let qsd;
@@ -45,9 +45,9 @@ test('bad layouts fall back with a warning, off-grid objects are the core’s to
   const off = await parseHash('grid=2x2&objects=1,7', resolve);
   assert.equal(qsd.validate_config(toConfig(off.state)).field, 'objects');
   const custom = (await parseHash('grid=6x2&objects=0', resolve)).state;
-  applyPreset(custom, 'paper-3x3');
-  assert.equal(custom.grid, '3x3');
-  assert.deepEqual(custom.objects, [4]);
+  const restored = qsd.switch_preset(toConfig(custom), 'paper-3x3');
+  assert.equal(restored.grid, '3x3');
+  assert.deepEqual(restored.objects, [4]);
 });
 
 test('the distance models and algorithms of the core are accepted in the link', async () => {

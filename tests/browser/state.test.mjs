@@ -4,7 +4,7 @@
 
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
-import { FIELDS, PRESETS, applyPreset, defaultsFor, parseHash, serialiseHash, toConfig } from '../../web/js/app/state.js';
+import { FIELDS, PRESETS, defaultsFor, parseHash, presetScales, serialiseHash, toConfig } from '../../web/js/app/state.js';
 import { loadCore } from './core-node.mjs';
 
 let qsd;
@@ -83,12 +83,14 @@ test('hexadecimal and infinities are refused as on the command line', async () =
 
 test('the config has the core’s snake_case keys, and a preset keeps s and the seed', async () => {
   const { state } = await parseHash('scale=0.12&seed=7&alpha=0.5', resolve);
-  applyPreset(state, 'paper-4x4');
-  const config = toConfig(state);
+  // The page's Preset menu asks the core (worker 'switch-preset'): the preset's values, s and the seed kept.
+  const config = qsd.switch_preset(toConfig(state), 'paper-4x4');
   assert.deepEqual(Object.keys(config).sort(), Object.keys(PRESETS['paper-4x4'].config).sort());
   assert.equal(config.grid, '4x4');
   assert.deepEqual(config.objects, [5, 6, 9, 10]);
   assert.equal(config.scale, 0.12);
   assert.equal(config.seed, 7);
   assert.equal(config.alpha, 0.3, 'the preset’s α');
+  assert.equal(presetScales('paper-4x4'), '0,0.04,0.06,0.08,0.1,0.12', 'and the paper’s scales for its sweep');
+  assert.throws(() => qsd.switch_preset(toConfig(state), 'paper-5x5'), (e) => e.kind === 'unknown-name' && e.field === 'preset');
 });

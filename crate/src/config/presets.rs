@@ -63,6 +63,17 @@ impl Preset {
             })
     }
 
+    /// What choosing this preset makes of the configuration `from` (the page's Preset menu):
+    /// every field the preset's, except the scale factor and the seed, which are what one
+    /// compares across tables ("the same s on 4×4"), so a switch keeps them.
+    pub fn switched_from(self, from: &Config) -> Config {
+        Config {
+            scale: from.scale,
+            seed: from.seed,
+            ..self.config()
+        }
+    }
+
     /// A one-line description for menus.
     pub fn label(self) -> &'static str {
         match self {
@@ -142,5 +153,32 @@ impl Preset {
             reward_object: -1.0,
             reward_repeat: -0.01,
         }
+    }
+}
+
+#[cfg(test)]
+mod switch_tests {
+    use super::*;
+
+    #[test]
+    fn a_switch_brings_the_presets_values_and_keeps_s_and_the_seed() {
+        let mut from = Preset::Replica3x3.config();
+        (from.scale, from.seed, from.alpha, from.runs) = (0.12, 7, 0.5, 20);
+        let to = Preset::Paper4x4.switched_from(&from);
+        let want = Config {
+            scale: 0.12,
+            seed: 7,
+            ..Preset::Paper4x4.config()
+        };
+        assert_eq!(to, want);
+        assert_eq!(
+            (to.grid.as_str(), to.objects.as_slice()),
+            ("4x4", &[5, 6, 9, 10][..])
+        );
+        assert_eq!(
+            to.alpha,
+            Preset::Paper4x4.config().alpha,
+            "the preset's α, not the old one"
+        );
     }
 }

@@ -77,3 +77,13 @@ pub fn sweep_warnings(config: JsValue, scales: &str) -> Result<JsValue, JsValue>
     let scales = crate::study::sweep::scales_for(checked.config(), text).map_err(config_error)?;
     to_js(&crate::config::warnings::for_sweep(&checked, &scales))
 }
+
+/// The configuration a switch to preset `name` makes of `config`
+/// ([`crate::config::presets::Preset::switched_from`]: the preset's values, `s` and the seed kept);
+/// throws the typed error of an unknown preset or a bad config.
+#[wasm_bindgen]
+pub fn switch_preset(config: JsValue, name: &str) -> Result<JsValue, JsValue> {
+    let from = parse_config(config).map_err(config_error)?;
+    let preset = crate::config::presets::Preset::parse(name).map_err(config_error)?;
+    to_js(&preset.switched_from(&from))
+}

@@ -22,7 +22,9 @@ mod inspect;
 mod lab;
 mod pool;
 mod schema;
-pub use config::{config_warnings, plan_sweep, resolve_config, sweep_warnings, validate_config};
+pub use config::{
+    config_warnings, plan_sweep, resolve_config, sweep_warnings, switch_preset, validate_config,
+};
 pub use export::{partial_csv, sweep_file_name, sweep_tables_csv, train_csv, train_file_name};
 pub use geometry::{arm_poses, table_geometry};
 pub use inspect::{

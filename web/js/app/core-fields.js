@@ -4,7 +4,7 @@
 // (crate/src/error.rs); this module turns those into what a control shows, and
 // finds the control an error is about from its `field`, never from its message.
 
-import { FIELDS, configPairs, fieldOfUrl, toConfig } from './state.js';
+import { FIELDS, configPairs, fieldOfUrl, presetScales, toConfig } from './state.js';
 
 /** The core's fields shown by the layout editor rather than by a control of their own. */
 export const LAYOUT_FIELDS = ['grid', 'objects'];
@@ -41,9 +41,16 @@ export function createCoreFields(app) {
 
   /**
    * The core's reading of one of its fields' text, with the rest of the state
-   * as it is: `{ value }` or `{ error }` (a reason, read after the value).
+   * as it is: `{ value }` or `{ error }` (a reason, read after the value); a
+   * preset also gives `with`, the fields it brings.
    */
   async function check(name, text) {
+    if (name === 'preset') {
+      // A preset brings its values: the core's switch (s and the seed kept) and its scales.
+      const answer = await app.engine.request({ type: 'switch-preset', config: toConfig(session.state), preset: text });
+      if (answer.error) return { error: coreReason(answer.error) };
+      return { value: text, with: { ...answer.config, scales: presetScales(text) } };
+    }
     if (name === 'scales') {
       const { error } = await planSweep(text);
       return error?.field === 'scales' ? { error: coreReason(error) } : { value: text };

@@ -3,7 +3,7 @@
 // "before" ghost. (The run, the core's check and the link follow through the
 // action and the derived views: actions.js, derived-views.js.)
 
-import { applyPreset, FIELDS } from './state.js';
+import { FIELDS } from './state.js';
 import { applyPageSettings } from './page-settings.js';
 
 
@@ -53,10 +53,8 @@ export function createSettings(app) {
   function fieldChanged(name) {
     const { state } = session;
     if (FIELDS[name]?.config) noteEdit(name);
-    if (name === 'preset') {
-      applyPreset(state, state.preset);
-      showControls();
-    }
+    // The preset's values arrived with it (the core's switch, core-fields.js check).
+    if (name === 'preset') showControls();
     if (name === 'pace') app.engine.pool.pace(state.pace);
     // More or fewer workers warm for the next Train (a training under way keeps its split).
     if (name === 'workers' && !app.engine.pool.busy) app.engine.pool.resize(state.workers);

@@ -35,7 +35,7 @@ export const GRID_MAX = 6;
  * them plainly.
  */
 const PRESENTATION = {
-  preset: { always: true },
+  preset: { always: true, brings: true },
   scale: { always: true },
   alpha: { advanced: true, always: true },
   gamma: { advanced: true, always: true },
@@ -60,6 +60,7 @@ const PRESENTATION = {
  * @property {boolean} [core]    read by the core (config fields and the sweep's scales)
  * @property {boolean} [advanced] hidden in classroom mode
  * @property {boolean} [always]  always written to the hash
+ * @property {boolean} [brings]  a value that brings other fields with it (a preset: the core's switch)
  * @property {number} [min]
  * @property {number} [max]
  */
@@ -341,14 +342,12 @@ export function toConfig(state) {
 }
 
 /**
- * Apply a preset: every config field takes the preset's value (the core's
- * rule 2), except the user's s and seed, which are what one compares across
- * grids; the sweep's scales become the preset's.
- * @param {Record<string, any>} state mutated in place
+ * What a switch to `preset` brings besides the config the core makes of it
+ * (`switch_preset`, Preset::switched_from: the preset's values, s and the seed
+ * kept): the sweep's scales become the preset's (the core's schema). Page
+ * settings are untouched.
  * @param {string} preset
  */
-export function applyPreset(state, preset) {
-  const keep = { scale: state.scale, seed: state.seed };
-  for (const name of Object.keys(PAGE_DEFAULTS)) keep[name] = state[name];
-  Object.assign(state, defaultsFor(preset), keep);
+export function presetScales(preset) {
+  return presetOf(preset).scales.join(',');
 }

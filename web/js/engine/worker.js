@@ -11,6 +11,7 @@
 // Protocol (page → worker):
 //   { type: 'geometry', rows, cols }         → { type: 'geometry', rows, cols, table, poses }
 //   { type: 'resolve', id, pairs }           → { type: 'resolved', id, config, problems }  the core's rule on [[key, text], …]
+//   { type: 'switch-preset', id, config, preset } → { type: 'switched', id, config, error }  the core's preset switch
 //   { type: 'validate', id, config }         → { type: 'validated', id, error, warnings, optimumKey }  (error: a typed error or
 //                                            null; warnings: the core's [{field, message}] for a valid config)
 //   { type: 'compare', id, a, b }            → { type: 'compared', id, effect, error }  compare_effect of two
@@ -400,6 +401,10 @@ function handle(msg) {
       break;
     case 'resolve':
       self.postMessage({ type: 'resolved', id: msg.id, ...plain(qsd.resolve_config(msg.pairs)) });
+      break;
+    case 'switch-preset':
+      // What choosing a preset makes of the config (the core's: its values, s and the seed kept).
+      answer(msg, 'switched', 'config', () => plain(qsd.switch_preset(msg.config, msg.preset)));
       break;
     case 'validate': {
       const error = plain(qsd.validate_config(msg.config)) ?? null;

@@ -95,7 +95,8 @@ export class Controls {
     let r;
     const spec = FIELDS[name];
     // A choice is one of the core's own names (its schema lists them); text goes to the core.
-    if (spec.type === 'choice') r = spec.values.includes(raw) ? { value: raw } : { error: `is not one of ${spec.allowed}` };
+    if (spec.brings) r = await this.checkCore(name, raw); // a preset: the fields it brings are the core's
+    else if (spec.type === 'choice') r = spec.values.includes(raw) ? { value: raw } : { error: `is not one of ${spec.allowed}` };
     else if (spec.core) r = await this.checkCore(name, raw);
     else r = parsePageField(name, raw);
     if (this.reads.get(name) !== seq) return; // the user has typed again since
@@ -118,6 +119,7 @@ export class Controls {
       this.state[name] = r.value;
       this.showValue(other);
     }
+    if (r.with) Object.assign(this.state, r.with);
     this.state[name] = r.value;
     if (name === 'speed') this.showValue(input);
     this.onChange(name, r.value);
