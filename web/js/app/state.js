@@ -163,8 +163,7 @@ function presetOf(name) {
  * @returns {Record<string, any>}
  */
 export function defaultsFor(preset) {
-  const p = presetOf(preset);
-  return { ...structuredClone(p.config), ...PAGE_DEFAULTS, scales: p.scales.join(',') };
+  return { ...structuredClone(presetOf(preset).config), ...PAGE_DEFAULTS, scales: presetScales(preset) };
 }
 
 /** Human description of a field's range: the core's own words for its fields. */
